@@ -1,0 +1,10 @@
+//! What both sides of greenwave need: the scenario model and its SUMO-format
+//! readers, the cycle-preserving phase adjustment, and the traffic measures.
+//!
+//! Nothing here does network I/O or reads a clock; the readers only read the
+//! files they are pointed at.
+
+pub mod error;
+pub mod measures;
+pub mod model;
+pub mod phase;

@@ -1,0 +1,333 @@
+//! The scenario model: SUMO's nouns (net, edge, lane, junction, connection,
+//! traffic light, phase, vehicle type, route, flow, detector) with SUMO's
+//! meanings. The readers in `sumo` fill it from SUMO files; both simulation
+//! backends and the learner read it. Indices into the `Vec`s are the stable
+//! handles used everywhere else (no string lookups on hot paths).
+
+use std::collections::HashMap;
+use std::path::PathBuf;
+
+use serde::{Deserialize, Serialize};
+
+/// A road network, as read from one `*.net.xml`.
+#[derive(Debug, Clone, Default)]
+pub struct Net {
+    pub edges: Vec<Edge>,
+    pub lanes: Vec<Lane>,
+    pub junctions: Vec<Junction>,
+    /// Every `<connection>` of the file, internal ones (from an internal lane) included.
+    pub connections: Vec<Connection>,
+    pub tl_logics: Vec<TlLogic>,
+    pub edge_index: HashMap<String, usize>,
+    pub lane_index: HashMap<String, usize>,
+    pub junction_index: HashMap<String, usize>,
+}
+
+impl Net {
+    pub fn edge(&self, id: &str) -> Option<usize> {
+        self.edge_index.get(id).copied()
+    }
+    pub fn lane(&self, id: &str) -> Option<usize> {
+        self.lane_index.get(id).copied()
+    }
+    pub fn tl_logic(&self, id: &str) -> Option<usize> {
+        self.tl_logics.iter().position(|t| t.id == id)
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EdgeFunction {
+    /// A road (no `function` attribute).
+    Normal,
+    /// A junction-internal edge (`function="internal"`, id starting with ':').
+    Internal,
+    /// `connector`, `walkingarea`, `crossing`: kept so lane ids resolve, never driven.
+    Other,
+}
+
+#[derive(Debug, Clone)]
+pub struct Edge {
+    pub id: String,
+    /// Junction ids at both ends; `None` for internal edges.
+    pub from: Option<String>,
+    pub to: Option<String>,
+    pub function: EdgeFunction,
+    pub priority: i32,
+    /// Indices into `Net::lanes`, ordered by SUMO lane index (0 = rightmost).
+    pub lanes: Vec<usize>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Lane {
+    pub id: String,
+    /// Index into `Net::edges`.
+    pub edge: usize,
+    /// SUMO's lane index within its edge (0 = rightmost).
+    pub index: u32,
+    /// Speed limit in m/s.
+    pub speed: f64,
+    /// Length in m.
+    pub length: f64,
+    /// Whether passenger cars may use this lane (from `allow`/`disallow`).
+    pub allows_passenger: bool,
+    /// The lane's shape as read from the file (x, y) pairs; used for drawing and detector placement.
+    pub shape: Vec<(f64, f64)>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Junction {
+    pub id: String,
+    /// SUMO's junction type: `traffic_light`, `priority`, `right_before_left`, `dead_end`, `internal`, ...
+    pub kind: String,
+    pub x: f64,
+    pub y: f64,
+    /// Ids of incoming (normal) lanes, in the file's order (defines request indices).
+    pub inc_lanes: Vec<String>,
+    /// Ids of internal lanes, in the file's order.
+    pub int_lanes: Vec<String>,
+    /// `<request>` rows, indexed by link index within the junction.
+    pub requests: Vec<Request>,
+}
+
+/// One `<request>` of a junction: which other links this link must yield to.
+#[derive(Debug, Clone)]
+pub struct Request {
+    pub index: u32,
+    /// `response` bits, with character k (from the right) meaning "yield to link k".
+    pub response: Vec<bool>,
+    /// `foes` bits, same orientation.
+    pub foes: Vec<bool>,
+    /// `cont="1"`: the link has an internal junction (waiting position inside the junction).
+    pub cont: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Direction {
+    Straight,
+    Left,
+    Right,
+    PartLeft,
+    PartRight,
+    Turn,
+    Invalid,
+}
+
+#[derive(Debug, Clone)]
+pub struct Connection {
+    /// Indices into `Net::edges` / lane index within the edge.
+    pub from_edge: usize,
+    pub from_lane: u32,
+    pub to_edge: usize,
+    pub to_lane: u32,
+    /// The internal lane (index into `Net::lanes`) a vehicle drives through, if any.
+    pub via: Option<usize>,
+    /// Index into `Net::tl_logics` of the controlling traffic light.
+    pub tl: Option<usize>,
+    /// Position in the controlling traffic light's state string.
+    pub link_index: Option<u32>,
+    pub dir: Direction,
+    /// SUMO's link state letter for uncontrolled links (`M` major, `m` minor, `=` allway stop, `s` stop, `w` wait, `o`/`O` off).
+    pub state: char,
+}
+
+/// A traffic-light program (`<tlLogic>`).
+#[derive(Debug, Clone)]
+pub struct TlLogic {
+    pub id: String,
+    pub program_id: String,
+    /// `static`, `actuated`, ...; greenwave runs every program as static.
+    pub kind: String,
+    pub offset: f64,
+    pub phases: Vec<Phase>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Phase {
+    /// Duration in s.
+    pub duration: f64,
+    /// One letter per link index: `G`, `g`, `y`, `r`, `s`, `u`, `o`, `O`.
+    pub state: String,
+}
+
+impl Phase {
+    /// Phases greenwave adjusts: longer than 2 s and showing at least one green.
+    /// Yellow and all-red inter-phases keep their duration.
+    pub fn is_controlled(&self) -> bool {
+        self.duration > 2.0 && self.state.chars().any(|c| c == 'G' || c == 'g')
+    }
+}
+
+/// A vehicle type (`<vType>`), with SUMO's defaults for passenger cars.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VType {
+    pub id: String,
+    pub accel: f64,
+    pub decel: f64,
+    pub sigma: f64,
+    pub tau: f64,
+    pub length: f64,
+    pub min_gap: f64,
+    pub max_speed: f64,
+    /// Mean of the speed factor (SUMO's `speedFactor`; default 1.0).
+    pub speed_factor: f64,
+    /// Deviation of the speed factor (SUMO's `speedDev`; default 0.1).
+    pub speed_dev: f64,
+}
+
+impl Default for VType {
+    fn default() -> Self {
+        VType {
+            id: "DEFAULT_VEHTYPE".into(),
+            accel: 2.6,
+            decel: 4.5,
+            sigma: 0.5,
+            tau: 1.0,
+            length: 5.0,
+            min_gap: 2.5,
+            max_speed: 55.55,
+            speed_factor: 1.0,
+            speed_dev: 0.1,
+        }
+    }
+}
+
+/// How a flow spreads its vehicles over [begin, end).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FlowRate {
+    VehsPerHour(f64),
+    Period(f64),
+    /// Probability of one insertion per second.
+    Probability(f64),
+    /// Total number, spread evenly.
+    Number(u64),
+}
+
+/// Where on its first lane a vehicle starts (SUMO's `departLane`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DepartLane {
+    /// A given lane index.
+    Index(u32),
+    /// SUMO's `best`, `free`, `random`, `allowed`, `first`: greenwave picks the best lane for the route.
+    Best,
+}
+
+/// SUMO's `departSpeed`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DepartSpeed {
+    Value(f64),
+    /// `max`, `desired`, `speedLimit`, `avg`, `last`.
+    Max,
+    /// Default: 0.
+    Zero,
+}
+
+/// One source of vehicles: a single `<vehicle>`/`<trip>` or a `<flow>`.
+#[derive(Debug, Clone)]
+pub struct DemandItem {
+    pub id: String,
+    /// Index into `Demand::vtypes`.
+    pub vtype: usize,
+    /// The route as edge indices (trips are routed at load time).
+    pub route: Vec<usize>,
+    pub kind: DemandKind,
+    pub depart_lane: DepartLane,
+    pub depart_speed: DepartSpeed,
+    /// SUMO's `departPos` as metres from the lane start (default 0; `base`).
+    pub depart_pos: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum DemandKind {
+    Vehicle {
+        depart: f64,
+    },
+    Flow {
+        begin: f64,
+        end: f64,
+        rate: FlowRate,
+    },
+}
+
+/// The demand, as read from the route files.
+#[derive(Debug, Clone, Default)]
+pub struct Demand {
+    pub vtypes: Vec<VType>,
+    pub items: Vec<DemandItem>,
+}
+
+/// One vehicle to insert, after flows are expanded for a seed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Departure {
+    /// SUMO's vehicle id (`flowid.k` for flows).
+    pub id: String,
+    /// Intended departure time in s.
+    pub depart: f64,
+    /// Index into `Demand::items`.
+    pub item: usize,
+}
+
+/// An induction loop (E1 detector) from an additional file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Detector {
+    pub id: String,
+    /// The lane id, as in the file.
+    pub lane: String,
+    /// Index into `Net::lanes`.
+    pub lane_index: usize,
+    /// Position along the lane in m (negative values in the file are resolved from the lane end).
+    pub pos: f64,
+}
+
+/// `scenario.toml`: what SUMO's files do not say. Every field has a default so
+/// that a plain SUMO folder is a scenario.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ScenarioConfig {
+    pub name: String,
+    /// Simulation begin time in s.
+    pub begin: f64,
+    /// Simulation end time in s.
+    pub end: f64,
+    /// Simulation step length in s.
+    pub step_length: f64,
+    /// Episode step (one transition) in simulated s.
+    pub episode_step: f64,
+    /// Traffic-light ids greenwave controls; empty means all.
+    pub controlled: Vec<String>,
+    /// Network file, relative to the scenario folder (found when empty).
+    pub net_file: String,
+    /// Route files, relative to the scenario folder (found when empty).
+    pub route_files: Vec<String>,
+    /// Additional files with detectors (found when empty; generated when none exist).
+    pub additional_files: Vec<String>,
+}
+
+impl Default for ScenarioConfig {
+    fn default() -> Self {
+        ScenarioConfig {
+            name: String::new(),
+            begin: 0.0,
+            end: 3600.0,
+            step_length: 0.75,
+            episode_step: 120.0,
+            controlled: Vec::new(),
+            net_file: String::new(),
+            route_files: Vec::new(),
+            additional_files: Vec::new(),
+        }
+    }
+}
+
+/// A whole scenario: a folder of SUMO files, read.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    pub config: ScenarioConfig,
+    /// The folder the files were read from.
+    pub dir: PathBuf,
+    pub net: Net,
+    pub demand: Demand,
+    pub detectors: Vec<Detector>,
+    /// Indices into `Net::tl_logics` that greenwave controls, in a stable order
+    /// (the order of the action vector's junction groups).
+    pub controlled_tls: Vec<usize>,
+}

@@ -1,0 +1,6 @@
+//! The worker side of greenwave: simulation backends (the built-in engine
+//! `micro`, SUMO over TraCI) behind one `Simulation` trait, and the paired
+//! agent+baseline episode runner.
+
+pub mod backend;
+pub mod micro;

@@ -1,0 +1,1 @@
+//! `micro`: greenwave's built-in microscopic traffic engine.
