@@ -1,1 +1,1166 @@
 //! `micro`: greenwave's built-in microscopic traffic engine.
+//!
+//! Vehicles follow SUMO's default Krauss car-following model with SUMO's
+//! semi-implicit Euler update, drive along lanes and junction-internal lanes
+//! through the network's connections, stop at red (and at yellow when they
+//! can stop comfortably), pick lanes that lead to their next route edge, and
+//! wait in a per-edge queue when their entry lane is full.
+//!
+//! Invariants: the engine does no I/O and reads no clock; the same scenario
+//! and seed give bit-identical results; the step loop allocates nothing in
+//! steady state (per-lane vectors of vehicle slots keep their capacity).
+//!
+//! Every vehicle draws its random numbers (speed factor, dawdling) from its
+//! own stream, seeded by the run's seed and its departure's index. Two runs
+//! with the same seed but different signal timings therefore give each
+//! vehicle the same driver, which keeps agent-versus-baseline comparisons
+//! free of unrelated noise.
+
+mod krauss;
+mod network;
+
+use std::collections::VecDeque;
+
+use common::measures::{DetectorInterval, TripSummary};
+use common::model::{DepartLane, DepartSpeed, Departure, Scenario};
+
+use crate::backend::{BackendError, Simulation};
+pub use krauss::Krauss;
+use network::{Link, Network, NONE};
+
+/// SUMO's default emergency deceleration for passenger cars, in m/s².
+const EMERGENCY_DECEL: f64 = 9.0;
+
+/// A waiting queue's tail vehicle slower than this (m/s) counts as standing:
+/// a vehicle does not enter a junction it could not leave.
+const JAM_SPEED: f64 = 1.0;
+
+/// Vehicles further than this from their lane's end (beyond their braking
+/// distance) ignore the junction ahead; it saves work on long lanes.
+const LOOKAHEAD_SLACK: f64 = 20.0;
+
+/// Speed-factor bounds relative to the type's mean, as SUMO's default
+/// `normc(mean, dev, 0.2, 2)` distribution clips them.
+const SPEED_FACTOR_MIN: f64 = 0.2;
+const SPEED_FACTOR_MAX: f64 = 2.0;
+
+/// One vehicle on the network.
+#[derive(Debug, Clone)]
+struct Vehicle {
+    /// Front position along the current lane, in m.
+    pos: f64,
+    /// Speed in m/s.
+    speed: f64,
+    /// Current lane (index into `Network::lanes`).
+    lane: u32,
+    /// Link the vehicle will take out of its current normal lane, or through
+    /// which it is driving while on internal lanes; `NONE` on a lane without
+    /// a link to the next route edge (it must change lanes).
+    link: u32,
+    /// On internal lanes: position in the link's lane chain.
+    chain: u8,
+    /// Lane the vehicle's front left last; its back may still cover a
+    /// detector near that lane's end.
+    prev_lane: u32,
+    /// The route: `routes[route_start..route_start + route_len]`.
+    route_start: u32,
+    route_len: u32,
+    /// Index of the current edge in the route.
+    route_idx: u32,
+    cf: Krauss,
+    length: f64,
+    min_gap: f64,
+    /// The type's top speed.
+    type_max: f64,
+    /// Multiplier of lane speed limits, drawn once.
+    speed_factor: f64,
+    /// The vehicle's own random stream (SplitMix64 state).
+    rng: u64,
+    /// Index into the engine's departures.
+    departure: u32,
+    /// Actual insertion time, in s.
+    depart: f64,
+    /// SUMO's `timeLoss`: time lost driving below the vehicle's ideal speed.
+    time_loss: f64,
+}
+
+impl Vehicle {
+    #[inline]
+    fn brutto(&self) -> f64 {
+        self.length + self.min_gap
+    }
+}
+
+/// How many vehicles crossed a stop line into a junction, by the signal they saw.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Crossings {
+    /// `G`, `g`, `o`, `O`.
+    pub green: u64,
+    /// `y`, `Y`: vehicles that could not stop comfortably.
+    pub yellow: u64,
+    /// `r`, `u`, `s`: must never happen.
+    pub red: u64,
+    /// Links without a traffic light.
+    pub uncontrolled: u64,
+}
+
+/// One traffic light's running program.
+#[derive(Debug, Clone)]
+struct TlState {
+    /// Phase states as bytes, in program order.
+    states: Vec<Vec<u8>>,
+    /// The phases' own durations, in ms.
+    own_ms: Vec<i64>,
+    /// Durations in force, in ms.
+    durations_ms: Vec<i64>,
+    current: usize,
+    /// When the current phase began, in ms of simulated time.
+    phase_start_ms: i64,
+}
+
+#[derive(Debug, Clone, Copy, Default)]
+struct DetectorAcc {
+    count: u32,
+    speed_sum: f64,
+    occupied: f64,
+}
+
+/// The built-in engine: one scenario, one seed.
+pub struct MicroSim {
+    net: Network,
+    tls: Vec<TlState>,
+    /// Vehicle slots; `None` slots are free.
+    vehicles: Vec<Option<Vehicle>>,
+    free_slots: Vec<u32>,
+    /// Planned speeds of the current step, indexed like `vehicles`.
+    vnext: Vec<f64>,
+    /// Per lane, the vehicles on it sorted by position, back first.
+    lane_veh: Vec<Vec<u32>>,
+    /// Per lane, the summed length + min gap of the vehicles on it.
+    lane_brutto: Vec<f64>,
+    /// Per lane, the same sum for vehicles inside a junction heading to it.
+    incoming_brutto: Vec<f64>,
+    /// Flattened routes of the demand items (edge indices).
+    routes: Vec<u32>,
+    /// Per demand item: (route start, route length).
+    item_route: Vec<(u32, u32)>,
+    /// Per demand item: car-following and size parameters of its type.
+    item_type: Vec<(Krauss, f64, f64, f64, f64, f64)>,
+    departures: Vec<Departure>,
+    /// Demand items, kept for depart lane/speed/pos.
+    items: Vec<(DepartLane, DepartSpeed, f64)>,
+    /// Index of the next departure (sorted by time) not yet queued.
+    next_departure: usize,
+    /// Per edge, departures waiting for insertion, in departure order.
+    insert_queue: Vec<VecDeque<u32>>,
+    /// Edges whose queue is not empty, in first-queued order (kept sorted for determinism).
+    queued_edges: Vec<u32>,
+    /// Scratch list of vehicles needing a lane change (reused every step).
+    scratch: Vec<u32>,
+    detectors: Vec<DetectorAcc>,
+    det_interval_start: f64,
+    seed: u64,
+    begin: f64,
+    end: f64,
+    dt: f64,
+    dt_ms: i64,
+    begin_ms: i64,
+    steps: u64,
+    crossings: Crossings,
+    inserted: u64,
+    arrived: u64,
+    vehicle_steps: u64,
+    sum_duration: f64,
+    /// Time loss + departure delay of arrived vehicles.
+    sum_delay_arrived: f64,
+}
+
+fn splitmix(state: &mut u64) -> u64 {
+    *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+#[inline]
+fn uniform(state: &mut u64) -> f64 {
+    (splitmix(state) >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}
+
+/// A standard normal draw (Box–Muller) from a vehicle's stream.
+fn normal(state: &mut u64) -> f64 {
+    let u1 = uniform(state).max(f64::MIN_POSITIVE);
+    let u2 = uniform(state);
+    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+}
+
+fn to_ms(s: f64) -> i64 {
+    (s * 1000.0).round() as i64
+}
+
+impl MicroSim {
+    /// A simulation of `scenario` whose flows are expanded for `seed`.
+    pub fn new(scenario: &Scenario, seed: u64) -> Result<MicroSim, BackendError> {
+        let departures = common::scenario::expand_departures(scenario, seed);
+        MicroSim::with_departures(scenario, seed, departures)
+    }
+
+    /// A simulation of `scenario` with an explicit list of departures (any order).
+    pub fn with_departures(
+        scenario: &Scenario,
+        seed: u64,
+        mut departures: Vec<Departure>,
+    ) -> Result<MicroSim, BackendError> {
+        let cfg = &scenario.config;
+        let where_ = scenario.dir.display();
+        if !(cfg.step_length > 0.0 && cfg.step_length.is_finite()) {
+            return Err(BackendError::Invalid(format!(
+                "{where_}: step_length {} in scenario.toml, expected a positive number of seconds",
+                cfg.step_length
+            )));
+        }
+        if !(cfg.end > cfg.begin) {
+            return Err(BackendError::Invalid(format!(
+                "{where_}: end {} is not after begin {} in scenario.toml",
+                cfg.end, cfg.begin
+            )));
+        }
+        let net = Network::build(scenario)?;
+
+        let mut routes = Vec::new();
+        let mut item_route = Vec::new();
+        let mut item_type = Vec::new();
+        let mut items = Vec::new();
+        for item in &scenario.demand.items {
+            if item.route.is_empty() {
+                return Err(BackendError::Invalid(format!(
+                    "{where_}: vehicle/flow '{}' has an empty route",
+                    item.id
+                )));
+            }
+            for w in item.route.windows(2) {
+                let connected = net.edge_lanes[w[0]]
+                    .iter()
+                    .any(|&l| net.leads_to(l, w[1] as u32));
+                if !connected {
+                    return Err(BackendError::Invalid(format!(
+                        "{where_}: route of '{}': no connection from edge '{}' to edge '{}'",
+                        item.id, scenario.net.edges[w[0]].id, scenario.net.edges[w[1]].id
+                    )));
+                }
+            }
+            item_route.push((routes.len() as u32, item.route.len() as u32));
+            routes.extend(item.route.iter().map(|&e| e as u32));
+            let vt = scenario.demand.vtypes.get(item.vtype).ok_or_else(|| {
+                BackendError::Invalid(format!(
+                    "{where_}: '{}' refers to vehicle type #{}, which does not exist",
+                    item.id, item.vtype
+                ))
+            })?;
+            if !(vt.accel > 0.0 && vt.decel > 0.0 && vt.tau > 0.0 && vt.length > 0.0) {
+                return Err(BackendError::Invalid(format!(
+                    "{where_}: vType '{}': accel, decel, tau and length must be positive (got {}, {}, {}, {})",
+                    vt.id, vt.accel, vt.decel, vt.tau, vt.length
+                )));
+            }
+            item_type.push((
+                Krauss {
+                    accel: vt.accel,
+                    decel: vt.decel,
+                    emergency_decel: EMERGENCY_DECEL.max(vt.decel),
+                    sigma: vt.sigma.clamp(0.0, 1.0),
+                    tau: vt.tau,
+                },
+                vt.length,
+                vt.min_gap.max(0.0),
+                vt.max_speed,
+                vt.speed_factor,
+                vt.speed_dev.max(0.0),
+            ));
+            items.push((item.depart_lane, item.depart_speed, item.depart_pos));
+        }
+        for d in &departures {
+            if d.item >= items.len() {
+                return Err(BackendError::Invalid(format!(
+                    "{where_}: departure '{}' refers to demand item #{}, which does not exist",
+                    d.id, d.item
+                )));
+            }
+        }
+        // Stable: equal times keep the readers' order, as SUMO's insertion does.
+        departures.sort_by(|a, b| a.depart.total_cmp(&b.depart));
+
+        let begin_ms = to_ms(cfg.begin);
+        let tls = scenario
+            .net
+            .tl_logics
+            .iter()
+            .map(|logic| {
+                let own_ms: Vec<i64> = logic.phases.iter().map(|p| to_ms(p.duration)).collect();
+                let mut tl = TlState {
+                    states: logic
+                        .phases
+                        .iter()
+                        .map(|p| p.state.as_bytes().to_vec())
+                        .collect(),
+                    durations_ms: own_ms.clone(),
+                    own_ms,
+                    current: 0,
+                    phase_start_ms: begin_ms,
+                };
+                // SUMO runs the program in advance by (begin - offset) mod cycle.
+                let cycle: i64 = tl.own_ms.iter().sum();
+                if cycle > 0 {
+                    let mut advance = (begin_ms - to_ms(logic.offset)).rem_euclid(cycle);
+                    while advance >= tl.own_ms[tl.current] {
+                        advance -= tl.own_ms[tl.current];
+                        tl.current = (tl.current + 1) % tl.own_ms.len();
+                    }
+                    tl.phase_start_ms = begin_ms - advance;
+                }
+                tl
+            })
+            .collect::<Vec<_>>();
+        for (tl, logic) in tls.iter().zip(&scenario.net.tl_logics) {
+            if tl.states.is_empty() {
+                return Err(BackendError::Invalid(format!(
+                    "{where_}: traffic light '{}' has no phases",
+                    logic.id
+                )));
+            }
+        }
+
+        let n_lanes = net.lanes.len();
+        let n_edges = net.edge_lanes.len();
+        Ok(MicroSim {
+            tls,
+            vehicles: Vec::new(),
+            free_slots: Vec::new(),
+            vnext: Vec::new(),
+            lane_veh: vec![Vec::new(); n_lanes],
+            lane_brutto: vec![0.0; n_lanes],
+            incoming_brutto: vec![0.0; n_lanes],
+            routes,
+            item_route,
+            item_type,
+            departures,
+            items,
+            next_departure: 0,
+            insert_queue: vec![VecDeque::new(); n_edges],
+            queued_edges: Vec::new(),
+            scratch: Vec::new(),
+            detectors: vec![DetectorAcc::default(); scenario.detectors.len()],
+            det_interval_start: cfg.begin,
+            seed,
+            begin: cfg.begin,
+            end: cfg.end,
+            dt: cfg.step_length,
+            dt_ms: to_ms(cfg.step_length).max(1),
+            begin_ms,
+            steps: 0,
+            crossings: Crossings::default(),
+            inserted: 0,
+            arrived: 0,
+            vehicle_steps: 0,
+            sum_duration: 0.0,
+            sum_delay_arrived: 0.0,
+            net,
+        })
+    }
+
+    /// Stop-line crossings so far, by the signal shown at the moment of crossing.
+    pub fn crossings(&self) -> Crossings {
+        self.crossings
+    }
+
+    /// Ids of the vehicles now on the network, in lane order.
+    pub fn vehicle_ids(&self) -> Vec<&str> {
+        self.lane_veh
+            .iter()
+            .flatten()
+            .map(|&v| {
+                let veh = self.vehicles[v as usize].as_ref().expect("listed slot is live");
+                self.departures[veh.departure as usize].id.as_str()
+            })
+            .collect()
+    }
+
+    /// Checks the engine's structural invariants: every live vehicle is on
+    /// exactly one lane, lanes are sorted, and no two vehicles on a lane
+    /// overlap. Meant for tests; it allocates.
+    pub fn check_invariants(&self) -> Result<(), String> {
+        let mut seen = vec![false; self.vehicles.len()];
+        for (lane, list) in self.lane_veh.iter().enumerate() {
+            let mut brutto = 0.0;
+            for (k, &v) in list.iter().enumerate() {
+                let Some(veh) = self.vehicles[v as usize].as_ref() else {
+                    return Err(format!("lane #{lane} lists the free slot {v}"));
+                };
+                if seen[v as usize] {
+                    return Err(format!("vehicle slot {v} is listed twice"));
+                }
+                seen[v as usize] = true;
+                if veh.lane as usize != lane {
+                    return Err(format!("vehicle slot {v} is listed on lane #{lane} but says {}", veh.lane));
+                }
+                brutto += veh.brutto();
+                if k + 1 < list.len() {
+                    let ahead = self.vehicles[list[k + 1] as usize].as_ref().expect("live");
+                    if ahead.pos - ahead.length < veh.pos - 1e-6 {
+                        return Err(format!(
+                            "t={}: vehicles '{}' (front {:.3}) and '{}' (back {:.3}) overlap on lane #{lane}",
+                            self.time(),
+                            self.departures[veh.departure as usize].id,
+                            veh.pos,
+                            self.departures[ahead.departure as usize].id,
+                            ahead.pos - ahead.length
+                        ));
+                    }
+                }
+            }
+            if (brutto - self.lane_brutto[lane]).abs() > 1e-6 {
+                return Err(format!("lane #{lane}: occupancy bookkeeping {} != {brutto}", self.lane_brutto[lane]));
+            }
+        }
+        for (i, v) in self.vehicles.iter().enumerate() {
+            if v.is_some() && !seen[i] {
+                return Err(format!("vehicle slot {i} is on no lane"));
+            }
+        }
+        Ok(())
+    }
+
+    /// Advance by one simulation step.
+    pub fn step(&mut self) {
+        let now_ms = self.begin_ms + self.steps as i64 * self.dt_ms;
+        self.update_signals(now_ms);
+        self.change_lanes();
+        self.plan();
+        self.execute();
+        self.insert(now_ms as f64 / 1000.0);
+        self.steps += 1;
+    }
+
+    fn update_signals(&mut self, now_ms: i64) {
+        for tl in &mut self.tls {
+            // A phase shortened below its elapsed time ends now; zero-length phases are skipped.
+            let mut guard = tl.durations_ms.len();
+            while now_ms >= tl.phase_start_ms + tl.durations_ms[tl.current] && guard > 0 {
+                tl.phase_start_ms = (tl.phase_start_ms + tl.durations_ms[tl.current]).min(now_ms);
+                tl.current = (tl.current + 1) % tl.durations_ms.len();
+                if tl.durations_ms[tl.current] > 0 {
+                    guard = tl.durations_ms.len();
+                } else {
+                    guard -= 1;
+                }
+            }
+        }
+    }
+
+    /// The signal letter a link shows now.
+    #[inline]
+    fn signal(&self, link: &Link) -> u8 {
+        if link.tl == NONE {
+            return link.state;
+        }
+        let tl = &self.tls[link.tl as usize];
+        tl.states[tl.current][link.link_index as usize]
+    }
+
+    #[inline]
+    fn route_edge(&self, v: &Vehicle, k: u32) -> Option<u32> {
+        (k < v.route_len).then(|| self.routes[(v.route_start + k) as usize])
+    }
+
+    /// The link a vehicle on normal lane `lane` takes toward its next route
+    /// edge: preferring links whose arrival lane continues toward the edge
+    /// after that, then the least occupied arrival lane.
+    fn choose_link(&self, v: &Vehicle, lane: u32) -> u32 {
+        let Some(next) = self.route_edge(v, v.route_idx + 1) else {
+            return NONE;
+        };
+        let after = self.route_edge(v, v.route_idx + 2);
+        let mut best = NONE;
+        let mut best_key = (false, f64::INFINITY);
+        for k in self.net.links_of(lane) {
+            let link = &self.net.links[k];
+            if link.to_edge != next {
+                continue;
+            }
+            let to = link.to_lane;
+            let good = self.net.lanes[to as usize].allows
+                && after.is_none_or(|a| self.net.leads_to(to, a));
+            let occ = self.lane_brutto[to as usize] + self.incoming_brutto[to as usize];
+            let key = (good, occ);
+            if best == NONE || (key.0 && !best_key.0) || (key.0 == best_key.0 && key.1 < best_key.1) {
+                best = k as u32;
+                best_key = key;
+            }
+        }
+        best
+    }
+
+    /// Vehicles on a lane without a link to their next edge move one lane
+    /// toward a lane that has one, when the gaps on the target lane allow.
+    fn change_lanes(&mut self) {
+        let mut todo = std::mem::take(&mut self.scratch);
+        todo.clear();
+        for list in &self.lane_veh {
+            for &v in list {
+                let veh = self.vehicles[v as usize].as_ref().expect("live");
+                if veh.link == NONE && !self.net.lanes[veh.lane as usize].internal && veh.route_idx + 1 < veh.route_len {
+                    todo.push(v);
+                }
+            }
+        }
+        for &v in &todo {
+            let veh = self.vehicles[v as usize].as_ref().expect("live");
+            let lane = veh.lane;
+            let info = &self.net.lanes[lane as usize];
+            let next = self.route_edge(veh, veh.route_idx + 1).expect("not on the last edge");
+            let edge_lanes = &self.net.edge_lanes[info.edge as usize];
+            // Nearest lane with a link to the next edge.
+            let mut target_idx: Option<u32> = None;
+            for &l in edge_lanes {
+                let li = &self.net.lanes[l as usize];
+                if li.allows && self.net.leads_to(l, next) {
+                    let d = li.index.abs_diff(info.index);
+                    if target_idx.is_none_or(|t| d < t.abs_diff(info.index)) {
+                        target_idx = Some(li.index);
+                    }
+                }
+            }
+            let Some(t) = target_idx else { continue };
+            let step_to = if t > info.index { info.index + 1 } else { info.index - 1 };
+            let Some(&target) = edge_lanes.get(step_to as usize) else { continue };
+            if !self.net.lanes[target as usize].allows {
+                continue;
+            }
+            // The target lane must be long enough where the vehicle is.
+            if veh.pos > self.net.lanes[target as usize].length {
+                continue;
+            }
+            if !self.gap_allows(veh, target) {
+                continue;
+            }
+            let pos = veh.pos;
+            let brutto = veh.brutto();
+            let list = &mut self.lane_veh[lane as usize];
+            let at = list.iter().position(|&x| x == v).expect("vehicle is on its lane");
+            list.remove(at);
+            self.lane_brutto[lane as usize] -= brutto;
+            self.place_on_lane(v, target, pos);
+            self.lane_brutto[target as usize] += brutto;
+            let veh = self.vehicles[v as usize].as_ref().expect("live");
+            let link = self.choose_link(veh, target);
+            let veh = self.vehicles[v as usize].as_mut().expect("live");
+            veh.lane = target;
+            veh.link = link;
+        }
+        self.scratch = todo;
+    }
+
+    /// Whether `veh` fits into `target` at its position: both the new leader
+    /// and the new follower keep a safe gap.
+    fn gap_allows(&self, veh: &Vehicle, target: u32) -> bool {
+        let list = &self.lane_veh[target as usize];
+        let at = list.partition_point(|&x| self.vehicles[x as usize].as_ref().expect("live").pos < veh.pos);
+        if let Some(&l) = list.get(at) {
+            let leader = self.vehicles[l as usize].as_ref().expect("live");
+            let gap = leader.pos - leader.length - veh.pos - veh.min_gap;
+            if gap < 0.0 || veh.speed > veh.cf.safe_follow_speed(gap, veh.speed, leader.speed, leader.cf.decel, self.dt) {
+                return false;
+            }
+        }
+        if at > 0 {
+            let follower = self.vehicles[list[at - 1] as usize].as_ref().expect("live");
+            let gap = veh.pos - veh.length - follower.pos - follower.min_gap;
+            if gap < 0.0
+                || follower.speed > follower.cf.safe_follow_speed(gap, follower.speed, veh.speed, veh.cf.decel, self.dt)
+            {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// Insert slot `v` into `lane`'s sorted list at position `pos`.
+    #[inline]
+    fn place_on_lane(&mut self, v: u32, lane: u32, pos: f64) {
+        let vehicles = &self.vehicles;
+        let list = &mut self.lane_veh[lane as usize];
+        let at = list.partition_point(|&x| vehicles[x as usize].as_ref().expect("live").pos < pos);
+        list.insert(at, v);
+    }
+
+    /// The vehicle's speed limit on a lane (SUMO's `getVehicleMaxSpeed`).
+    #[inline]
+    fn lane_max(&self, v: &Vehicle, lane: u32) -> f64 {
+        (self.net.lanes[lane as usize].speed * v.speed_factor).min(v.type_max)
+    }
+
+    /// SUMO's `freeSpeed`: the highest speed from which the vehicle can slow to
+    /// `max_speed` within `seen` metres.
+    #[inline]
+    fn free_speed(cf: &Krauss, seen: f64, max_speed: f64, dt: f64) -> f64 {
+        let v = max_speed * dt;
+        if seen < v {
+            return max_speed;
+        }
+        let b = cf.decel * dt * dt;
+        let y = (((b + 2.0 * v) * (b + 2.0 * v) + 8.0 * b * seen).sqrt() - b) * 0.5 - v;
+        let y = (y / b).max(0.0);
+        let y_full = y.floor();
+        let exact = (y_full * y_full + y_full) * 0.5 * b + y_full * v + if y > y_full { v } else { 0.0 };
+        (seen - exact).max(0.0) / dt / (y_full + 1.0) + y_full * cf.decel * dt + max_speed
+    }
+
+    /// Whether a vehicle must stop at the end of its normal lane, `dist` away.
+    #[inline]
+    fn must_stop(&self, veh: &Vehicle, dist: f64) -> bool {
+        if veh.link == NONE {
+            // No way on from this lane (wrong lane), unless this is the last edge.
+            return veh.route_idx + 1 < veh.route_len;
+        }
+        let link = &self.net.links[veh.link as usize];
+        match self.signal(link) {
+            b'r' | b'u' | b's' => return true,
+            b'y' | b'Y' => {
+                if Krauss::brake_gap(veh.speed, veh.cf.decel, self.dt) <= dist {
+                    return true;
+                }
+            }
+            _ => {}
+        }
+        // Don't enter a junction that cannot be left.
+        let to = link.to_lane as usize;
+        let free = self.net.lanes[to].length - self.lane_brutto[to] - self.incoming_brutto[to];
+        if free < veh.brutto() {
+            if let Some(&tail) = self.lane_veh[to].first() {
+                if self.vehicles[tail as usize].as_ref().expect("live").speed < JAM_SPEED {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+
+    /// Plan every vehicle's next speed (SUMO's planMove + finalizeSpeed),
+    /// from the positions and speeds at the start of the step.
+    fn plan(&mut self) {
+        let dt = self.dt;
+        if self.vnext.len() < self.vehicles.len() {
+            self.vnext.resize(self.vehicles.len(), 0.0);
+        }
+        for lane in 0..self.lane_veh.len() {
+            let n = self.lane_veh[lane].len();
+            if n == 0 {
+                continue;
+            }
+            let info = &self.net.lanes[lane];
+            let length = info.length;
+            for k in (0..n).rev() {
+                let v = self.lane_veh[lane][k];
+                let veh = self.vehicles[v as usize].as_ref().expect("live");
+                let lane_max = self.lane_max(veh, lane as u32);
+                let mut v_pos = veh.cf.max_next_speed(veh.speed, lane_max, dt);
+                let dist = length - veh.pos;
+                let last_edge = !info.internal && veh.route_idx + 1 >= veh.route_len;
+                let horizon = veh.speed * veh.speed / (2.0 * veh.cf.decel) + veh.speed * veh.cf.tau + LOOKAHEAD_SLACK;
+                if k + 1 < n {
+                    let leader = self.vehicles[self.lane_veh[lane][k + 1] as usize].as_ref().expect("live");
+                    let gap = leader.pos - leader.length - veh.pos - veh.min_gap;
+                    v_pos = v_pos.min(veh.cf.follow_speed(veh.speed, gap, leader.speed, leader.cf.decel, lane_max, dt));
+                }
+                if !last_edge && dist < horizon {
+                    let stop = !info.internal && self.must_stop(veh, dist);
+                    if stop {
+                        v_pos = v_pos.min(veh.cf.stop_speed(veh.speed, dist, lane_max, dt));
+                    } else {
+                        v_pos = v_pos.min(self.look_ahead(veh, lane as u32, dist, horizon, k + 1 == n));
+                    }
+                }
+                let mut rng = veh.rng;
+                let u = uniform(&mut rng);
+                let next = veh.cf.finalize_speed(veh.speed, v_pos, lane_max, veh.type_max, dt, u);
+                self.vnext[v as usize] = next;
+                self.vehicles[v as usize].as_mut().expect("live").rng = rng;
+            }
+        }
+    }
+
+    /// Speed bound from the lanes beyond the current one: their speed limits,
+    /// their last vehicles (only for the lane's front vehicle, whose leader
+    /// is there), and vehicles merging from other internal lanes.
+    fn look_ahead(&self, veh: &Vehicle, lane: u32, dist: f64, horizon: f64, front: bool) -> f64 {
+        let dt = self.dt;
+        let link = &self.net.links[veh.link as usize];
+        let info = &self.net.lanes[lane as usize];
+        let mut k = if info.internal { veh.chain as usize + 1 } else { 0 };
+        let mut seen = dist;
+        let mut bound = f64::INFINITY;
+        if info.internal && k == link.n_via as usize && front {
+            bound = bound.min(self.merge_bound(veh, lane, dist));
+        }
+        loop {
+            let next = link.lane_at(k);
+            let next_max = self.lane_max(veh, next);
+            bound = bound.min(Self::free_speed(&veh.cf, seen, next_max, dt));
+            if front {
+                if let Some(&l) = self.lane_veh[next as usize].first() {
+                    let leader = self.vehicles[l as usize].as_ref().expect("live");
+                    let gap = seen + leader.pos - leader.length - veh.min_gap;
+                    bound = bound.min(veh.cf.safe_follow_speed(gap, veh.speed, leader.speed, leader.cf.decel, dt));
+                    break;
+                }
+            }
+            if next == link.to_lane {
+                break;
+            }
+            seen += self.net.lanes[next as usize].length;
+            if seen > horizon {
+                break;
+            }
+            k += 1;
+        }
+        bound
+    }
+
+    /// A vehicle about to leave a junction yields to the vehicle nearer the
+    /// same arrival lane on another internal lane (ties: lower lane index first).
+    fn merge_bound(&self, veh: &Vehicle, lane: u32, dist: f64) -> f64 {
+        let link = &self.net.links[veh.link as usize];
+        let to = &self.net.lanes[link.to_lane as usize];
+        let mut bound = f64::INFINITY;
+        for &f in &self.net.feeders[to.feeders_start as usize..to.feeders_end as usize] {
+            if f == lane {
+                continue;
+            }
+            let Some(&o) = self.lane_veh[f as usize].last() else { continue };
+            let other = self.vehicles[o as usize].as_ref().expect("live");
+            let other_dist = self.net.lanes[f as usize].length - other.pos;
+            if other_dist < dist || (other_dist == dist && f < lane) {
+                let gap = dist - other_dist - other.length - veh.min_gap;
+                bound = bound.min(veh.cf.safe_follow_speed(gap, veh.speed, other.speed, other.cf.decel, self.dt));
+            }
+        }
+        bound
+    }
+
+    /// Apply the planned speeds: move, account, pass detectors, change lanes
+    /// at lane ends, arrive.
+    fn execute(&mut self) {
+        let dt = self.dt;
+        let arrival_time = (self.begin_ms + (self.steps as i64 + 1) * self.dt_ms) as f64 / 1000.0;
+        for lane in 0..self.lane_veh.len() {
+            let n = self.lane_veh[lane].len();
+            if n == 0 {
+                continue;
+            }
+            let (ds, de) = (self.net.lanes[lane].dets_start as usize, self.net.lanes[lane].dets_end as usize);
+            let lane_speed = self.net.lanes[lane].speed;
+            for k in 0..n {
+                let v = self.lane_veh[lane][k];
+                let speed = self.vnext[v as usize];
+                let veh = self.vehicles[v as usize].as_mut().expect("live");
+                let old = veh.pos;
+                veh.speed = speed;
+                veh.pos += speed * dt;
+                let vmax = (lane_speed * veh.speed_factor).min(veh.type_max);
+                if vmax > 0.0 {
+                    veh.time_loss += dt * (vmax - speed) / vmax;
+                }
+                let new = veh.pos;
+                for &d in &self.net.lane_dets[ds..de] {
+                    let p = self.net.det_pos[d as usize];
+                    if old < p && p <= new {
+                        let acc = &mut self.detectors[d as usize];
+                        acc.count += 1;
+                        acc.speed_sum += speed;
+                    }
+                }
+            }
+            self.vehicle_steps += n as u64;
+        }
+        // Lane ends: the vehicles past their lane's end are the last ones of its list.
+        for lane in 0..self.lane_veh.len() {
+            while let Some(&v) = self.lane_veh[lane].last() {
+                let length = self.net.lanes[lane].length;
+                let veh = self.vehicles[v as usize].as_ref().expect("live");
+                if veh.pos < length {
+                    break;
+                }
+                self.lane_veh[lane].pop();
+                let brutto = veh.brutto();
+                self.lane_brutto[lane] -= brutto;
+                self.leave_lane(v, lane as u32, arrival_time);
+            }
+        }
+        // Occupancy: bodies over detector positions at the end of the step.
+        for lane in 0..self.lane_veh.len() {
+            let info = &self.net.lanes[lane];
+            for &v in &self.lane_veh[lane] {
+                let veh = self.vehicles[v as usize].as_ref().expect("live");
+                for &d in &self.net.lane_dets[info.dets_start as usize..info.dets_end as usize] {
+                    let p = self.net.det_pos[d as usize];
+                    if veh.pos - veh.length <= p && p <= veh.pos {
+                        self.detectors[d as usize].occupied += dt;
+                    }
+                }
+                if veh.pos < veh.length && veh.prev_lane != NONE {
+                    let prev = &self.net.lanes[veh.prev_lane as usize];
+                    let back = prev.length - (veh.length - veh.pos);
+                    for &d in &self.net.lane_dets[prev.dets_start as usize..prev.dets_end as usize] {
+                        if back <= self.net.det_pos[d as usize] {
+                            self.detectors[d as usize].occupied += dt;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// Vehicle `v` has passed the end of `lane`: arrive, or move it onto the
+    /// next lane(s) of its link.
+    fn leave_lane(&mut self, v: u32, lane: u32, arrival_time: f64) {
+        let mut lane = lane;
+        loop {
+            let info = &self.net.lanes[lane as usize];
+            let veh = self.vehicles[v as usize].as_ref().expect("live");
+            if !info.internal && (veh.route_idx + 1 >= veh.route_len || veh.link == NONE) {
+                // Last edge (a vehicle without a link was stopped by `must_stop`
+                // unless it is on its last edge).
+                let veh = self.vehicles[v as usize].take().expect("live");
+                self.free_slots.push(v);
+                self.arrived += 1;
+                let intended = self.departures[veh.departure as usize].depart;
+                self.sum_duration += arrival_time - veh.depart;
+                self.sum_delay_arrived += veh.time_loss + (veh.depart - intended);
+                return;
+            }
+            let link = self.net.links[veh.link as usize];
+            let brutto = veh.brutto();
+            let (next, chain) = if info.internal {
+                let c = veh.chain as usize + 1;
+                (link.lane_at(c), c as u8)
+            } else {
+                match self.signal(&link) {
+                    b'r' | b'u' | b's' => self.crossings.red += 1,
+                    b'y' | b'Y' => self.crossings.yellow += 1,
+                    _ if link.tl == NONE => self.crossings.uncontrolled += 1,
+                    _ => self.crossings.green += 1,
+                }
+                if link.n_via > 0 {
+                    self.incoming_brutto[link.to_lane as usize] += brutto;
+                }
+                (link.lane_at(0), 0)
+            };
+            let arrives_normal = next == link.to_lane;
+            if arrives_normal && link.n_via > 0 {
+                self.incoming_brutto[next as usize] -= brutto;
+            }
+            let length = info.length;
+            let veh = self.vehicles[v as usize].as_mut().expect("live");
+            veh.pos -= length;
+            veh.prev_lane = lane;
+            veh.lane = next;
+            veh.chain = chain;
+            let pos = veh.pos;
+            let speed = veh.speed;
+            if arrives_normal {
+                veh.route_idx += 1;
+                let veh = self.vehicles[v as usize].as_ref().expect("live");
+                let new_link = self.choose_link(veh, next);
+                self.vehicles[v as usize].as_mut().expect("live").link = new_link;
+            }
+            let ni = &self.net.lanes[next as usize];
+            for &d in &self.net.lane_dets[ni.dets_start as usize..ni.dets_end as usize] {
+                if self.net.det_pos[d as usize] <= pos {
+                    let acc = &mut self.detectors[d as usize];
+                    acc.count += 1;
+                    acc.speed_sum += speed;
+                }
+            }
+            if pos >= ni.length {
+                lane = next;
+                continue;
+            }
+            self.place_on_lane(v, next, pos);
+            self.lane_brutto[next as usize] += brutto;
+            return;
+        }
+    }
+
+    /// Queue the departures due by `now`, then insert from every queue while
+    /// the entry lane has room.
+    fn insert(&mut self, now: f64) {
+        while let Some(d) = self.departures.get(self.next_departure) {
+            if d.depart > now + 1e-9 {
+                break;
+            }
+            let (start, _) = self.item_route[d.item];
+            let edge = self.routes[start as usize];
+            if self.insert_queue[edge as usize].is_empty() {
+                self.queued_edges.push(edge);
+            }
+            self.insert_queue[edge as usize].push_back(self.next_departure as u32);
+            self.next_departure += 1;
+        }
+        let mut i = 0;
+        while i < self.queued_edges.len() {
+            let edge = self.queued_edges[i];
+            while let Some(&d) = self.insert_queue[edge as usize].front() {
+                if !self.try_insert(d, now) {
+                    break;
+                }
+                self.insert_queue[edge as usize].pop_front();
+            }
+            if self.insert_queue[edge as usize].is_empty() {
+                self.queued_edges.remove(i);
+            } else {
+                i += 1;
+            }
+        }
+    }
+
+    fn try_insert(&mut self, d: u32, now: f64) -> bool {
+        let dep = &self.departures[d as usize];
+        let item = dep.item;
+        let (route_start, route_len) = self.item_route[item];
+        let (cf, length, min_gap, type_max, sf_mean, sf_dev) = self.item_type[item];
+        let (depart_lane, depart_speed, depart_pos) = self.items[item];
+        let edge = self.routes[route_start as usize];
+        let next_edge = (route_len > 1).then(|| self.routes[route_start as usize + 1]);
+
+        let mut rng = self.seed ^ (d as u64).wrapping_mul(0xD1B5_4A32_D192_ED03);
+        splitmix(&mut rng);
+        let mut speed_factor = sf_mean;
+        if sf_dev > 0.0 {
+            let (lo, hi) = (SPEED_FACTOR_MIN * sf_mean, SPEED_FACTOR_MAX * sf_mean);
+            speed_factor = (sf_mean + sf_dev * normal(&mut rng)).clamp(lo, hi);
+        }
+
+        let lanes = &self.net.edge_lanes[edge as usize];
+        let lane = match depart_lane {
+            DepartLane::Index(i) => match lanes.get(i as usize) {
+                Some(&l) => l,
+                None => lanes[0],
+            },
+            DepartLane::Best => {
+                // Lanes toward the next edge, the one with most room at its start.
+                let room = |l: u32| -> f64 {
+                    match self.lane_veh[l as usize].first() {
+                        Some(&b) => {
+                            let b = self.vehicles[b as usize].as_ref().expect("live");
+                            b.pos - b.length
+                        }
+                        None => self.net.lanes[l as usize].length,
+                    }
+                };
+                let mut best = NONE;
+                let mut best_key = (false, f64::NEG_INFINITY);
+                for &l in lanes {
+                    let li = &self.net.lanes[l as usize];
+                    if !li.allows {
+                        continue;
+                    }
+                    let good = next_edge.is_none_or(|n| self.net.leads_to(l, n));
+                    let key = (good, room(l));
+                    if best == NONE || (key.0 && !best_key.0) || (key.0 == best_key.0 && key.1 > best_key.1) {
+                        best = l;
+                        best_key = key;
+                    }
+                }
+                if best == NONE {
+                    lanes[0]
+                } else {
+                    best
+                }
+            }
+        };
+        let lane_len = self.net.lanes[lane as usize].length;
+        let pos = depart_pos.max(length).min(lane_len);
+        let lane_max = (self.net.lanes[lane as usize].speed * speed_factor).min(type_max);
+
+        let list = &self.lane_veh[lane as usize];
+        let at = list.partition_point(|&x| self.vehicles[x as usize].as_ref().expect("live").pos < pos);
+        let mut safe = lane_max;
+        if let Some(&l) = list.get(at) {
+            let leader = self.vehicles[l as usize].as_ref().expect("live");
+            let gap = leader.pos - leader.length - pos - min_gap;
+            if gap < 0.0 {
+                return false;
+            }
+            safe = safe.min(cf.safe_follow_speed(gap, 0.0, leader.speed, leader.cf.decel, self.dt));
+        }
+        if at > 0 {
+            let follower = self.vehicles[list[at - 1] as usize].as_ref().expect("live");
+            if pos - length - follower.pos - follower.min_gap < 0.0 {
+                return false;
+            }
+        }
+        let speed = match depart_speed {
+            DepartSpeed::Zero => 0.0,
+            DepartSpeed::Max => safe,
+            DepartSpeed::Value(v) => {
+                if v > safe + 1e-9 {
+                    return false;
+                }
+                v.min(lane_max)
+            }
+        };
+        let mut veh = Vehicle {
+            pos,
+            speed,
+            lane,
+            link: NONE,
+            chain: 0,
+            prev_lane: NONE,
+            route_start,
+            route_len,
+            route_idx: 0,
+            cf,
+            length,
+            min_gap,
+            type_max,
+            speed_factor,
+            rng,
+            departure: d,
+            depart: now,
+            time_loss: 0.0,
+        };
+        veh.link = self.choose_link(&veh, lane);
+        let brutto = veh.brutto();
+        let slot = match self.free_slots.pop() {
+            Some(s) => {
+                self.vehicles[s as usize] = Some(veh);
+                s
+            }
+            None => {
+                self.vehicles.push(Some(veh));
+                self.vnext.push(0.0);
+                (self.vehicles.len() - 1) as u32
+            }
+        };
+        self.place_on_lane(slot, lane, pos);
+        self.lane_brutto[lane as usize] += brutto;
+        self.inserted += 1;
+        true
+    }
+
+    /// Departures due (intended depart before now) that were never inserted.
+    fn waiting(&self) -> u64 {
+        let now = self.time();
+        let due = self.departures.partition_point(|d| d.depart < now - 1e-9) as u64;
+        due.saturating_sub(self.inserted)
+    }
+}
+
+impl Simulation for MicroSim {
+    fn time(&self) -> f64 {
+        (self.begin_ms + self.steps as i64 * self.dt_ms) as f64 / 1000.0
+    }
+
+    fn step_length(&self) -> f64 {
+        self.dt
+    }
+
+    fn advance_to(&mut self, until: f64) -> Result<(), BackendError> {
+        let until = until.min(self.end);
+        while self.time() + 0.5 * self.dt <= until + 1e-9 {
+            self.step();
+        }
+        Ok(())
+    }
+
+    fn finished(&self) -> bool {
+        self.time() + 0.5 * self.dt > self.end + 1e-9
+    }
+
+    fn take_detector_intervals(&mut self) -> Result<Vec<DetectorInterval>, BackendError> {
+        let now = self.time();
+        let span = now - self.det_interval_start;
+        let out = self
+            .detectors
+            .iter()
+            .map(|a| DetectorInterval {
+                count: a.count,
+                mean_speed: if a.count > 0 { a.speed_sum / a.count as f64 } else { 0.0 },
+                occupancy: if span > 0.0 { (a.occupied / span).clamp(0.0, 1.0) } else { 0.0 },
+            })
+            .collect();
+        self.detectors.iter_mut().for_each(|a| *a = DetectorAcc::default());
+        self.det_interval_start = now;
+        Ok(out)
+    }
+
+    fn set_phase_durations(&mut self, tl: usize, durations: &[f64]) -> Result<(), BackendError> {
+        let n_tls = self.tls.len();
+        let Some(state) = self.tls.get_mut(tl) else {
+            return Err(BackendError::Invalid(format!(
+                "traffic light #{tl} does not exist (the network has {n_tls})"
+            )));
+        };
+        if durations.len() != state.durations_ms.len() {
+            return Err(BackendError::Invalid(format!(
+                "traffic light #{tl}: {} phase durations given, its program has {} phases",
+                durations.len(),
+                state.durations_ms.len()
+            )));
+        }
+        if let Some(bad) = durations.iter().find(|d| !(d.is_finite() && **d >= 0.0)) {
+            return Err(BackendError::Invalid(format!(
+                "traffic light #{tl}: phase duration {bad} is not a non-negative number of seconds"
+            )));
+        }
+        if durations.iter().all(|d| to_ms(*d) == 0) {
+            return Err(BackendError::Invalid(format!(
+                "traffic light #{tl}: every phase duration is zero"
+            )));
+        }
+        for (slot, d) in state.durations_ms.iter_mut().zip(durations) {
+            *slot = to_ms(*d);
+        }
+        Ok(())
+    }
+
+    fn summary(&mut self) -> Result<TripSummary, BackendError> {
+        let now = self.time();
+        let mut unfinished = 0u64;
+        let mut delay = self.sum_delay_arrived;
+        for veh in self.vehicles.iter().flatten() {
+            unfinished += 1;
+            delay += veh.time_loss + (veh.depart - self.departures[veh.departure as usize].depart);
+        }
+        let waiting = self.waiting();
+        let due = self.departures.partition_point(|d| d.depart < now - 1e-9);
+        let mut waited = 0.0;
+        let mut counted = 0;
+        // The waiting ones are the due departures not inserted; they are
+        // exactly those still queued or not yet queued.
+        for queue in &self.insert_queue {
+            for &d in queue {
+                waited += now - self.departures[d as usize].depart;
+                counted += 1;
+            }
+        }
+        for d in &self.departures[self.next_departure.min(due)..due] {
+            waited += now - d.depart;
+            counted += 1;
+        }
+        debug_assert_eq!(counted, waiting);
+        delay += waited;
+        let n = self.arrived + unfinished + waiting;
+        Ok(TripSummary {
+            sim_seconds: now - self.begin,
+            vehicles_inserted: self.inserted,
+            vehicles_arrived: self.arrived,
+            vehicles_unfinished: unfinished,
+            vehicles_waiting: waiting,
+            mean_travel_time_s: if self.arrived > 0 { self.sum_duration / self.arrived as f64 } else { 0.0 },
+            mean_delay_s: if n > 0 { delay / n as f64 } else { 0.0 },
+            vehicle_steps: self.vehicle_steps,
+        })
+    }
+}

@@ -1,0 +1,407 @@
+//! Behaviour of the built-in engine `micro`: determinism, conservation of
+//! vehicles, signal obedience, no overlaps, and the identity of "own phase
+//! durations" with no intervention. Synthetic nets are built here; the
+//! shipped scenarios are used when they are present.
+
+use std::collections::{HashMap, HashSet};
+use std::path::{Path, PathBuf};
+
+use common::measures::DetectorInterval;
+use common::model::*;
+use common::phase::PhaseLayout;
+use worker::backend::Simulation;
+use worker::micro::MicroSim;
+
+/// Builder of small networks in the model's terms.
+struct NetBuilder {
+    net: Net,
+}
+
+impl NetBuilder {
+    fn new() -> Self {
+        NetBuilder { net: Net::default() }
+    }
+
+    fn edge(&mut self, id: &str, function: EdgeFunction, lanes: &[(f64, f64)]) -> usize {
+        let e = self.net.edges.len();
+        let mut ids = Vec::new();
+        for (i, &(length, speed)) in lanes.iter().enumerate() {
+            let l = self.net.lanes.len();
+            let lane_id = format!("{id}_{i}");
+            self.net.lane_index.insert(lane_id.clone(), l);
+            self.net.lanes.push(Lane {
+                id: lane_id,
+                edge: e,
+                index: i as u32,
+                speed,
+                length,
+                allows_passenger: true,
+                shape: vec![],
+            });
+            ids.push(l);
+        }
+        self.net.edge_index.insert(id.into(), e);
+        self.net.edges.push(Edge {
+            id: id.into(),
+            from: None,
+            to: None,
+            function,
+            priority: 1,
+            lanes: ids,
+        });
+        e
+    }
+
+    /// A connection through its own internal lane, controlled by `tl`.
+    fn connect(&mut self, from: (usize, u32), to: (usize, u32), tl: Option<(usize, u32)>, internal_len: f64, speed: f64) {
+        let k = self.net.connections.len();
+        let via_edge = self.edge(&format!(":C_{k}"), EdgeFunction::Internal, &[(internal_len, speed)]);
+        let via = self.net.edges[via_edge].lanes[0];
+        self.net.connections.push(Connection {
+            from_edge: from.0,
+            from_lane: from.1,
+            to_edge: to.0,
+            to_lane: to.1,
+            via: Some(via),
+            tl: tl.map(|t| t.0),
+            link_index: tl.map(|t| t.1),
+            dir: Direction::Straight,
+            state: 'o',
+        });
+        self.net.connections.push(Connection {
+            from_edge: via_edge,
+            from_lane: 0,
+            to_edge: to.0,
+            to_lane: to.1,
+            via: None,
+            tl: None,
+            link_index: None,
+            dir: Direction::Straight,
+            state: 'M',
+        });
+    }
+}
+
+/// A T junction: a two-lane main road `in` → `out` (lane-keeping), a right
+/// turn from `in` lane 0 to `down`, and a one-lane side road `north` → `out`,
+/// under a four-phase signal. `flows` gives vehicles per hour of
+/// (in→out best lane, in→down entering on lane 1, north→out).
+fn t_junction(flows: (f64, f64, f64), seed: u64) -> (Scenario, Vec<Departure>) {
+    let mut b = NetBuilder::new();
+    let speed = 13.89;
+    let inn = b.edge("in", EdgeFunction::Normal, &[(300.0, speed), (300.0, speed)]);
+    let out = b.edge("out", EdgeFunction::Normal, &[(250.0, speed), (250.0, speed)]);
+    let down = b.edge("down", EdgeFunction::Normal, &[(150.0, speed)]);
+    let north = b.edge("north", EdgeFunction::Normal, &[(200.0, speed)]);
+    b.net.tl_logics.push(TlLogic {
+        id: "C".into(),
+        program_id: "0".into(),
+        kind: "static".into(),
+        offset: 0.0,
+        phases: vec![
+            Phase { duration: 31.0, state: "GGGr".into() },
+            Phase { duration: 4.0, state: "yyyr".into() },
+            Phase { duration: 20.0, state: "rrrG".into() },
+            Phase { duration: 4.0, state: "rrry".into() },
+        ],
+    });
+    b.connect((inn, 0), (out, 0), Some((0, 0)), 20.0, speed);
+    b.connect((inn, 1), (out, 1), Some((0, 1)), 20.0, speed);
+    b.connect((inn, 0), (down, 0), Some((0, 2)), 8.0, 6.5);
+    b.connect((north, 0), (out, 0), Some((0, 3)), 14.0, 8.0);
+    let net = b.net;
+
+    let vt = VType::default();
+    let item = |id: &str, route: Vec<usize>, lane: DepartLane| DemandItem {
+        id: id.into(),
+        vtype: 0,
+        route,
+        kind: DemandKind::Flow { begin: 0.0, end: 1800.0, rate: FlowRate::VehsPerHour(1.0) },
+        depart_lane: lane,
+        depart_speed: DepartSpeed::Max,
+        depart_pos: 0.0,
+    };
+    let demand = Demand {
+        vtypes: vec![vt],
+        items: vec![
+            item("main", vec![inn, out], DepartLane::Best),
+            item("turn", vec![inn, down], DepartLane::Index(1)),
+            item("side", vec![north, out], DepartLane::Best),
+        ],
+    };
+    let det = |id: &str, lane: &str, pos: f64| Detector {
+        id: id.into(),
+        lane: lane.into(),
+        lane_index: net.lane(lane).expect("lane exists"),
+        pos,
+    };
+    let detectors = vec![
+        det("in0", "in_0", 290.0),
+        det("in1", "in_1", 290.0),
+        det("north0", "north_0", 190.0),
+        det("out0", "out_0", 10.0),
+        det("out1", "out_1", 10.0),
+        det("down0", "down_0", 10.0),
+    ];
+    let scenario = Scenario {
+        config: ScenarioConfig {
+            name: "t-junction".into(),
+            end: 1800.0,
+            ..ScenarioConfig::default()
+        },
+        dir: PathBuf::from("synthetic/t-junction"),
+        net,
+        demand,
+        detectors,
+        controlled_tls: vec![0],
+    };
+
+    // Departures: Poisson-like arrivals from a fixed-seed LCG, per flow.
+    let mut departures = Vec::new();
+    let mut state = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+    let mut next_u = || {
+        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((state >> 11) as f64) / ((1u64 << 53) as f64)
+    };
+    for (item, vph) in [(0usize, flows.0), (1, flows.1), (2, flows.2)] {
+        if vph <= 0.0 {
+            continue;
+        }
+        let mut t = 0.0;
+        let mut k = 0;
+        loop {
+            t += -(1.0 - next_u()).ln() * 3600.0 / vph;
+            if t >= 1800.0 {
+                break;
+            }
+            departures.push(Departure {
+                id: format!("{}.{k}", scenario.demand.items[item].id),
+                depart: t,
+                item,
+            });
+            k += 1;
+        }
+    }
+    departures.sort_by(|a, b| a.depart.total_cmp(&b.depart));
+    (scenario, departures)
+}
+
+/// Runs the whole scenario in episode steps; after each, `hook` may change
+/// timings. Returns the summary (as JSON, for bit-exact comparison) and the
+/// detector series.
+fn run(
+    sim: &mut MicroSim,
+    scenario: &Scenario,
+    mut hook: impl FnMut(&mut MicroSim, usize),
+    check_every_step: bool,
+) -> (String, Vec<Vec<DetectorInterval>>) {
+    let mut series = Vec::new();
+    let mut k = 0;
+    while !sim.finished() {
+        let until = sim.time() + scenario.config.episode_step;
+        if check_every_step {
+            while sim.time() + 1e-9 < until && !sim.finished() {
+                sim.step();
+                if let Err(e) = sim.check_invariants() {
+                    panic!("{}: {e}", scenario.config.name);
+                }
+            }
+        } else {
+            sim.advance_to(until).unwrap();
+        }
+        series.push(sim.take_detector_intervals().unwrap());
+        hook(sim, k);
+        k += 1;
+    }
+    let summary = sim.summary().unwrap();
+    (serde_json::to_string(&summary).unwrap(), series)
+}
+
+fn synthetic() -> (Scenario, Vec<Departure>) {
+    t_junction((700.0, 150.0, 300.0), 7)
+}
+
+#[test]
+fn synthetic_runs_are_deterministic() {
+    let (sc, deps) = synthetic();
+    let mut a = MicroSim::with_departures(&sc, 42, deps.clone()).unwrap();
+    let mut b = MicroSim::with_departures(&sc, 42, deps.clone()).unwrap();
+    let ra = run(&mut a, &sc, |_, _| {}, false);
+    let rb = run(&mut b, &sc, |_, _| {}, false);
+    assert_eq!(ra, rb);
+    let mut c = MicroSim::with_departures(&sc, 43, deps).unwrap();
+    let rc = run(&mut c, &sc, |_, _| {}, false);
+    assert_ne!(ra.0, rc.0, "another seed should give other drivers");
+}
+
+#[test]
+fn synthetic_conserves_vehicles_and_obeys_signals() {
+    let (sc, deps) = synthetic();
+    let n_due = deps.iter().filter(|d| d.depart < sc.config.end).count() as u64;
+    let mut sim = MicroSim::with_departures(&sc, 1, deps).unwrap();
+    let (summary, series) = run(&mut sim, &sc, |_, _| {}, true);
+    let s: common::measures::TripSummary = serde_json::from_str(&summary).unwrap();
+    assert_eq!(s.vehicles_inserted, s.vehicles_arrived + s.vehicles_unfinished);
+    assert_eq!(n_due, s.vehicles_inserted + s.vehicles_waiting);
+    assert!(s.vehicles_arrived > n_due * 8 / 10, "most vehicles arrive: {s:?}");
+    let c = sim.crossings();
+    assert_eq!(c.red, 0, "a vehicle crossed on red: {c:?}");
+    assert!(c.green > 0);
+    // Every vehicle that reached `out`, `down` passed a junction.
+    assert!(c.green + c.yellow >= s.vehicles_arrived);
+    // The turning vehicles entered on lane 1 and had to change to lane 0.
+    let down: u32 = series.iter().map(|iv| iv[5].count).sum();
+    assert!(down > 30, "turning vehicles reached `down`: {down}");
+    // No id on the network twice.
+    let ids = sim.vehicle_ids();
+    let unique: HashSet<&str> = ids.iter().copied().collect();
+    assert_eq!(ids.len(), unique.len());
+}
+
+#[test]
+fn free_flow_travel_time_matches_the_speed_limit() {
+    // One vehicle, green all the way: travel time close to length / speed.
+    let (mut sc, _) = t_junction((0.0, 0.0, 0.0), 1);
+    sc.net.tl_logics[0].phases = vec![Phase { duration: 100.0, state: "GGGG".into() }];
+    for vt in &mut sc.demand.vtypes {
+        vt.speed_dev = 0.0;
+        vt.sigma = 0.0;
+    }
+    let deps = vec![Departure { id: "main.0".into(), depart: 10.0, item: 0 }];
+    let mut sim = MicroSim::with_departures(&sc, 1, deps).unwrap();
+    sim.advance_to(200.0).unwrap();
+    let s = sim.summary().unwrap();
+    assert_eq!(s.vehicles_arrived, 1);
+    // 300 + 20 + 250 m at 13.89 m/s ≈ 41 s; the vehicle starts at full speed.
+    let ideal = (300.0 - 5.0 + 20.0 + 250.0) / 13.89;
+    assert!(
+        (s.mean_travel_time_s - ideal).abs() < 2.0,
+        "travel time {} against ideal {ideal}",
+        s.mean_travel_time_s
+    );
+    assert!(s.mean_delay_s < 2.0, "delay {}", s.mean_delay_s);
+}
+
+#[test]
+fn red_light_holds_traffic() {
+    // The main road never gets green: no vehicle from `in` may pass.
+    let (mut sc, deps) = t_junction((600.0, 0.0, 0.0), 3);
+    sc.net.tl_logics[0].phases = vec![Phase { duration: 60.0, state: "rrrG".into() }];
+    let mut sim = MicroSim::with_departures(&sc, 5, deps).unwrap();
+    let (summary, series) = run(&mut sim, &sc, |_, _| {}, true);
+    let s: common::measures::TripSummary = serde_json::from_str(&summary).unwrap();
+    assert_eq!(s.vehicles_arrived, 0);
+    assert_eq!(sim.crossings().green + sim.crossings().red, 0);
+    assert!(s.vehicles_waiting > 0, "the queue spills back to insertion: {s:?}");
+    // The loops before the stop line see a standing queue.
+    let last = series.last().unwrap();
+    assert!(last[0].occupancy > 0.5 || last[1].occupancy > 0.5, "{last:?}");
+}
+
+fn own_durations_every_step_change_nothing(sc: &Scenario, make: &dyn Fn() -> MicroSim) {
+    let mut plain = make();
+    let base = run(&mut plain, sc, |_, _| {}, false);
+    let layout = PhaseLayout::from_scenario(sc);
+    let own = layout.adjust(&layout.identity_factors());
+    let mut same = make();
+    let with_own = run(
+        &mut same,
+        sc,
+        |sim, _| {
+            for (t, d) in layout.tls.iter().zip(&own) {
+                sim.set_phase_durations(t.tl_index, d).unwrap();
+            }
+        },
+        false,
+    );
+    assert_eq!(base, with_own, "{}: own durations changed the outcome", sc.config.name);
+
+    // Shifting time between phases changes what vehicles experience.
+    let mut changed = make();
+    let other = run(
+        &mut changed,
+        sc,
+        |sim, k| {
+            let factors: Vec<f64> = (0..layout.n_actions())
+                .map(|i| if (i + k) % 2 == 0 { 3.0 } else { 0.2 })
+                .collect();
+            for (t, d) in layout.tls.iter().zip(layout.adjust(&factors)) {
+                sim.set_phase_durations(t.tl_index, &d).unwrap();
+            }
+        },
+        false,
+    );
+    assert_ne!(base.1, other.1, "{}: new durations changed nothing", sc.config.name);
+}
+
+#[test]
+fn synthetic_phase_durations() {
+    let (sc, deps) = synthetic();
+    own_durations_every_step_change_nothing(&sc, &|| MicroSim::with_departures(&sc, 9, deps.clone()).unwrap());
+}
+
+#[test]
+fn bad_phase_durations_are_rejected() {
+    let (sc, deps) = synthetic();
+    let mut sim = MicroSim::with_departures(&sc, 9, deps).unwrap();
+    assert!(sim.set_phase_durations(0, &[10.0, 4.0]).is_err());
+    assert!(sim.set_phase_durations(0, &[10.0, f64::NAN, 1.0, 1.0]).is_err());
+    assert!(sim.set_phase_durations(3, &[10.0, 4.0, 1.0, 1.0]).is_err());
+}
+
+#[test]
+fn disconnected_route_is_an_error_that_names_the_edges() {
+    let (mut sc, deps) = synthetic();
+    let down = sc.net.edge("down").unwrap();
+    let north = sc.net.edge("north").unwrap();
+    sc.demand.items[0].route = vec![north, down];
+    let err = MicroSim::with_departures(&sc, 1, deps).err().expect("rejected").to_string();
+    assert!(err.contains("north") && err.contains("down") && err.contains("main"), "{err}");
+}
+
+fn shipped(name: &str) -> Option<Scenario> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios").join(name);
+    if !dir.join("scenario.toml").is_file() {
+        eprintln!("skipping: {} is not there", dir.display());
+        return None;
+    }
+    Some(common::scenario::load(&dir).unwrap_or_else(|e| panic!("{name}: {e}")))
+}
+
+fn shipped_scenario_checks(name: &str) {
+    let Some(sc) = shipped(name) else { return };
+    let n_due = common::scenario::expand_departures(&sc, 11)
+        .iter()
+        .filter(|d| d.depart < sc.config.end)
+        .count() as u64;
+    let mut a = MicroSim::new(&sc, 11).unwrap();
+    let ra = run(&mut a, &sc, |_, _| {}, true);
+    let mut b = MicroSim::new(&sc, 11).unwrap();
+    let rb = run(&mut b, &sc, |_, _| {}, false);
+    assert_eq!(ra, rb, "{name}: two runs with one seed differ");
+    let s: common::measures::TripSummary = serde_json::from_str(&ra.0).unwrap();
+    assert_eq!(s.vehicles_inserted, s.vehicles_arrived + s.vehicles_unfinished, "{name}: {s:?}");
+    assert_eq!(n_due, s.vehicles_inserted + s.vehicles_waiting, "{name}: {s:?}");
+    assert!(s.vehicles_arrived > 0, "{name}: {s:?}");
+    assert_eq!(a.crossings().red, 0, "{name}: crossed on red");
+    let counts: HashMap<usize, u32> = ra
+        .1
+        .iter()
+        .flat_map(|iv| iv.iter().enumerate().map(|(i, d)| (i, d.count)))
+        .fold(HashMap::new(), |mut m, (i, c)| {
+            *m.entry(i).or_default() += c;
+            m
+        });
+    assert!(counts.values().any(|&c| c > 0), "{name}: no detector counted anything");
+    own_durations_every_step_change_nothing(&sc, &|| MicroSim::new(&sc, 11).unwrap());
+}
+
+#[test]
+fn network_a() {
+    shipped_scenario_checks("network-a");
+}
+
+#[test]
+fn network_b() {
+    shipped_scenario_checks("network-b");
+}
