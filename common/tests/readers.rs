@@ -1,0 +1,803 @@
+//! The SUMO readers and the scenario loader on real files (the project's
+//! scenarios and the RESCO cities) and on broken inputs, whose errors must
+//! name the file, the element and its line.
+
+use std::path::{Path, PathBuf};
+
+use common::model::{DemandKind, Detector, EdgeFunction, FlowRate, Scenario};
+use common::scenario::{expand_departures, generate_detectors, load};
+use common::sumo::additional::{read_detectors, write_detectors};
+use common::sumo::net::read_net;
+use common::sumo::routes::read_routes;
+use common::sumo::sumocfg::read_sumocfg;
+
+fn repo_scenario(name: &str) -> Option<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../scenarios")
+        .join(name);
+    if dir.join(format!("{name}.net.xml")).is_file() {
+        Some(dir)
+    } else {
+        eprintln!("skipped: scenarios/{name} is not there yet");
+        None
+    }
+}
+
+/// The RESCO cache: `$GREENWAVE_CACHE/resco`, else the user cache folder.
+fn resco_root() -> PathBuf {
+    match std::env::var_os("GREENWAVE_CACHE") {
+        Some(c) => PathBuf::from(c).join("resco"),
+        None => {
+            let home = std::env::var_os("HOME")
+                .map(PathBuf::from)
+                .unwrap_or_default();
+            let cache = std::env::var_os("XDG_CACHE_HOME")
+                .map(PathBuf::from)
+                .unwrap_or_else(|| home.join(".cache"));
+            cache.join("greenwave").join("resco")
+        }
+    }
+}
+
+fn resco(name: &str) -> Option<PathBuf> {
+    let dir = resco_root().join(name);
+    if dir.join(format!("{name}.net.xml")).is_file() {
+        return Some(dir);
+    }
+    let ci = std::env::var("CI").is_ok_and(|v| !v.is_empty() && v != "false" && v != "0");
+    assert!(
+        !ci,
+        "RESCO scenario {name} missing under {}: run `greenwave scenario fetch resco`",
+        dir.display()
+    );
+    eprintln!(
+        "skipped: run greenwave scenario fetch resco ({} has no {name})",
+        resco_root().display()
+    );
+    None
+}
+
+/// Checks that hold for every scenario greenwave can run.
+fn check_consistent(s: &Scenario) {
+    let net = &s.net;
+    assert!(!net.edges.is_empty() && !net.lanes.is_empty());
+    for (i, e) in net.edges.iter().enumerate() {
+        assert_eq!(net.edge_index[&e.id], i);
+        for (k, &l) in e.lanes.iter().enumerate() {
+            assert_eq!(net.lanes[l].edge, i);
+            assert_eq!(net.lanes[l].index as usize, k);
+            assert_eq!(net.lane_index[&net.lanes[l].id], l);
+        }
+        assert_eq!(e.function == EdgeFunction::Internal, e.id.starts_with(':'));
+    }
+    for c in &net.connections {
+        assert!((c.from_lane as usize) < net.edges[c.from_edge].lanes.len());
+        assert!((c.to_lane as usize) < net.edges[c.to_edge].lanes.len());
+        if let Some(tl) = c.tl {
+            let li = c.link_index.expect("controlled link has an index") as usize;
+            assert!(li < net.tl_logics[tl].phases[0].state.len());
+        }
+    }
+    assert!(!s.controlled_tls.is_empty());
+    assert!(!s.detectors.is_empty());
+    for d in &s.detectors {
+        assert_eq!(net.lanes[d.lane_index].id, d.lane);
+        assert!(d.pos >= 0.0 && d.pos <= net.lanes[d.lane_index].length);
+    }
+    for item in &s.demand.items {
+        assert!(item.vtype < s.demand.vtypes.len());
+        assert!(!item.route.is_empty());
+        for e in &item.route {
+            assert_eq!(net.edges[*e].function, EdgeFunction::Normal);
+        }
+    }
+    let deps = expand_departures(s, 7);
+    assert!(!deps.is_empty(), "{}: no departures", s.config.name);
+    assert!(deps.windows(2).all(|w| w[0].depart <= w[1].depart));
+    assert!(deps
+        .iter()
+        .all(|d| d.depart >= s.config.begin && d.depart < s.config.end));
+    for f in s.files() {
+        assert!(
+            s.dir.join(&f).is_file(),
+            "{} listed but missing",
+            f.display()
+        );
+    }
+}
+
+#[test]
+fn network_a_loads() {
+    let Some(dir) = repo_scenario("network-a") else {
+        return;
+    };
+    let s = load(&dir).unwrap_or_else(|e| panic!("{e}"));
+    check_consistent(&s);
+    assert_eq!(s.config.name, "network-a");
+    assert_eq!(s.controlled_tls.len(), 1);
+    let tl = &s.net.tl_logics[s.controlled_tls[0]];
+    let controlled: Vec<f64> = tl
+        .phases
+        .iter()
+        .filter(|p| p.is_controlled())
+        .map(|p| p.duration)
+        .collect();
+    assert_eq!(controlled.len(), 2, "network A has two phases");
+    assert_eq!(s.detectors.len(), 8, "network A has 8 detectors");
+    // 150 vehicles per hour on every origin–destination pair, one hour.
+    let deps = expand_departures(&s, 1);
+    assert!(deps.len() > 500, "{} departures", deps.len());
+    assert_eq!(
+        deps,
+        expand_departures(&s, 2),
+        "constant demand ignores the seed"
+    );
+}
+
+#[test]
+fn network_b_loads() {
+    let Some(dir) = repo_scenario("network-b") else {
+        return;
+    };
+    let s = load(&dir).unwrap_or_else(|e| panic!("{e}"));
+    check_consistent(&s);
+    assert_eq!(
+        s.controlled_tls.len(),
+        6,
+        "network B has 6 signalised junctions"
+    );
+    let phases: usize = s
+        .controlled_tls
+        .iter()
+        .map(|&t| {
+            s.net.tl_logics[t]
+                .phases
+                .iter()
+                .filter(|p| p.is_controlled())
+                .count()
+        })
+        .sum();
+    assert_eq!(phases, 30, "network B has 30 controlled phases");
+    assert_eq!(s.detectors.len(), 17, "network B has 17 detectors");
+}
+
+#[test]
+fn cologne8_loads_with_generated_detectors() {
+    let Some(dir) = resco("cologne8") else {
+        return;
+    };
+    let s = load(&dir).unwrap_or_else(|e| panic!("{e}"));
+    check_consistent(&s);
+    assert_eq!(
+        (s.config.begin, s.config.end),
+        (25200.0, 28800.0),
+        "from the .sumocfg"
+    );
+    assert_eq!(s.config.step_length, 0.75, "greenwave's default");
+    assert_eq!(s.net.tl_logics.len(), 8);
+    assert_eq!(s.controlled_tls.len(), 8);
+    // Every trip was routed from its origin to its destination.
+    let trips = s.demand.items.len();
+    assert_eq!(trips, 2046);
+    assert_eq!(s.demand.vtypes.len(), 1);
+    assert_eq!(s.demand.vtypes[0].length, 4.3);
+    assert_eq!(s.demand.vtypes[0].min_gap, 1.5);
+    assert_eq!(s.demand.vtypes[0].accel, 2.6, "SUMO default kept");
+    // Loops on the lanes into and out of each controlled light.
+    assert!(s.detectors.iter().any(|d| d.id.starts_with("gw_in_")));
+    assert!(s.detectors.iter().any(|d| d.id.starts_with("gw_out_")));
+    let ids: std::collections::HashSet<_> = s.detectors.iter().map(|d| &d.id).collect();
+    assert_eq!(ids.len(), s.detectors.len(), "generated ids are unique");
+    assert_eq!(
+        s.detectors,
+        generate_detectors(&s.net, &s.controlled_tls),
+        "generation is stable"
+    );
+    let deps = expand_departures(&s, 3);
+    assert_eq!(deps.len(), 2046);
+}
+
+/// Every RESCO scenario found in the cache loads (the set greenwave ships).
+#[test]
+fn every_cached_resco_scenario_loads() {
+    let root = resco_root();
+    let Ok(rd) = std::fs::read_dir(&root) else {
+        eprintln!(
+            "skipped: run greenwave scenario fetch resco ({} missing)",
+            root.display()
+        );
+        return;
+    };
+    let mut names: Vec<_> = rd
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.is_dir())
+        .collect();
+    names.sort();
+    for dir in names {
+        let s = load(&dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+        check_consistent(&s);
+        eprintln!(
+            "{}: {} edges, {} lanes, {} connections, {} controlled lights, {} detectors, {} demand items, {} departures",
+            s.config.name,
+            s.net.edges.len(),
+            s.net.lanes.len(),
+            s.net.connections.len(),
+            s.controlled_tls.len(),
+            s.detectors.len(),
+            s.demand.items.len(),
+            expand_departures(&s, 0).len()
+        );
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Small hand-written scenarios: semantics.
+
+/// A T-less corridor: W →(J1, traffic light)→ E, plus a side road S → J1 → E,
+/// and a dead-end edge X nothing leads to.
+const NET: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<net version="1.9">
+    <location netOffset="0,0" convBoundary="0,0,200,100"/>
+    <type id="road" priority="1" numLanes="1" speed="13.89"/>
+    <edge id=":J1_0" function="internal">
+        <lane id=":J1_0_0" index="0" speed="13.89" length="5.00" shape="95,0 105,0"/>
+    </edge>
+    <edge id=":J1_1" function="internal">
+        <lane id=":J1_1_0" index="0" speed="8.00" length="7.00" shape="100,-5 105,0"/>
+    </edge>
+    <edge id="W" from="A" to="J1" priority="2">
+        <lane id="W_0" index="0" speed="13.89" length="95.00" shape="0,0 95,0"/>
+        <lane id="W_1" index="1" speed="13.89" length="95.00" allow="bus" shape="0,3 95,3"/>
+    </edge>
+    <edge id="S" from="C" to="J1" priority="1">
+        <lane id="S_0" index="0" speed="13.89" length="15.00" disallow="pedestrian" shape="100,-20 100,-5"/>
+    </edge>
+    <edge id="E" from="J1" to="B" priority="2">
+        <lane id="E_0" index="0" speed="13.89" length="95.00" shape="105,0 200,0"/>
+    </edge>
+    <edge id="X" from="D" to="B" priority="1">
+        <lane id="X_0" index="0" speed="13.89" length="50.00" shape="150,50 200,0"/>
+    </edge>
+    <tlLogic id="J1" type="static" programID="0" offset="0">
+        <phase duration="30" state="Gr"/>
+        <phase duration="3"  state="yr"/>
+        <phase duration="20" state="rG"/>
+        <phase duration="3"  state="ry"/>
+    </tlLogic>
+    <junction id="A" type="dead_end" x="0" y="0" incLanes="" intLanes=""/>
+    <junction id="B" type="dead_end" x="200" y="0" incLanes="E_0 X_0" intLanes=""/>
+    <junction id="C" type="dead_end" x="100" y="-20" incLanes="" intLanes=""/>
+    <junction id="D" type="dead_end" x="150" y="50" incLanes="" intLanes=""/>
+    <junction id="J1" type="traffic_light" x="100" y="0" incLanes="W_0 W_1 S_0" intLanes=":J1_0_0 :J1_1_0">
+        <request index="0" response="00" foes="10" cont="0"/>
+        <request index="1" response="01" foes="01" cont="0"/>
+    </junction>
+    <connection from="W" to="E" fromLane="0" toLane="0" via=":J1_0_0" tl="J1" linkIndex="0" dir="s" state="o"/>
+    <connection from="S" to="E" fromLane="0" toLane="0" via=":J1_1_0" tl="J1" linkIndex="1" dir="r" state="o"/>
+    <connection from=":J1_0" to="E" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":J1_1" to="E" fromLane="0" toLane="0" dir="r" state="M"/>
+</net>
+"#;
+
+const ROUTES: &str = r#"<routes>
+    <vType id="car" accel="3.0" sigma="0.2" speedFactor="normc(1.2,0.05,0.2,2)"/>
+    <vType id="bus" vClass="bus"/>
+    <route id="main" edges="W E"/>
+    <vehicle id="v0" type="car" route="main" depart="5" departLane="best" departSpeed="max" departPos="-5"/>
+    <vehicle id="v1" depart="5">
+        <route edges="S E"/>
+    </vehicle>
+    <trip id="t0" type="bus" depart="2" from="W" to="E"/>
+    <flow id="f_vph" route="main" begin="0" end="60" vehsPerHour="360"/>
+    <flow id="f_num" from="S" to="E" begin="10" end="20" number="4"/>
+    <flow id="f_per" route="main" begin="100" period="10" number="3"/>
+    <flow id="f_prob" route="main" begin="0" end="3600" probability="0.25"/>
+</routes>
+"#;
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn small_scenario() -> tempfile::TempDir {
+    let tmp = tempfile::tempdir().unwrap();
+    write(tmp.path(), "t.net.xml", NET);
+    write(tmp.path(), "t.rou.xml", ROUTES);
+    tmp
+}
+
+#[test]
+fn net_reader_fills_the_model() {
+    let tmp = small_scenario();
+    let net = read_net(&tmp.path().join("t.net.xml")).unwrap();
+    assert_eq!(net.edges.len(), 6);
+    let w = &net.edges[net.edge("W").unwrap()];
+    assert_eq!(w.function, EdgeFunction::Normal);
+    assert_eq!(
+        (w.from.as_deref(), w.to.as_deref(), w.priority),
+        (Some("A"), Some("J1"), 2)
+    );
+    assert!(net.lanes[w.lanes[0]].allows_passenger);
+    assert!(!net.lanes[w.lanes[1]].allows_passenger, "allow=\"bus\"");
+    assert!(
+        net.lanes[net.lane("S_0").unwrap()].allows_passenger,
+        "disallow=\"pedestrian\""
+    );
+    assert_eq!(
+        net.edges[net.edge(":J1_0").unwrap()].function,
+        EdgeFunction::Internal
+    );
+    let tl = &net.tl_logics[0];
+    assert_eq!((tl.id.as_str(), tl.phases.len()), ("J1", 4));
+    let c = &net.connections[1];
+    assert_eq!(c.tl, Some(0));
+    assert_eq!(c.link_index, Some(1));
+    assert_eq!(c.via, net.lane(":J1_1_0"));
+    let j1 = &net.junctions[net.junction_index["J1"]];
+    assert_eq!(j1.requests.len(), 2);
+    // "01": link 0 (rightmost character) is a foe of link 1's request.
+    assert_eq!(j1.requests[1].response, vec![true, false]);
+    assert_eq!(
+        net.lanes[net.lane("W_0").unwrap()].shape,
+        vec![(0.0, 0.0), (95.0, 0.0)]
+    );
+}
+
+#[test]
+fn routes_trips_and_flows() {
+    let tmp = small_scenario();
+    let s = load(tmp.path()).unwrap();
+    let d = &s.demand;
+    let item = |id: &str| d.items.iter().find(|i| i.id == id).unwrap();
+    let names = |r: &[usize]| {
+        r.iter()
+            .map(|&e| s.net.edges[e].id.clone())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(names(&item("t0").route), ["W", "E"], "trip routed");
+    assert_eq!(names(&item("f_num").route), ["S", "E"]);
+    let car = &d.vtypes[item("v0").vtype];
+    assert_eq!((car.accel, car.sigma, car.decel), (3.0, 0.2, 4.5));
+    assert_eq!((car.speed_factor, car.speed_dev), (1.2, 0.05));
+    assert_eq!(
+        item("v0").depart_pos,
+        90.0,
+        "negative departPos counts from the lane end"
+    );
+    assert_eq!(d.vtypes[item("v1").vtype].id, "DEFAULT_VEHTYPE");
+    let bus = &d.vtypes[item("t0").vtype];
+    assert_eq!((bus.length, bus.accel), (12.0, 1.2), "SUMO's bus defaults");
+    assert_eq!(
+        item("f_per").kind,
+        DemandKind::Flow {
+            begin: 100.0,
+            end: 130.0,
+            rate: FlowRate::Period(10.0)
+        }
+    );
+
+    let deps = expand_departures(&s, 42);
+    let times = |prefix: &str| -> Vec<f64> {
+        deps.iter()
+            .filter(|x| x.id.starts_with(prefix))
+            .map(|x| x.depart)
+            .collect()
+    };
+    assert_eq!(
+        times("f_vph."),
+        (0..6).map(|k| k as f64 * 10.0).collect::<Vec<_>>()
+    );
+    assert_eq!(times("f_num."), [10.0, 12.5, 15.0, 17.5]);
+    assert_eq!(times("f_per."), [100.0, 110.0, 120.0]);
+    let prob = times("f_prob.");
+    assert!(
+        (700..1100).contains(&prob.len()),
+        "p=0.25 over 3600 s: {}",
+        prob.len()
+    );
+    assert!(prob.iter().all(|t| t.fract() == 0.0), "one draw per second");
+    assert_eq!(
+        deps,
+        expand_departures(&s, 42),
+        "same seed, same departures"
+    );
+    assert_ne!(times("f_prob."), {
+        let other = expand_departures(&s, 43);
+        other
+            .iter()
+            .filter(|x| x.id.starts_with("f_prob."))
+            .map(|x| x.depart)
+            .collect::<Vec<_>>()
+    });
+    // Sorted by time, file order within a time: v0 before v1 at 5 s.
+    let at5: Vec<&str> = deps
+        .iter()
+        .filter(|x| x.depart == 5.0 && x.id.starts_with('v'))
+        .map(|x| x.id.as_str())
+        .collect();
+    assert_eq!(at5, ["v0", "v1"]);
+}
+
+#[test]
+fn scenario_defaults_and_generated_detectors() {
+    let tmp = small_scenario();
+    let s = load(tmp.path()).unwrap();
+    assert_eq!(
+        s.config.name,
+        tmp.path().file_name().unwrap().to_string_lossy()
+    );
+    assert_eq!(
+        (
+            s.config.begin,
+            s.config.end,
+            s.config.step_length,
+            s.config.episode_step
+        ),
+        (0.0, 3600.0, 0.75, 120.0)
+    );
+    assert_eq!(s.controlled_tls, vec![0]);
+    let ids: Vec<(&str, f64)> = s.detectors.iter().map(|d| (d.id.as_str(), d.pos)).collect();
+    // W_1 is a bus lane; S_0 is short, so its loop sits mid-lane.
+    assert_eq!(
+        ids,
+        [
+            ("gw_in_W_0", 85.0),
+            ("gw_in_S_0", 7.5),
+            ("gw_out_E_0", 10.0)
+        ]
+    );
+    assert_eq!(
+        s.files(),
+        [PathBuf::from("t.net.xml"), PathBuf::from("t.rou.xml")]
+    );
+}
+
+#[test]
+fn precedence_toml_over_sumocfg_over_defaults() {
+    let tmp = small_scenario();
+    write(
+        tmp.path(),
+        "t.sumocfg",
+        r#"<configuration><input><net-file value="t.net.xml"/><route-files value="t.rou.xml"/></input>
+           <time><begin value="100"/><end value="1000"/><step-length value="1"/></time></configuration>"#,
+    );
+    let s = load(tmp.path()).unwrap();
+    assert_eq!(
+        (s.config.begin, s.config.end, s.config.step_length),
+        (100.0, 1000.0, 1.0)
+    );
+    write(
+        tmp.path(),
+        "scenario.toml",
+        "name = \"small\"\nbegin = 0.0\ncontrolled = [\"J1\"]\n",
+    );
+    let s = load(tmp.path()).unwrap();
+    assert_eq!(s.config.name, "small");
+    assert_eq!(
+        (s.config.begin, s.config.end, s.config.step_length),
+        (0.0, 1000.0, 1.0)
+    );
+    assert_eq!(
+        s.files(),
+        ["scenario.toml", "t.sumocfg", "t.net.xml", "t.rou.xml"].map(PathBuf::from)
+    );
+    let cfg = read_sumocfg(&tmp.path().join("t.sumocfg")).unwrap();
+    assert_eq!(cfg.route_files, ["t.rou.xml"]);
+}
+
+#[test]
+fn detectors_round_trip_through_an_additional_file() {
+    let tmp = small_scenario();
+    let net = read_net(&tmp.path().join("t.net.xml")).unwrap();
+    let dets = vec![
+        Detector {
+            id: "d<1>".into(),
+            lane: "W_0".into(),
+            lane_index: net.lane("W_0").unwrap(),
+            pos: 12.5,
+        },
+        Detector {
+            id: "d2".into(),
+            lane: "E_0".into(),
+            lane_index: net.lane("E_0").unwrap(),
+            pos: 80.0,
+        },
+    ];
+    let path = tmp.path().join("gw.add.xml");
+    write_detectors(&dets, &path).unwrap();
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(text.contains("file=\"NUL\""), "{text}");
+    assert_eq!(read_detectors(&path, &net).unwrap(), dets);
+    // Negative positions count from the lane end, as in SUMO.
+    let p = write(
+        tmp.path(),
+        "neg.add.xml",
+        r#"<additional><e1Detector id="n" lane="E_0" pos="-15" period="60" file="x.xml"/><poly id="p" shape="0,0 1,1"/></additional>"#,
+    );
+    assert_eq!(read_detectors(&p, &net).unwrap()[0].pos, 80.0);
+}
+
+// ---------------------------------------------------------------------------
+// Broken inputs: every message names the file, the element and the line.
+
+/// Asserts the error names `file`, `element` (substring) and `line`, and that
+/// its message contains `says`.
+fn assert_error(
+    err: common::error::ScenarioError,
+    file: &Path,
+    element: &str,
+    line: Option<u32>,
+    says: &str,
+) {
+    let shown = err.to_string();
+    assert_eq!(err.file, file, "{shown}");
+    assert!(
+        err.element.contains(element),
+        "element {:?} lacks {element:?}: {shown}",
+        err.element
+    );
+    assert_eq!(err.line, line, "{shown}");
+    assert!(
+        err.message.contains(says),
+        "message lacks {says:?}: {shown}"
+    );
+    assert!(shown.contains(&file.display().to_string()), "{shown}");
+}
+
+fn broken_net(find: &str, replace: &str) -> (tempfile::TempDir, PathBuf, u32) {
+    assert!(NET.contains(find), "fixture lacks {find}");
+    let tmp = tempfile::tempdir().unwrap();
+    let text = NET.replacen(find, replace, 1);
+    let line = text[..text.find(replace).unwrap()].matches('\n').count() as u32 + 1;
+    let p = write(tmp.path(), "b.net.xml", &text);
+    (tmp, p, line)
+}
+
+#[test]
+fn missing_attribute() {
+    let (_t, p, line) = broken_net(
+        r#"<lane id="E_0" index="0" speed="13.89" length="95.00""#,
+        r#"<lane id="E_0" index="0" speed="13.89""#,
+    );
+    assert_error(
+        read_net(&p).unwrap_err(),
+        &p,
+        r#"<lane id="E_0" index="0">"#,
+        Some(line),
+        "`length`",
+    );
+}
+
+#[test]
+fn bad_number() {
+    let (_t, p, line) = broken_net(r#"length="15.00""#, r#"length="fifteen""#);
+    assert_error(
+        read_net(&p).unwrap_err(),
+        &p,
+        r#"<lane id="S_0""#,
+        Some(line),
+        "\"fifteen\" is not a finite number",
+    );
+}
+
+#[test]
+fn negative_length() {
+    let (_t, p, line) = broken_net(r#"length="15.00""#, r#"length="-15""#);
+    assert_error(
+        read_net(&p).unwrap_err(),
+        &p,
+        r#"<lane id="S_0""#,
+        Some(line),
+        "non-negative length",
+    );
+}
+
+#[test]
+fn unknown_lane_in_connection() {
+    let (_t, p, line) = broken_net(
+        r#"<connection from="S" to="E" fromLane="0""#,
+        r#"<connection from="S" to="E" fromLane="3""#,
+    );
+    assert_error(
+        read_net(&p).unwrap_err(),
+        &p,
+        r#"<connection from="S" to="E" fromLane="3" toLane="0">"#,
+        Some(line),
+        "S_3",
+    );
+}
+
+#[test]
+fn link_index_beyond_the_traffic_light() {
+    let (_t, p, line) = broken_net(r#"tl="J1" linkIndex="1""#, r#"tl="J1" linkIndex="2""#);
+    assert_error(
+        read_net(&p).unwrap_err(),
+        &p,
+        r#"<connection from="S" to="E""#,
+        Some(line),
+        "linkIndex",
+    );
+}
+
+#[test]
+fn second_program_for_a_traffic_light() {
+    let (_t, p, line) = broken_net(
+        r#"    <junction id="A""#,
+        "    <tlLogic id=\"J1\" type=\"static\" programID=\"night\" offset=\"0\"><phase duration=\"60\" state=\"GG\"/></tlLogic>\n    <junction id=\"A\"",
+    );
+    assert_error(
+        read_net(&p).unwrap_err(),
+        &p,
+        r#"<tlLogic id="J1">"#,
+        Some(line),
+        "second program",
+    );
+}
+
+#[test]
+fn malformed_xml() {
+    let (_t, p, line) = broken_net(
+        r#"<edge id="X" from="D" to="B" priority="1">"#,
+        r#"<edge id="X" from="D" to="B" priority="1"><oops"#,
+    );
+    let err = read_net(&p).unwrap_err();
+    assert_eq!(err.file, p);
+    assert!(err.message.contains("malformed XML"), "{err}");
+    let l = err.line.expect("a line");
+    assert!(
+        l == line || l == line + 1,
+        "line {l}, expected about {line}: {err}"
+    );
+}
+
+fn broken_routes(routes: &str) -> (tempfile::TempDir, PathBuf, u32) {
+    let tmp = small_scenario();
+    let p = write(tmp.path(), "t.rou.xml", routes);
+    let line = routes[..routes.find("BAD").unwrap_or(0)]
+        .matches('\n')
+        .count() as u32
+        + 1;
+    (tmp, p, line)
+}
+
+fn read_broken_routes(tmp: &Path, p: &Path) -> common::error::ScenarioError {
+    let net = read_net(&tmp.join("t.net.xml")).unwrap();
+    let mut demand = Default::default();
+    read_routes(p, &net, &mut demand).unwrap_err()
+}
+
+#[test]
+fn unknown_edge_in_route() {
+    let (t, p, line) =
+        broken_routes("<routes>\n  <route id=\"r\" edges=\"W NOPE\"/><!--BAD-->\n</routes>\n");
+    assert_error(
+        read_broken_routes(t.path(), &p),
+        &p,
+        r#"<route id="r">"#,
+        Some(line),
+        "\"NOPE\" does not exist",
+    );
+}
+
+#[test]
+fn unreachable_trip() {
+    let (t, p, line) = broken_routes(
+        "<routes>\n  <trip id=\"lost\" depart=\"0\" from=\"E\" to=\"X\"/><!--BAD-->\n</routes>\n",
+    );
+    assert_error(
+        read_broken_routes(t.path(), &p),
+        &p,
+        r#"<trip id="lost" from="E" to="X">"#,
+        Some(line),
+        "no route from edge \"E\" to edge \"X\"",
+    );
+}
+
+#[test]
+fn flow_with_two_rates() {
+    let (t, p, line) = broken_routes(
+        "<routes>\n\n  <flow id=\"twice\" route=\"r\" begin=\"0\" end=\"60\" vehsPerHour=\"100\" period=\"5\"/><!--BAD-->\n  <route id=\"r\" edges=\"W E\"/>\n</routes>\n",
+    );
+    assert_error(
+        read_broken_routes(t.path(), &p),
+        &p,
+        r#"<flow id="twice">"#,
+        Some(line),
+        "two rates",
+    );
+}
+
+#[test]
+fn multi_route_distribution_is_unsupported() {
+    let (t, p, line) = broken_routes(
+        "<routes>\n  <routeDistribution id=\"rd\"><!--BAD-->\n    <route id=\"a\" edges=\"W E\" probability=\"0.5\"/>\n    <route id=\"b\" edges=\"S E\" probability=\"0.5\"/>\n  </routeDistribution>\n</routes>\n",
+    );
+    assert_error(
+        read_broken_routes(t.path(), &p),
+        &p,
+        r#"<routeDistribution id="rd">"#,
+        Some(line),
+        "not supported",
+    );
+}
+
+#[test]
+fn detector_beyond_its_lane() {
+    let tmp = small_scenario();
+    let p = write(
+        tmp.path(),
+        "d.add.xml",
+        "<additional>\n  <inductionLoop id=\"far\" lane=\"S_0\" pos=\"40\" period=\"60\" file=\"NUL\"/>\n</additional>\n",
+    );
+    let net = read_net(&tmp.path().join("t.net.xml")).unwrap();
+    assert_error(
+        read_detectors(&p, &net).unwrap_err(),
+        &p,
+        r#"<inductionLoop id="far" lane="S_0">"#,
+        Some(2),
+        "15 m long",
+    );
+    // The loader reports the same, through the folder.
+    assert_error(
+        load(tmp.path()).unwrap_err(),
+        &p,
+        r#"id="far""#,
+        Some(2),
+        "beyond lane",
+    );
+}
+
+#[test]
+fn other_additional_elements_are_unsupported() {
+    let tmp = small_scenario();
+    let p = write(
+        tmp.path(),
+        "d.add.xml",
+        "<additional>\n  <poly id=\"p\" shape=\"0,0 1,1\"/>\n  <rerouter id=\"rr\" edges=\"W\"/>\n</additional>\n",
+    );
+    let net = read_net(&tmp.path().join("t.net.xml")).unwrap();
+    assert_error(
+        read_detectors(&p, &net).unwrap_err(),
+        &p,
+        r#"<rerouter id="rr">"#,
+        Some(3),
+        "not supported",
+    );
+}
+
+#[test]
+fn unknown_scenario_toml_field() {
+    let tmp = small_scenario();
+    let p = write(
+        tmp.path(),
+        "scenario.toml",
+        "name = \"x\"\nepisode_lenght = 60.0\n",
+    );
+    assert_error(
+        load(tmp.path()).unwrap_err(),
+        &p,
+        "`episode_lenght`",
+        Some(2),
+        "unknown field",
+    );
+}
+
+#[test]
+fn unknown_controlled_traffic_light() {
+    let tmp = small_scenario();
+    let p = write(
+        tmp.path(),
+        "scenario.toml",
+        "name = \"x\"\n\ncontrolled = [\"J9\"]\n",
+    );
+    assert_error(
+        load(tmp.path()).unwrap_err(),
+        &p,
+        "`controlled`",
+        Some(3),
+        "\"J9\"",
+    );
+}
