@@ -8,3 +8,6 @@ pub mod error;
 pub mod measures;
 pub mod model;
 pub mod phase;
+pub mod router;
+pub mod scenario;
+pub mod sumo;
