@@ -1,0 +1,1182 @@
+//! `SumoSim`: Eclipse SUMO behind the [`Simulation`] trait.
+//!
+//! Every simulation step is one TraCI round trip: the request carries any
+//! pending traffic-light commands and `simulationStep`; the answer carries,
+//! through variable subscriptions, the simulation time and vehicle counters,
+//! every detector's last-step data and every watched traffic light's phase.
+
+use std::collections::HashMap;
+use std::fmt::Write as _;
+use std::net::{Ipv4Addr, SocketAddr};
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use common::measures::{DetectorInterval, TripSummary};
+use common::model::Scenario;
+
+use super::client::{self, Connection, SumoProcess, TraciError};
+use super::codec::{id, Answer, Request, SubscriptionResult, Value};
+use crate::backend::{BackendError, Simulation};
+
+/// How a [`SumoSim`] finds and runs SUMO.
+#[derive(Debug, Clone)]
+pub struct SumoOptions {
+    /// The `sumo` binary; `None` looks in `$SUMO_BINARY`, `<repo>/.venv/bin/sumo`
+    /// and `PATH` (see [`find_sumo`]).
+    pub binary: Option<PathBuf>,
+    /// Connect to a SUMO someone else started with `--remote-port` instead of
+    /// starting one. Such a SUMO must have been given the scenario's files
+    /// and seed; trip measures then need `tripinfo` below.
+    pub remote: Option<SocketAddr>,
+    /// The tripinfo file a remote SUMO writes (`--tripinfo-output`), if any.
+    pub remote_tripinfo: Option<PathBuf>,
+    /// How long SUMO may take to start listening.
+    pub start_timeout: Duration,
+    /// How long one answer may take before SUMO counts as hung. One step of a
+    /// city takes milliseconds, so a minute means something is wrong.
+    pub io_timeout: Duration,
+    /// More SUMO options, appended last (they override greenwave's).
+    pub extra_args: Vec<String>,
+    /// Keep the work folder (SUMO's log, tripinfo, generated detectors) when
+    /// the simulation is dropped, for inspection.
+    pub keep_files: bool,
+}
+
+impl Default for SumoOptions {
+    fn default() -> Self {
+        SumoOptions {
+            binary: None,
+            remote: None,
+            remote_tripinfo: None,
+            start_timeout: Duration::from_secs(60),
+            io_timeout: Duration::from_secs(60),
+            extra_args: Vec::new(),
+            keep_files: false,
+        }
+    }
+}
+
+/// One detector's aggregation since the last `take_detector_intervals`.
+#[derive(Debug, Clone, Default)]
+struct DetectorState {
+    id: String,
+    /// Vehicles on (or just past) the loop in the previous step: a vehicle
+    /// is counted in the step it first appears, so one passage counts once
+    /// however many steps it takes.
+    prev_vehicles: Vec<String>,
+    count: u32,
+    /// Σ over counted vehicles of the speed measured when they were counted.
+    speed_sum: f64,
+    /// Σ over steps of the occupied fraction of the step.
+    occupancy_sum: f64,
+    steps: u32,
+}
+
+/// A traffic light whose phases greenwave watches.
+#[derive(Debug, Clone)]
+struct TlState {
+    id: String,
+    /// The scenario's durations, to check SUMO runs the same program.
+    own: Vec<f64>,
+    /// Durations phases get when they start; `None` leaves SUMO's program alone.
+    desired: Option<Vec<f64>>,
+    /// Phase index seen after the previous step.
+    phase: i32,
+}
+
+/// Duration differences below SUMO's 1 ms clock resolution are no change;
+/// the phase adjustment's arithmetic leaves such residues.
+const SAME_DURATION: f64 = 1e-4;
+
+/// Eclipse SUMO driven over TraCI.
+pub struct SumoSim {
+    conn: Option<Connection>,
+    process: Option<SumoProcess>,
+    /// SUMO's log, tripinfo and generated files; removed on drop unless kept.
+    work: Option<tempfile::TempDir>,
+    tripinfo: Option<PathBuf>,
+    scenario_name: String,
+    time: f64,
+    step_length: f64,
+    end: f64,
+    detectors: Vec<DetectorState>,
+    detector_index: HashMap<String, usize>,
+    /// Watched traffic lights, by index into `Net::tl_logics`.
+    tls: HashMap<usize, TlState>,
+    tl_by_id: HashMap<String, usize>,
+    /// Remaining durations to set before the next step (traffic light index, s).
+    pending: Vec<(usize, f64)>,
+    departed: u64,
+    arrived: u64,
+    loaded: u64,
+    vehicle_steps: u64,
+    /// The final measures, read once SUMO closed at the scenario's end.
+    final_summary: Option<TripSummary>,
+    /// Set by the first failure: the simulation cannot go on after one.
+    failed: Option<String>,
+}
+
+impl std::fmt::Debug for SumoSim {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SumoSim")
+            .field("scenario", &self.scenario_name)
+            .field("time", &self.time)
+            .field("pid", &self.process.as_ref().and_then(SumoProcess::id))
+            .finish_non_exhaustive()
+    }
+}
+
+fn sumo_err(e: TraciError) -> BackendError {
+    BackendError::Sumo(e.to_string())
+}
+
+impl SumoSim {
+    /// Starts SUMO on `scenario` with `seed` (or connects to `opts.remote`),
+    /// subscribes every detector and controlled traffic light, and stands at
+    /// the scenario's begin time.
+    pub fn new(scenario: &Scenario, seed: u64, opts: SumoOptions) -> Result<SumoSim, BackendError> {
+        let cfg = &scenario.config;
+        let valid = cfg.step_length > 0.0 && cfg.end > cfg.begin;
+        if !valid {
+            return Err(BackendError::Invalid(format!(
+                "scenario {}: step_length {} and begin {} / end {} do not make a simulation",
+                scenario.dir.display(),
+                cfg.step_length,
+                cfg.begin,
+                cfg.end
+            )));
+        }
+        let mut sim = SumoSim {
+            conn: None,
+            process: None,
+            work: None,
+            tripinfo: opts.remote_tripinfo.clone(),
+            scenario_name: if cfg.name.is_empty() {
+                scenario.dir.display().to_string()
+            } else {
+                cfg.name.clone()
+            },
+            time: cfg.begin,
+            step_length: cfg.step_length,
+            end: cfg.end,
+            detectors: scenario
+                .detectors
+                .iter()
+                .map(|d| DetectorState {
+                    id: d.id.clone(),
+                    ..Default::default()
+                })
+                .collect(),
+            detector_index: scenario
+                .detectors
+                .iter()
+                .enumerate()
+                .map(|(i, d)| (d.id.clone(), i))
+                .collect(),
+            tls: HashMap::new(),
+            tl_by_id: HashMap::new(),
+            pending: Vec::new(),
+            departed: 0,
+            arrived: 0,
+            loaded: 0,
+            vehicle_steps: 0,
+            final_summary: None,
+            failed: None,
+        };
+        let conn = match opts.remote {
+            Some(addr) => Connection::connect(addr, opts.start_timeout, opts.io_timeout, || Ok(()))
+                .map_err(sumo_err)?,
+            None => sim.start(scenario, seed, &opts)?,
+        };
+        sim.conn = Some(conn);
+        sim.setup(scenario)?;
+        Ok(sim)
+    }
+
+    /// Starts a SUMO process and connects; retries with another port when
+    /// SUMO dies before accepting (the port may have been taken meanwhile).
+    fn start(
+        &mut self,
+        scenario: &Scenario,
+        seed: u64,
+        opts: &SumoOptions,
+    ) -> Result<Connection, BackendError> {
+        let binary = match &opts.binary {
+            Some(b) => b.clone(),
+            None => find_sumo()?,
+        };
+        let binary = unwrap_python_launcher(&binary);
+        let mut builder = tempfile::Builder::new();
+        builder.prefix("greenwave-sumo-");
+        let work = builder.tempdir().map_err(|e| {
+            BackendError::Sumo(format!("cannot create a work folder for SUMO: {e}"))
+        })?;
+        let files = scenario_files(scenario, work.path())?;
+        let tripinfo = work.path().join("tripinfo.xml");
+        let log = work.path().join("sumo.log");
+        let mut last = None;
+        for _attempt in 0..3 {
+            let port = client::free_port().map_err(sumo_err)?;
+            let mut args = files.clone();
+            args.extend(
+                [
+                    "--begin",
+                    &fmt_num(scenario.config.begin),
+                    "--end",
+                    &fmt_num(scenario.config.end),
+                    "--step-length",
+                    &fmt_num(scenario.config.step_length),
+                    "--seed",
+                    // SUMO takes a 32-bit seed.
+                    &(seed % (1 << 31)).to_string(),
+                    "--remote-port",
+                    &port.to_string(),
+                    "--tripinfo-output",
+                    &tripinfo.display().to_string(),
+                    "--tripinfo-output.write-unfinished",
+                    "true",
+                    "--tripinfo-output.write-undeparted",
+                    "true",
+                    "--no-step-log",
+                    "true",
+                    "--duration-log.disable",
+                    "true",
+                ]
+                .map(String::from),
+            );
+            args.extend(opts.extra_args.iter().cloned());
+            let mut process = SumoProcess::spawn(&binary, &args, &log).map_err(sumo_err)?;
+            let addr = SocketAddr::from((Ipv4Addr::LOCALHOST, port));
+            match Connection::connect(addr, opts.start_timeout, opts.io_timeout, || {
+                process.check_alive()
+            }) {
+                Ok(conn) => {
+                    self.process = Some(process);
+                    self.tripinfo = Some(tripinfo);
+                    if opts.keep_files {
+                        let kept = work.keep();
+                        eprintln!("greenwave: keeping SUMO's files in {}", kept.display());
+                    } else {
+                        self.work = Some(work);
+                    }
+                    return Ok(conn);
+                }
+                Err(e @ TraciError::Exited(_)) => {
+                    let tail = process.log_tail();
+                    // Only a lost port race is worth another try.
+                    if !tail.contains("ddress already in use") {
+                        return Err(BackendError::Sumo(format!(
+                            "{e}\ncommand: {}",
+                            process.command_line
+                        )));
+                    }
+                    last = Some(e);
+                }
+                Err(e) => {
+                    return Err(BackendError::Sumo(format!(
+                        "{e}\ncommand: {}",
+                        process.command_line
+                    )))
+                }
+            }
+        }
+        Err(sumo_err(last.unwrap_or_else(|| {
+            TraciError::Start("no port could be bound after 3 attempts".into())
+        })))
+    }
+
+    /// Handshake and subscriptions, in two round trips.
+    fn setup(&mut self, scenario: &Scenario) -> Result<(), BackendError> {
+        let context = format!("scenario {}", self.scenario_name);
+        let result = self.conn_mut()?.handshake();
+        let (_api, _name) = result.map_err(|e| self.fail(e))?;
+
+        let mut req = Request::new();
+        let end = self.end + 1.0;
+        req.subscribe(
+            id::CMD_SUBSCRIBE_SIM_VARIABLE,
+            0.0,
+            end,
+            "",
+            &[
+                id::VAR_TIME,
+                id::VAR_DEPARTED_VEHICLES_NUMBER,
+                id::VAR_ARRIVED_VEHICLES_NUMBER,
+                id::VAR_LOADED_VEHICLES_NUMBER,
+            ],
+        );
+        for d in &self.detectors {
+            req.subscribe(
+                id::CMD_SUBSCRIBE_INDUCTIONLOOP_VARIABLE,
+                0.0,
+                end,
+                &d.id,
+                &DETECTOR_VARS,
+            );
+        }
+        for &tl in &scenario.controlled_tls {
+            let logic = scenario.net.tl_logics.get(tl).ok_or_else(|| {
+                BackendError::Invalid(format!(
+                    "{context}: controlled traffic light index {tl} is not in the network's {} tlLogics",
+                    scenario.net.tl_logics.len()
+                ))
+            })?;
+            req.subscribe(id::CMD_SUBSCRIBE_TL_VARIABLE, 0.0, end, &logic.id, &TL_VARS);
+            self.tls.insert(
+                tl,
+                TlState {
+                    id: logic.id.clone(),
+                    own: logic.phases.iter().map(|p| p.duration).collect(),
+                    desired: None,
+                    phase: -1,
+                },
+            );
+            self.tl_by_id.insert(logic.id.clone(), tl);
+        }
+        let answers = self
+            .exchange(&req, &format!("subscribing the detectors of {context}"))
+            .map_err(|e| match e {
+                BackendError::Sumo(m) => BackendError::Sumo(format!(
+                    "{m} (does SUMO load the detectors and traffic lights of {context}?)"
+                )),
+                other => other,
+            })?;
+        for a in answers {
+            if let Answer::Subscribed(Some(sub)) = a {
+                self.absorb(&sub, true)?;
+            }
+        }
+        Ok(())
+    }
+
+    fn conn_mut(&mut self) -> Result<&mut Connection, BackendError> {
+        if let Some(m) = &self.failed {
+            return Err(BackendError::Sumo(m.clone()));
+        }
+        self.conn.as_mut().ok_or_else(|| {
+            BackendError::Sumo("the TraCI connection is closed (the simulation ended)".into())
+        })
+    }
+
+    /// Records a failure, adds SUMO's own last words, and kills SUMO: a
+    /// simulation that failed once cannot be trusted to continue.
+    fn fail(&mut self, e: TraciError) -> BackendError {
+        let mut message = format!("{} (scenario {}, t={})", e, self.scenario_name, self.time);
+        if let Some(p) = self.process.as_mut() {
+            match p.check_alive() {
+                Err(exited) => {
+                    let _ = write!(message, "; {exited}");
+                }
+                Ok(()) => {
+                    let tail = p.log_tail();
+                    if !tail.is_empty() {
+                        let _ = write!(message, "; SUMO's last output:\n{tail}");
+                    }
+                }
+            }
+            p.kill();
+        }
+        self.conn = None;
+        self.failed = Some(message.clone());
+        BackendError::Sumo(message)
+    }
+
+    fn exchange(&mut self, req: &Request, during: &str) -> Result<Vec<Answer>, BackendError> {
+        let result = self.conn_mut()?.exchange(req, during);
+        result.map_err(|e| self.fail(e))
+    }
+
+    /// Round trips so far (a test and benchmark figure).
+    pub fn round_trips(&self) -> u64 {
+        self.conn.as_ref().map_or(0, Connection::round_trips)
+    }
+
+    /// SUMO's process id, while it runs (tests kill it to check recovery).
+    pub fn pid(&self) -> Option<u32> {
+        self.process.as_ref().and_then(SumoProcess::id)
+    }
+
+    /// One simulation step, with pending traffic-light commands in front.
+    fn step(&mut self) -> Result<(), BackendError> {
+        let mut req = Request::new();
+        for (tl, remaining) in std::mem::take(&mut self.pending) {
+            if let Some(t) = self.tls.get(&tl) {
+                req.set_var(
+                    id::CMD_SET_TL_VARIABLE,
+                    id::TL_PHASE_DURATION,
+                    &t.id,
+                    &Value::Double(remaining),
+                );
+            }
+        }
+        req.simulation_step(0.0);
+        let during = format!("stepping from t={}", self.time);
+        let answers = self.exchange(&req, &during)?;
+        let Some(Answer::Step(subs)) = answers.into_iter().last() else {
+            let e = TraciError::Framing {
+                during,
+                message: "the last answer is not a simulation step".into(),
+            };
+            return Err(self.fail(e));
+        };
+        for sub in &subs {
+            self.absorb(sub, false)?;
+        }
+        self.vehicle_steps += self.departed.saturating_sub(self.arrived);
+        Ok(())
+    }
+
+    /// Folds one subscription result into the state. `initial` is the answer
+    /// to the subscription itself (before any step): it sets the traffic
+    /// lights' phases but counts nothing.
+    fn absorb(&mut self, sub: &SubscriptionResult, initial: bool) -> Result<(), BackendError> {
+        match sub.response {
+            id::RESPONSE_SUBSCRIBE_SIM_VARIABLE => {
+                if let Some(t) = sub.var(id::VAR_TIME).and_then(Value::as_f64) {
+                    self.time = t;
+                }
+                if !initial {
+                    let n = |v| sub.var(v).and_then(Value::as_i32).unwrap_or(0).max(0) as u64;
+                    self.departed += n(id::VAR_DEPARTED_VEHICLES_NUMBER);
+                    self.arrived += n(id::VAR_ARRIVED_VEHICLES_NUMBER);
+                    self.loaded += n(id::VAR_LOADED_VEHICLES_NUMBER);
+                }
+            }
+            id::RESPONSE_SUBSCRIBE_INDUCTIONLOOP_VARIABLE => {
+                let Some(&i) = self.detector_index.get(&sub.object_id) else {
+                    return Ok(());
+                };
+                let step = read_detector_step(sub).map_err(|m| {
+                    self.fail(TraciError::Framing {
+                        during: format!("reading detector {}", sub.object_id),
+                        message: m,
+                    })
+                })?;
+                let d = &mut self.detectors[i];
+                if !initial {
+                    for v in &step.vehicles {
+                        if !d.prev_vehicles.contains(&v.id) {
+                            d.count += 1;
+                            d.speed_sum += if step.mean_speed >= 0.0 {
+                                step.mean_speed
+                            } else if v.leave > v.entry {
+                                v.length / (v.leave - v.entry)
+                            } else {
+                                0.0
+                            };
+                        }
+                    }
+                    d.occupancy_sum += (step.occupancy / 100.0).clamp(0.0, 1.0);
+                    d.steps += 1;
+                }
+                d.prev_vehicles = step.vehicles.into_iter().map(|v| v.id).collect();
+            }
+            id::RESPONSE_SUBSCRIBE_TL_VARIABLE => {
+                let Some(&tl) = self.tl_by_id.get(&sub.object_id) else {
+                    return Ok(());
+                };
+                let phase = sub.var(id::TL_CURRENT_PHASE).and_then(Value::as_i32);
+                let next = sub.var(id::TL_NEXT_SWITCH).and_then(Value::as_f64);
+                let duration = sub.var(id::TL_PHASE_DURATION).and_then(Value::as_f64);
+                let (Some(phase), Some(next), Some(duration)) = (phase, next, duration) else {
+                    let e = TraciError::Framing {
+                        during: format!("reading traffic light {}", sub.object_id),
+                        message: format!("phase, next switch or duration missing in {sub:?}"),
+                    };
+                    return Err(self.fail(e));
+                };
+                let time = self.time;
+                let name = self.scenario_name.clone();
+                let t = self.tls.get_mut(&tl).expect("tl_by_id indexes tls");
+                if phase == t.phase {
+                    return Ok(());
+                }
+                t.phase = phase;
+                let Some(own) = usize::try_from(phase).ok().and_then(|p| t.own.get(p)) else {
+                    let m = format!(
+                        "SUMO runs traffic light {} in phase {phase}, but scenario {name} gives it {} phases",
+                        t.id,
+                        t.own.len()
+                    );
+                    return Err(BackendError::Sumo(m));
+                };
+                if (own - duration).abs() > 1e-3 {
+                    let m = format!(
+                        "SUMO runs phase {phase} of traffic light {} for {duration} s, but scenario {name} says {own} s (is another program active?)",
+                        t.id
+                    );
+                    return Err(BackendError::Sumo(m));
+                }
+                if initial {
+                    return Ok(());
+                }
+                if let Some(want) = t.desired.as_ref().map(|d| d[phase as usize]) {
+                    if (want - duration).abs() > SAME_DURATION {
+                        // SUMO measures the new phase from its start; keep that
+                        // start and move only the end.
+                        let remaining = (next - time + want - duration).max(0.0);
+                        self.pending.push((tl, remaining));
+                    }
+                }
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// Watches a traffic light that is not among the scenario's controlled ones.
+    fn watch(&mut self, tl: usize, id: String, own: Vec<f64>) -> Result<(), BackendError> {
+        let mut req = Request::new();
+        req.subscribe(
+            id::CMD_SUBSCRIBE_TL_VARIABLE,
+            0.0,
+            self.end + 1.0,
+            &id,
+            &TL_VARS,
+        );
+        self.tls.insert(
+            tl,
+            TlState {
+                id: id.clone(),
+                own,
+                desired: None,
+                phase: -1,
+            },
+        );
+        self.tl_by_id.insert(id.clone(), tl);
+        let answers = self.exchange(&req, &format!("subscribing traffic light {id}"))?;
+        for a in answers {
+            if let Answer::Subscribed(Some(sub)) = a {
+                self.absorb(&sub, true)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// At the scenario's end: asks for the vehicles still waiting, closes
+    /// SUMO so it completes the tripinfo file, and reads the trip measures.
+    fn finish(&mut self) -> Result<(), BackendError> {
+        let mut req = Request::new();
+        req.get_var(id::CMD_GET_SIM_VARIABLE, id::VAR_PENDING_VEHICLES, "");
+        req.close();
+        let answers = self.exchange(&req, "closing SUMO at the scenario's end")?;
+        let waiting = match answers.first() {
+            Some(Answer::Value(Value::StringList(l))) => l.len() as u64,
+            _ => 0,
+        };
+        self.conn = None;
+        if let Some(p) = self.process.as_mut() {
+            p.wait_or_kill(Duration::from_secs(10));
+        }
+        let mut s = self.counter_summary(waiting);
+        if let Some(path) = &self.tripinfo {
+            let trips = read_tripinfo(path).map_err(BackendError::Sumo)?;
+            trips.fill(&mut s);
+        }
+        self.final_summary = Some(s);
+        Ok(())
+    }
+
+    fn counter_summary(&self, waiting: u64) -> TripSummary {
+        TripSummary {
+            sim_seconds: self.time,
+            vehicles_inserted: self.departed,
+            vehicles_arrived: self.arrived,
+            vehicles_unfinished: self.departed.saturating_sub(self.arrived),
+            vehicles_waiting: waiting,
+            mean_travel_time_s: 0.0,
+            mean_delay_s: 0.0,
+            vehicle_steps: self.vehicle_steps,
+        }
+    }
+}
+
+const DETECTOR_VARS: [u8; 3] = [
+    id::LAST_STEP_VEHICLE_DATA,
+    id::LAST_STEP_MEAN_SPEED,
+    id::LAST_STEP_OCCUPANCY,
+];
+
+const TL_VARS: [u8; 3] = [
+    id::TL_CURRENT_PHASE,
+    id::TL_NEXT_SWITCH,
+    id::TL_PHASE_DURATION,
+];
+
+impl Simulation for SumoSim {
+    fn time(&self) -> f64 {
+        self.time
+    }
+
+    fn step_length(&self) -> f64 {
+        self.step_length
+    }
+
+    fn advance_to(&mut self, until: f64) -> Result<(), BackendError> {
+        if !until.is_finite() {
+            return Err(BackendError::Invalid(format!(
+                "advance_to({until}): expected a finite time"
+            )));
+        }
+        let target = until.min(self.end);
+        // SUMO's clock counts milliseconds; half a millisecond absorbs
+        // the float residue of summed step lengths.
+        while self.time < target - 5e-4 {
+            self.step()?;
+        }
+        if self.finished() && self.final_summary.is_none() && self.conn.is_some() {
+            self.finish()?;
+        }
+        Ok(())
+    }
+
+    fn finished(&self) -> bool {
+        self.time >= self.end - 5e-4
+    }
+
+    fn take_detector_intervals(&mut self) -> Result<Vec<DetectorInterval>, BackendError> {
+        if let Some(m) = &self.failed {
+            return Err(BackendError::Sumo(m.clone()));
+        }
+        Ok(self
+            .detectors
+            .iter_mut()
+            .map(|d| {
+                let i = DetectorInterval {
+                    count: d.count,
+                    mean_speed: if d.count > 0 {
+                        d.speed_sum / d.count as f64
+                    } else {
+                        0.0
+                    },
+                    occupancy: if d.steps > 0 {
+                        (d.occupancy_sum / d.steps as f64).clamp(0.0, 1.0)
+                    } else {
+                        0.0
+                    },
+                };
+                d.count = 0;
+                d.speed_sum = 0.0;
+                d.occupancy_sum = 0.0;
+                d.steps = 0;
+                i
+            })
+            .collect())
+    }
+
+    fn set_phase_durations(&mut self, tl: usize, durations: &[f64]) -> Result<(), BackendError> {
+        if let Some(bad) = durations.iter().find(|d| !(d.is_finite() && **d > 0.0)) {
+            return Err(BackendError::Invalid(format!(
+                "traffic light {tl}: phase duration {bad} is not a positive number of seconds"
+            )));
+        }
+        if !self.tls.contains_key(&tl) {
+            return Err(BackendError::Invalid(format!(
+                "traffic light index {tl} is not watched in scenario {}; SumoSim watches the scenario's controlled traffic lights (use SumoSim::watch_tl for others)",
+                self.scenario_name
+            )));
+        }
+        let t = self.tls.get_mut(&tl).expect("checked above");
+        if durations.len() != t.own.len() {
+            return Err(BackendError::Invalid(format!(
+                "traffic light {}: {} durations given, its program has {} phases",
+                t.id,
+                durations.len(),
+                t.own.len()
+            )));
+        }
+        t.desired = Some(durations.to_vec());
+        Ok(())
+    }
+
+    fn summary(&mut self) -> Result<TripSummary, BackendError> {
+        if let Some(s) = &self.final_summary {
+            return Ok(s.clone());
+        }
+        let mut req = Request::new();
+        req.get_var(id::CMD_GET_SIM_VARIABLE, id::VAR_PENDING_VEHICLES, "");
+        let answers = self.exchange(&req, "asking for the vehicles waiting to depart")?;
+        let waiting = match answers.first() {
+            Some(Answer::Value(Value::StringList(l))) => l.len() as u64,
+            _ => 0,
+        };
+        let mut s = self.counter_summary(waiting);
+        if let Some(path) = &self.tripinfo {
+            // Only the vehicles that arrived so far are in the file.
+            if let Ok(trips) = read_tripinfo(path) {
+                trips.fill_means(&mut s);
+            }
+        }
+        Ok(s)
+    }
+}
+
+impl SumoSim {
+    /// Watches traffic light `tl` (index into `Net::tl_logics`) so that
+    /// [`Simulation::set_phase_durations`] works for it though the scenario
+    /// does not control it.
+    pub fn watch_tl(&mut self, scenario: &Scenario, tl: usize) -> Result<(), BackendError> {
+        if self.tls.contains_key(&tl) {
+            return Ok(());
+        }
+        let logic = scenario.net.tl_logics.get(tl).ok_or_else(|| {
+            BackendError::Invalid(format!(
+                "traffic light index {tl} is not in the network's {} tlLogics",
+                scenario.net.tl_logics.len()
+            ))
+        })?;
+        self.watch(
+            tl,
+            logic.id.clone(),
+            logic.phases.iter().map(|p| p.duration).collect(),
+        )
+    }
+}
+
+impl Drop for SumoSim {
+    fn drop(&mut self) {
+        if let Some(conn) = self.conn.as_mut() {
+            // A polite close lets SUMO finish its files; the process is
+            // killed below regardless.
+            let mut req = Request::new();
+            req.close();
+            let _ = conn.exchange(&req, "closing SUMO");
+        }
+        if let Some(p) = self.process.as_mut() {
+            p.wait_or_kill(Duration::from_millis(200));
+        }
+    }
+}
+
+/// One vehicle in a detector's last-step data.
+#[derive(Debug, Clone, PartialEq)]
+struct LoopVehicle {
+    id: String,
+    length: f64,
+    entry: f64,
+    /// -1 while the vehicle is still on the loop.
+    leave: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+struct DetectorStep {
+    vehicles: Vec<LoopVehicle>,
+    /// Mean speed of the vehicles on the loop in m/s, -1 when none.
+    mean_speed: f64,
+    /// Percent of the step the loop was occupied.
+    occupancy: f64,
+}
+
+/// Reads `LAST_STEP_VEHICLE_DATA` (compound: int n, then per vehicle id,
+/// length, entry time, leave time, type), mean speed and occupancy.
+fn read_detector_step(sub: &SubscriptionResult) -> Result<DetectorStep, String> {
+    let mean_speed = sub
+        .var(id::LAST_STEP_MEAN_SPEED)
+        .and_then(Value::as_f64)
+        .ok_or("no mean speed")?;
+    let occupancy = sub
+        .var(id::LAST_STEP_OCCUPANCY)
+        .and_then(Value::as_f64)
+        .ok_or("no occupancy")?;
+    let Some(Value::Compound(items)) = sub.var(id::LAST_STEP_VEHICLE_DATA) else {
+        return Err(format!("vehicle data is not a compound in {sub:?}"));
+    };
+    let n = items
+        .first()
+        .and_then(Value::as_i32)
+        .ok_or("vehicle data does not start with a count")?;
+    if n < 0 || items.len() != 1 + 5 * n as usize {
+        return Err(format!(
+            "vehicle data announces {n} vehicles in {} items; expected 1 + 5 per vehicle",
+            items.len()
+        ));
+    }
+    let vehicles = items[1..]
+        .chunks_exact(5)
+        .map(|c| match c {
+            [Value::String(id), Value::Double(length), Value::Double(entry), Value::Double(leave), Value::String(_)] => {
+                Ok(LoopVehicle {
+                    id: id.clone(),
+                    length: *length,
+                    entry: *entry,
+                    leave: *leave,
+                })
+            }
+            other => Err(format!(
+                "vehicle data entry {other:?} is not (id, length, entry, leave, type)"
+            )),
+        })
+        .collect::<Result<_, _>>()?;
+    Ok(DetectorStep {
+        vehicles,
+        mean_speed,
+        occupancy,
+    })
+}
+
+/// Trip measures from a SUMO tripinfo file.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct TripInfos {
+    /// Vehicles that departed (arrived or not).
+    pub departed: u64,
+    pub arrived: u64,
+    /// Departed but still driving at the end (`write-unfinished`).
+    pub unfinished: u64,
+    /// Never inserted (`write-undeparted`).
+    pub undeparted: u64,
+    /// Σ duration of arrived vehicles.
+    pub arrived_duration_sum: f64,
+    /// Σ (timeLoss + departDelay) over every vehicle in the file.
+    pub delay_sum: f64,
+    /// Vehicles in the file.
+    pub vehicles: u64,
+}
+
+impl TripInfos {
+    pub fn mean_travel_time(&self) -> f64 {
+        if self.arrived == 0 {
+            0.0
+        } else {
+            self.arrived_duration_sum / self.arrived as f64
+        }
+    }
+
+    pub fn mean_delay(&self) -> f64 {
+        if self.vehicles == 0 {
+            0.0
+        } else {
+            self.delay_sum / self.vehicles as f64
+        }
+    }
+
+    fn fill_means(&self, s: &mut TripSummary) {
+        s.mean_travel_time_s = self.mean_travel_time();
+        s.mean_delay_s = self.mean_delay();
+    }
+
+    /// Completes a summary at the scenario's end: the file then holds every
+    /// vehicle, unfinished and undeparted ones included.
+    fn fill(&self, s: &mut TripSummary) {
+        self.fill_means(s);
+        s.vehicles_arrived = self.arrived;
+        s.vehicles_unfinished = self.unfinished;
+        s.vehicles_inserted = self.departed;
+        s.vehicles_waiting = s.vehicles_waiting.max(self.undeparted);
+    }
+}
+
+/// Reads a tripinfo file, complete or still being written: SUMO writes one
+/// `<tripinfo .../>` per line, so each complete line is read on its own.
+pub fn read_tripinfo(path: &Path) -> Result<TripInfos, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read SUMO's tripinfo file {}: {e}", path.display()))?;
+    let mut t = TripInfos::default();
+    for (n, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if !line.starts_with("<tripinfo ") || !line.ends_with("/>") {
+            continue;
+        }
+        let doc = roxmltree::Document::parse(line)
+            .map_err(|e| format!("{}:{}: <tripinfo>: {e}", path.display(), n + 1))?;
+        let e = doc.root_element();
+        let num = |a: &str| -> Result<f64, String> {
+            let v = e.attribute(a).ok_or_else(|| {
+                format!(
+                    "{}:{}: <tripinfo id=\"{}\">: attribute {a} is missing",
+                    path.display(),
+                    n + 1,
+                    e.attribute("id").unwrap_or("?")
+                )
+            })?;
+            v.parse::<f64>().map_err(|_| {
+                format!(
+                    "{}:{}: <tripinfo>: {a}=\"{v}\" is not a number",
+                    path.display(),
+                    n + 1
+                )
+            })
+        };
+        let depart = num("depart")?;
+        let arrival = num("arrival")?;
+        t.vehicles += 1;
+        t.delay_sum += num("timeLoss")? + num("departDelay")?;
+        if depart < 0.0 {
+            t.undeparted += 1;
+        } else {
+            t.departed += 1;
+            if arrival < 0.0 {
+                t.unfinished += 1;
+            } else {
+                t.arrived += 1;
+                t.arrived_duration_sum += num("duration")?;
+            }
+        }
+    }
+    Ok(t)
+}
+
+/// A number as SUMO's option parser reads it: Rust's `Display` for `f64`
+/// writes plain decimals (never an exponent) and drops a trailing `.0`.
+fn fmt_num(v: f64) -> String {
+    format!("{v}")
+}
+
+/// SUMO's input options for the scenario's files: `-n`, `-r`, `-a`.
+///
+/// Files named in `scenario.toml` win; otherwise the folder's `*.net.xml`,
+/// `*.rou.xml` and `*.add.xml`. Detectors that none of the additional files
+/// define (generated ones) are written into `work` as one more additional
+/// file.
+pub fn scenario_files(scenario: &Scenario, work: &Path) -> Result<Vec<String>, BackendError> {
+    let cfg = &scenario.config;
+    let dir = &scenario.dir;
+    let in_dir = |names: &[String]| -> Vec<PathBuf> { names.iter().map(|n| dir.join(n)).collect() };
+    let nets = if cfg.net_file.is_empty() {
+        files_ending(dir, ".net.xml")?
+    } else {
+        in_dir(std::slice::from_ref(&cfg.net_file))
+    };
+    let [net] = nets.as_slice() else {
+        return Err(BackendError::Invalid(format!(
+            "scenario {}: expected one *.net.xml (or net_file in scenario.toml), found {}",
+            dir.display(),
+            nets.len()
+        )));
+    };
+    let routes = if cfg.route_files.is_empty() {
+        files_ending(dir, ".rou.xml")?
+    } else {
+        in_dir(&cfg.route_files)
+    };
+    let mut additionals = if cfg.additional_files.is_empty() {
+        files_ending(dir, ".add.xml")?
+    } else {
+        in_dir(&cfg.additional_files)
+    };
+    for f in std::iter::once(net).chain(&routes).chain(&additionals) {
+        if !f.is_file() {
+            return Err(BackendError::Invalid(format!(
+                "scenario {}: file {} does not exist",
+                dir.display(),
+                f.display()
+            )));
+        }
+    }
+    let defines_loops = additionals.iter().any(|f| {
+        std::fs::read_to_string(f)
+            .map(|t| t.contains("<inductionLoop"))
+            .unwrap_or(false)
+    });
+    if !defines_loops && !scenario.detectors.is_empty() {
+        let path = work.join("greenwave.det.add.xml");
+        write_detectors(&path, scenario)?;
+        additionals.push(path);
+    }
+    let join = |v: &[PathBuf]| {
+        v.iter()
+            .map(|p| p.display().to_string())
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    let mut args = vec!["-n".to_string(), net.display().to_string()];
+    if !routes.is_empty() {
+        args.extend(["-r".to_string(), join(&routes)]);
+    }
+    if !additionals.is_empty() {
+        args.extend(["-a".to_string(), join(&additionals)]);
+    }
+    Ok(args)
+}
+
+fn files_ending(dir: &Path, suffix: &str) -> Result<Vec<PathBuf>, BackendError> {
+    let entries = std::fs::read_dir(dir).map_err(|e| {
+        BackendError::Invalid(format!(
+            "cannot list scenario folder {}: {e}",
+            dir.display()
+        ))
+    })?;
+    let mut v: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.file_name()
+                .and_then(|n| n.to_str())
+                .is_some_and(|n| n.ends_with(suffix))
+        })
+        .collect();
+    v.sort();
+    Ok(v)
+}
+
+/// Writes the scenario's detectors as SUMO `inductionLoop`s. Their own
+/// output goes nowhere: greenwave reads them over TraCI.
+fn write_detectors(path: &Path, scenario: &Scenario) -> Result<(), BackendError> {
+    let mut s = String::from("<additional>\n");
+    for d in &scenario.detectors {
+        let _ = writeln!(
+            s,
+            "    <inductionLoop id=\"{}\" lane=\"{}\" pos=\"{}\" period=\"{}\" file=\"NUL\"/>",
+            xml_escape(&d.id),
+            xml_escape(&d.lane),
+            d.pos,
+            scenario.config.episode_step.max(1.0)
+        );
+    }
+    s.push_str("</additional>\n");
+    std::fs::write(path, s).map_err(|e| {
+        BackendError::Sumo(format!(
+            "cannot write the detector file {}: {e}",
+            path.display()
+        ))
+    })
+}
+
+fn xml_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// Finds SUMO: `$SUMO_BINARY`, else `.venv/bin/sumo` in the repository
+/// (searched upwards from the current folder and from this crate's source
+/// folder), else `sumo` on `PATH`.
+pub fn find_sumo() -> Result<PathBuf, BackendError> {
+    let mut tried = Vec::new();
+    if let Some(b) = std::env::var_os("SUMO_BINARY").filter(|b| !b.is_empty()) {
+        let p = PathBuf::from(b);
+        if p.is_file() {
+            return Ok(p);
+        }
+        return Err(BackendError::Sumo(format!(
+            "SUMO_BINARY={} is not a file",
+            p.display()
+        )));
+    }
+    let starts = [
+        std::env::current_dir().ok(),
+        Some(PathBuf::from(env!("CARGO_MANIFEST_DIR"))),
+    ];
+    for start in starts.into_iter().flatten() {
+        for dir in start.ancestors() {
+            let p = dir.join(".venv/bin/sumo");
+            if p.is_file() {
+                return Ok(p);
+            }
+            tried.push(p.display().to_string());
+            if dir.join(".git").exists() {
+                break;
+            }
+        }
+    }
+    if let Some(path) = std::env::var_os("PATH") {
+        for dir in std::env::split_paths(&path) {
+            let p = dir.join("sumo");
+            if p.is_file() {
+                return Ok(p);
+            }
+        }
+    }
+    tried.push("sumo on PATH".into());
+    Err(BackendError::Sumo(format!(
+        "SUMO not found (set SUMO_BINARY or run scripts/setup-sumo); tried {}",
+        tried.join(", ")
+    )))
+}
+
+/// The `eclipse-sumo` wheel installs `bin/sumo` as a Python script that runs
+/// the real binary as its child. Killing that script would leave SUMO
+/// running, so greenwave runs the real binary, found next to the package.
+pub fn unwrap_python_launcher(binary: &Path) -> PathBuf {
+    let head = std::fs::read(binary)
+        .map(|b| b[..b.len().min(512)].to_vec())
+        .unwrap_or_default();
+    let text = String::from_utf8_lossy(&head);
+    if !(text.starts_with("#!") && text.contains("from sumo import")) {
+        return binary.to_path_buf();
+    }
+    let name = binary
+        .file_name()
+        .map(|n| n.to_os_string())
+        .unwrap_or_else(|| "sumo".into());
+    let venv = binary.parent().and_then(Path::parent);
+    if let Some(lib) = venv.map(|v| v.join("lib")) {
+        if let Ok(entries) = std::fs::read_dir(&lib) {
+            for e in entries.flatten() {
+                let real = e.path().join("site-packages/sumo/bin").join(&name);
+                if real.is_file() {
+                    return real;
+                }
+            }
+        }
+    }
+    binary.to_path_buf()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn data(vehicles: &[(&str, f64, f64)]) -> Value {
+        let mut items = vec![Value::Int(vehicles.len() as i32)];
+        for (id, entry, leave) in vehicles {
+            items.extend([
+                Value::String(id.to_string()),
+                Value::Double(5.0),
+                Value::Double(*entry),
+                Value::Double(*leave),
+                Value::String("car".into()),
+            ]);
+        }
+        Value::Compound(items)
+    }
+
+    #[test]
+    fn reads_detector_step() {
+        let sub = SubscriptionResult {
+            response: id::RESPONSE_SUBSCRIBE_INDUCTIONLOOP_VARIABLE,
+            object_id: "d".into(),
+            vars: vec![
+                (id::LAST_STEP_VEHICLE_DATA, Ok(data(&[("a", 1.0, -1.0)]))),
+                (id::LAST_STEP_MEAN_SPEED, Ok(Value::Double(12.5))),
+                (id::LAST_STEP_OCCUPANCY, Ok(Value::Double(40.0))),
+            ],
+        };
+        let s = read_detector_step(&sub).unwrap();
+        assert_eq!(s.vehicles.len(), 1);
+        assert_eq!(s.vehicles[0].id, "a");
+        assert_eq!(s.mean_speed, 12.5);
+
+        let mut bad = sub.clone();
+        bad.vars[0].1 = Ok(Value::Compound(vec![Value::Int(2)]));
+        assert!(read_detector_step(&bad).is_err());
+    }
+
+    #[test]
+    fn reads_partial_and_complete_tripinfo() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("t.xml");
+        std::fs::write(
+            &p,
+            r#"<tripinfos>
+    <tripinfo id="a" depart="1.00" departDelay="1.00" arrival="11.00" duration="10.00" timeLoss="2.00"/>
+    <tripinfo id="b" depart="2.00" departDelay="0.00" arrival="-1.00" duration="5.00" timeLoss="3.00" vaporized="end"/>
+    <tripinfo id="c" depart="-1.00" departDelay="6.00" arrival="-1.00" duration="-1.00" timeLoss="0.00"/>
+    <tripinfo id="d" depart="3.00" depa"#,
+        )
+        .unwrap();
+        let t = read_tripinfo(&p).unwrap();
+        assert_eq!(
+            (t.departed, t.arrived, t.unfinished, t.undeparted),
+            (2, 1, 1, 1)
+        );
+        assert_eq!(t.mean_travel_time(), 10.0);
+        assert_eq!(t.mean_delay(), (3.0 + 3.0 + 6.0) / 3.0);
+    }
+
+    #[test]
+    fn numbers_for_sumo_options() {
+        assert_eq!(fmt_num(3600.0), "3600");
+        assert_eq!(fmt_num(0.75), "0.75");
+        assert_eq!(fmt_num(1e-7), "0.0000001");
+    }
+}

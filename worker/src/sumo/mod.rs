@@ -1,0 +1,14 @@
+//! The `sumo` backend: Eclipse SUMO driven over TraCI by greenwave's own
+//! client.
+//!
+//! - [`codec`]: TraCI's framing and typed values, pure functions over bytes.
+//! - [`client`]: starting SUMO, the TCP connection, time-outs, and keeping
+//!   the SUMO process from outliving its owner.
+//! - [`backend`]: [`SumoSim`], the [`crate::backend::Simulation`] over SUMO,
+//!   with one TraCI round trip per simulation step.
+
+pub mod backend;
+pub mod client;
+pub mod codec;
+
+pub use backend::{find_sumo, read_tripinfo, SumoOptions, SumoSim, TripInfos};
