@@ -4,3 +4,4 @@
 
 pub mod backend;
 pub mod micro;
+pub mod sumo;
