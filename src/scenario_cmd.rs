@@ -439,3 +439,70 @@ fn write_generated_detectors(name: &str, dir: &Path) -> Result<String> {
         path.file_name().unwrap_or_default().to_string_lossy()
     ))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use zip::write::SimpleFileOptions;
+
+    fn wheel(dir: &Path, entries: &[(&str, &str)]) -> PathBuf {
+        let path = dir.join("sumo_rl-test-py3-none-any.whl");
+        let mut w = zip::ZipWriter::new(fs::File::create(&path).unwrap());
+        for (name, body) in entries {
+            w.start_file(*name, SimpleFileOptions::default()).unwrap();
+            w.write_all(body.as_bytes()).unwrap();
+        }
+        w.finish().unwrap();
+        path
+    }
+
+    #[test]
+    fn extracts_only_the_resco_scenarios_and_replaces_old_copies() {
+        let tmp = tempfile::tempdir().unwrap();
+        let group = tmp.path().join("resco");
+        fs::create_dir_all(group.join("grid4x4")).unwrap();
+        fs::write(group.join("grid4x4").join("stale.xml"), "old").unwrap();
+        let whl = wheel(
+            tmp.path(),
+            &[
+                ("sumo_rl/__init__.py", ""),
+                ("sumo_rl/nets/RESCO/grid4x4/grid4x4.net.xml", "<net/>"),
+                ("sumo_rl/nets/RESCO/cologne1/cologne1.net.xml", "<net/>"),
+                ("sumo_rl/nets/RESCO/cologne1/cologne1.rou.xml", "<routes/>"),
+                ("sumo_rl/nets/other/x.net.xml", "<net/>"),
+            ],
+        );
+        let names = extract_resco(&whl, &group).unwrap();
+        assert_eq!(names, ["cologne1", "grid4x4"]);
+        assert_eq!(
+            fs::read_to_string(group.join("cologne1/cologne1.rou.xml")).unwrap(),
+            "<routes/>"
+        );
+        assert!(group.join("grid4x4/grid4x4.net.xml").is_file());
+        assert!(!group.join("grid4x4/stale.xml").exists());
+        // Only scenario folders are left: the staging folder is gone.
+        let left: Vec<_> = fs::read_dir(&group).unwrap().collect();
+        assert_eq!(left.len(), 2);
+    }
+
+    #[test]
+    fn refuses_entries_that_climb_out_of_the_cache() {
+        let tmp = tempfile::tempdir().unwrap();
+        let group = tmp.path().join("resco");
+        fs::create_dir_all(&group).unwrap();
+        let whl = wheel(tmp.path(), &[("sumo_rl/nets/RESCO/../x.net.xml", "<net/>")]);
+        let err = extract_resco(&whl, &group).unwrap_err().to_string();
+        assert!(err.contains("unsafe entry"), "{err}");
+        assert!(!tmp.path().join("x.net.xml").exists());
+    }
+
+    #[test]
+    fn a_wheel_without_resco_is_an_error() {
+        let tmp = tempfile::tempdir().unwrap();
+        let group = tmp.path().join("resco");
+        fs::create_dir_all(&group).unwrap();
+        let whl = wheel(tmp.path(), &[("sumo_rl/__init__.py", "")]);
+        let err = extract_resco(&whl, &group).unwrap_err().to_string();
+        assert!(err.contains("holds no"), "{err}");
+    }
+}
