@@ -19,7 +19,9 @@ struct NetBuilder {
 
 impl NetBuilder {
     fn new() -> Self {
-        NetBuilder { net: Net::default() }
+        NetBuilder {
+            net: Net::default(),
+        }
     }
 
     fn edge(&mut self, id: &str, function: EdgeFunction, lanes: &[(f64, f64)]) -> usize {
@@ -53,9 +55,20 @@ impl NetBuilder {
     }
 
     /// A connection through its own internal lane, controlled by `tl`.
-    fn connect(&mut self, from: (usize, u32), to: (usize, u32), tl: Option<(usize, u32)>, internal_len: f64, speed: f64) {
+    fn connect(
+        &mut self,
+        from: (usize, u32),
+        to: (usize, u32),
+        tl: Option<(usize, u32)>,
+        internal_len: f64,
+        speed: f64,
+    ) {
         let k = self.net.connections.len();
-        let via_edge = self.edge(&format!(":C_{k}"), EdgeFunction::Internal, &[(internal_len, speed)]);
+        let via_edge = self.edge(
+            &format!(":C_{k}"),
+            EdgeFunction::Internal,
+            &[(internal_len, speed)],
+        );
         let via = self.net.edges[via_edge].lanes[0];
         self.net.connections.push(Connection {
             from_edge: from.0,
@@ -89,8 +102,16 @@ impl NetBuilder {
 fn t_junction(flows: (f64, f64, f64), seed: u64) -> (Scenario, Vec<Departure>) {
     let mut b = NetBuilder::new();
     let speed = 13.89;
-    let inn = b.edge("in", EdgeFunction::Normal, &[(300.0, speed), (300.0, speed)]);
-    let out = b.edge("out", EdgeFunction::Normal, &[(250.0, speed), (250.0, speed)]);
+    let inn = b.edge(
+        "in",
+        EdgeFunction::Normal,
+        &[(300.0, speed), (300.0, speed)],
+    );
+    let out = b.edge(
+        "out",
+        EdgeFunction::Normal,
+        &[(250.0, speed), (250.0, speed)],
+    );
     let down = b.edge("down", EdgeFunction::Normal, &[(150.0, speed)]);
     let north = b.edge("north", EdgeFunction::Normal, &[(200.0, speed)]);
     b.net.tl_logics.push(TlLogic {
@@ -99,10 +120,22 @@ fn t_junction(flows: (f64, f64, f64), seed: u64) -> (Scenario, Vec<Departure>) {
         kind: "static".into(),
         offset: 0.0,
         phases: vec![
-            Phase { duration: 31.0, state: "GGGr".into() },
-            Phase { duration: 4.0, state: "yyyr".into() },
-            Phase { duration: 20.0, state: "rrrG".into() },
-            Phase { duration: 4.0, state: "rrry".into() },
+            Phase {
+                duration: 31.0,
+                state: "GGGr".into(),
+            },
+            Phase {
+                duration: 4.0,
+                state: "yyyr".into(),
+            },
+            Phase {
+                duration: 20.0,
+                state: "rrrG".into(),
+            },
+            Phase {
+                duration: 4.0,
+                state: "rrry".into(),
+            },
         ],
     });
     b.connect((inn, 0), (out, 0), Some((0, 0)), 20.0, speed);
@@ -116,7 +149,11 @@ fn t_junction(flows: (f64, f64, f64), seed: u64) -> (Scenario, Vec<Departure>) {
         id: id.into(),
         vtype: 0,
         route,
-        kind: DemandKind::Flow { begin: 0.0, end: 1800.0, rate: FlowRate::VehsPerHour(1.0) },
+        kind: DemandKind::Flow {
+            begin: 0.0,
+            end: 1800.0,
+            rate: FlowRate::VehsPerHour(1.0),
+        },
         depart_lane: lane,
         depart_speed: DepartSpeed::Max,
         depart_pos: 0.0,
@@ -158,9 +195,13 @@ fn t_junction(flows: (f64, f64, f64), seed: u64) -> (Scenario, Vec<Departure>) {
 
     // Departures: Poisson-like arrivals from a fixed-seed LCG, per flow.
     let mut departures = Vec::new();
-    let mut state = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+    let mut state = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
     let mut next_u = || {
-        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((state >> 11) as f64) / ((1u64 << 53) as f64)
     };
     for (item, vph) in [(0usize, flows.0), (1, flows.1), (2, flows.2)] {
@@ -241,9 +282,15 @@ fn synthetic_conserves_vehicles_and_obeys_signals() {
     let mut sim = MicroSim::with_departures(&sc, 1, deps).unwrap();
     let (summary, series) = run(&mut sim, &sc, |_, _| {}, true);
     let s: common::measures::TripSummary = serde_json::from_str(&summary).unwrap();
-    assert_eq!(s.vehicles_inserted, s.vehicles_arrived + s.vehicles_unfinished);
+    assert_eq!(
+        s.vehicles_inserted,
+        s.vehicles_arrived + s.vehicles_unfinished
+    );
     assert_eq!(n_due, s.vehicles_inserted + s.vehicles_waiting);
-    assert!(s.vehicles_arrived > n_due * 8 / 10, "most vehicles arrive: {s:?}");
+    assert!(
+        s.vehicles_arrived > n_due * 8 / 10,
+        "most vehicles arrive: {s:?}"
+    );
     let c = sim.crossings();
     assert_eq!(c.red, 0, "a vehicle crossed on red: {c:?}");
     assert!(c.green > 0);
@@ -262,12 +309,19 @@ fn synthetic_conserves_vehicles_and_obeys_signals() {
 fn free_flow_travel_time_matches_the_speed_limit() {
     // One vehicle, green all the way: travel time close to length / speed.
     let (mut sc, _) = t_junction((0.0, 0.0, 0.0), 1);
-    sc.net.tl_logics[0].phases = vec![Phase { duration: 100.0, state: "GGGG".into() }];
+    sc.net.tl_logics[0].phases = vec![Phase {
+        duration: 100.0,
+        state: "GGGG".into(),
+    }];
     for vt in &mut sc.demand.vtypes {
         vt.speed_dev = 0.0;
         vt.sigma = 0.0;
     }
-    let deps = vec![Departure { id: "main.0".into(), depart: 10.0, item: 0 }];
+    let deps = vec![Departure {
+        id: "main.0".into(),
+        depart: 10.0,
+        item: 0,
+    }];
     let mut sim = MicroSim::with_departures(&sc, 1, deps).unwrap();
     sim.advance_to(200.0).unwrap();
     let s = sim.summary().unwrap();
@@ -286,16 +340,25 @@ fn free_flow_travel_time_matches_the_speed_limit() {
 fn red_light_holds_traffic() {
     // The main road never gets green: no vehicle from `in` may pass.
     let (mut sc, deps) = t_junction((600.0, 0.0, 0.0), 3);
-    sc.net.tl_logics[0].phases = vec![Phase { duration: 60.0, state: "rrrG".into() }];
+    sc.net.tl_logics[0].phases = vec![Phase {
+        duration: 60.0,
+        state: "rrrG".into(),
+    }];
     let mut sim = MicroSim::with_departures(&sc, 5, deps).unwrap();
     let (summary, series) = run(&mut sim, &sc, |_, _| {}, true);
     let s: common::measures::TripSummary = serde_json::from_str(&summary).unwrap();
     assert_eq!(s.vehicles_arrived, 0);
     assert_eq!(sim.crossings().green + sim.crossings().red, 0);
-    assert!(s.vehicles_waiting > 0, "the queue spills back to insertion: {s:?}");
+    assert!(
+        s.vehicles_waiting > 0,
+        "the queue spills back to insertion: {s:?}"
+    );
     // The loops before the stop line see a standing queue.
     let last = series.last().unwrap();
-    assert!(last[0].occupancy > 0.5 || last[1].occupancy > 0.5, "{last:?}");
+    assert!(
+        last[0].occupancy > 0.5 || last[1].occupancy > 0.5,
+        "{last:?}"
+    );
 }
 
 fn own_durations_every_step_change_nothing(sc: &Scenario, make: &dyn Fn() -> MicroSim) {
@@ -314,7 +377,11 @@ fn own_durations_every_step_change_nothing(sc: &Scenario, make: &dyn Fn() -> Mic
         },
         false,
     );
-    assert_eq!(base, with_own, "{}: own durations changed the outcome", sc.config.name);
+    assert_eq!(
+        base, with_own,
+        "{}: own durations changed the outcome",
+        sc.config.name
+    );
 
     // Shifting time between phases changes what vehicles experience.
     let mut changed = make();
@@ -331,13 +398,19 @@ fn own_durations_every_step_change_nothing(sc: &Scenario, make: &dyn Fn() -> Mic
         },
         false,
     );
-    assert_ne!(base.1, other.1, "{}: new durations changed nothing", sc.config.name);
+    assert_ne!(
+        base.1, other.1,
+        "{}: new durations changed nothing",
+        sc.config.name
+    );
 }
 
 #[test]
 fn synthetic_phase_durations() {
     let (sc, deps) = synthetic();
-    own_durations_every_step_change_nothing(&sc, &|| MicroSim::with_departures(&sc, 9, deps.clone()).unwrap());
+    own_durations_every_step_change_nothing(&sc, &|| {
+        MicroSim::with_departures(&sc, 9, deps.clone()).unwrap()
+    });
 }
 
 #[test]
@@ -345,7 +418,9 @@ fn bad_phase_durations_are_rejected() {
     let (sc, deps) = synthetic();
     let mut sim = MicroSim::with_departures(&sc, 9, deps).unwrap();
     assert!(sim.set_phase_durations(0, &[10.0, 4.0]).is_err());
-    assert!(sim.set_phase_durations(0, &[10.0, f64::NAN, 1.0, 1.0]).is_err());
+    assert!(sim
+        .set_phase_durations(0, &[10.0, f64::NAN, 1.0, 1.0])
+        .is_err());
     assert!(sim.set_phase_durations(3, &[10.0, 4.0, 1.0, 1.0]).is_err());
 }
 
@@ -355,12 +430,20 @@ fn disconnected_route_is_an_error_that_names_the_edges() {
     let down = sc.net.edge("down").unwrap();
     let north = sc.net.edge("north").unwrap();
     sc.demand.items[0].route = vec![north, down];
-    let err = MicroSim::with_departures(&sc, 1, deps).err().expect("rejected").to_string();
-    assert!(err.contains("north") && err.contains("down") && err.contains("main"), "{err}");
+    let err = MicroSim::with_departures(&sc, 1, deps)
+        .err()
+        .expect("rejected")
+        .to_string();
+    assert!(
+        err.contains("north") && err.contains("down") && err.contains("main"),
+        "{err}"
+    );
 }
 
 fn shipped(name: &str) -> Option<Scenario> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios").join(name);
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../scenarios")
+        .join(name);
     if !dir.join("scenario.toml").is_file() {
         eprintln!("skipping: {} is not there", dir.display());
         return None;
@@ -380,19 +463,29 @@ fn shipped_scenario_checks(name: &str) {
     let rb = run(&mut b, &sc, |_, _| {}, false);
     assert_eq!(ra, rb, "{name}: two runs with one seed differ");
     let s: common::measures::TripSummary = serde_json::from_str(&ra.0).unwrap();
-    assert_eq!(s.vehicles_inserted, s.vehicles_arrived + s.vehicles_unfinished, "{name}: {s:?}");
-    assert_eq!(n_due, s.vehicles_inserted + s.vehicles_waiting, "{name}: {s:?}");
+    assert_eq!(
+        s.vehicles_inserted,
+        s.vehicles_arrived + s.vehicles_unfinished,
+        "{name}: {s:?}"
+    );
+    assert_eq!(
+        n_due,
+        s.vehicles_inserted + s.vehicles_waiting,
+        "{name}: {s:?}"
+    );
     assert!(s.vehicles_arrived > 0, "{name}: {s:?}");
     assert_eq!(a.crossings().red, 0, "{name}: crossed on red");
-    let counts: HashMap<usize, u32> = ra
-        .1
-        .iter()
-        .flat_map(|iv| iv.iter().enumerate().map(|(i, d)| (i, d.count)))
-        .fold(HashMap::new(), |mut m, (i, c)| {
-            *m.entry(i).or_default() += c;
-            m
-        });
-    assert!(counts.values().any(|&c| c > 0), "{name}: no detector counted anything");
+    let counts: HashMap<usize, u32> =
+        ra.1.iter()
+            .flat_map(|iv| iv.iter().enumerate().map(|(i, d)| (i, d.count)))
+            .fold(HashMap::new(), |mut m, (i, c)| {
+                *m.entry(i).or_default() += c;
+                m
+            });
+    assert!(
+        counts.values().any(|&c| c > 0),
+        "{name}: no detector counted anything"
+    );
     own_durations_every_step_change_nothing(&sc, &|| MicroSim::new(&sc, 11).unwrap());
 }
 

@@ -43,7 +43,8 @@ impl Krauss {
         let b = self.decel * dt;
         let t = headway;
         let s = dt;
-        let n = (0.5 - (t + (s * s + 4.0 * (s * (2.0 * g / b - t) + t * t)).sqrt() * -0.5) / s).floor();
+        let n =
+            (0.5 - (t + (s * s + 4.0 * (s * (2.0 * g / b - t) + t * t)).sqrt() * -0.5) / s).floor();
         let h = 0.5 * n * (n - 1.0) * b * s + n * b * t;
         let r = (g - h) / (n * s + t);
         (n * b + r).max(0.0)
@@ -59,7 +60,14 @@ impl Krauss {
 
     /// SUMO's `maximumSafeFollowSpeed`, with its emergency-braking correction.
     #[inline]
-    pub fn safe_follow_speed(&self, gap: f64, speed: f64, leader_speed: f64, leader_decel: f64, dt: f64) -> f64 {
+    pub fn safe_follow_speed(
+        &self,
+        gap: f64,
+        speed: f64,
+        leader_speed: f64,
+        leader_decel: f64,
+        dt: f64,
+    ) -> f64 {
         let mut x = self.safe_stop_speed(
             gap + Self::brake_gap(leader_speed, self.decel.max(leader_decel), dt),
             self.tau,
@@ -79,7 +87,13 @@ impl Krauss {
     }
 
     /// SUMO's `calculateEmergencyDeceleration`.
-    fn emergency_deceleration(&self, gap: f64, speed: f64, leader_speed: f64, leader_decel: f64) -> f64 {
+    fn emergency_deceleration(
+        &self,
+        gap: f64,
+        speed: f64,
+        leader_speed: f64,
+        leader_decel: f64,
+    ) -> f64 {
         let leader_brake = 0.5 * leader_speed * leader_speed / leader_decel;
         let b1 = 0.5 * speed * speed / (gap + leader_brake);
         if b1 <= leader_decel {
@@ -94,7 +108,15 @@ impl Krauss {
 
     /// Krauss's follow speed: safe speed capped by what the vehicle can reach.
     #[inline]
-    pub fn follow_speed(&self, speed: f64, gap: f64, leader_speed: f64, leader_decel: f64, max_speed: f64, dt: f64) -> f64 {
+    pub fn follow_speed(
+        &self,
+        speed: f64,
+        gap: f64,
+        leader_speed: f64,
+        leader_decel: f64,
+        max_speed: f64,
+        dt: f64,
+    ) -> f64 {
         self.safe_follow_speed(gap, speed, leader_speed, leader_decel, dt)
             .min(self.max_next_speed(speed, max_speed, dt))
     }
@@ -110,7 +132,15 @@ impl Krauss {
     /// Braking below the comfortable bound is allowed down to `v_pos`, so a
     /// vehicle that must stop (red light, leader) always does.
     #[inline]
-    pub fn finalize_speed(&self, speed: f64, v_pos: f64, lane_max: f64, type_max: f64, dt: f64, u: f64) -> f64 {
+    pub fn finalize_speed(
+        &self,
+        speed: f64,
+        v_pos: f64,
+        lane_max: f64,
+        type_max: f64,
+        dt: f64,
+        u: f64,
+    ) -> f64 {
         let v_min_normal = (speed - self.decel * dt).max(0.0);
         let v_min = v_min_normal.min(v_pos.max(0.0));
         let v_max = lane_max

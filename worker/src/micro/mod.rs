@@ -380,8 +380,30 @@ impl MicroSim {
             .iter()
             .flatten()
             .map(|&v| {
-                let veh = self.vehicles[v as usize].as_ref().expect("listed slot is live");
+                let veh = self.vehicles[v as usize]
+                    .as_ref()
+                    .expect("listed slot is live");
                 self.departures[veh.departure as usize].id.as_str()
+            })
+            .collect()
+    }
+
+    /// The vehicles on `lane` (index into `Net::lanes`), back first, as
+    /// (id, front position in m, speed in m/s). For tests and inspection.
+    pub fn vehicles_on_lane(&self, lane: usize) -> Vec<(&str, f64, f64)> {
+        self.lane_veh
+            .get(lane)
+            .into_iter()
+            .flatten()
+            .map(|&v| {
+                let veh = self.vehicles[v as usize]
+                    .as_ref()
+                    .expect("listed slot is live");
+                (
+                    self.departures[veh.departure as usize].id.as_str(),
+                    veh.pos,
+                    veh.speed,
+                )
             })
             .collect()
     }
@@ -402,7 +424,10 @@ impl MicroSim {
                 }
                 seen[v as usize] = true;
                 if veh.lane as usize != lane {
-                    return Err(format!("vehicle slot {v} is listed on lane #{lane} but says {}", veh.lane));
+                    return Err(format!(
+                        "vehicle slot {v} is listed on lane #{lane} but says {}",
+                        veh.lane
+                    ));
                 }
                 brutto += veh.brutto();
                 if k + 1 < list.len() {
@@ -420,7 +445,10 @@ impl MicroSim {
                 }
             }
             if (brutto - self.lane_brutto[lane]).abs() > 1e-6 {
-                return Err(format!("lane #{lane}: occupancy bookkeeping {} != {brutto}", self.lane_brutto[lane]));
+                return Err(format!(
+                    "lane #{lane}: occupancy bookkeeping {} != {brutto}",
+                    self.lane_brutto[lane]
+                ));
             }
         }
         for (i, v) in self.vehicles.iter().enumerate() {
@@ -493,7 +521,8 @@ impl MicroSim {
                 && after.is_none_or(|a| self.net.leads_to(to, a));
             let occ = self.lane_brutto[to as usize] + self.incoming_brutto[to as usize];
             let key = (good, occ);
-            if best == NONE || (key.0 && !best_key.0) || (key.0 == best_key.0 && key.1 < best_key.1) {
+            if best == NONE || (key.0 && !best_key.0) || (key.0 == best_key.0 && key.1 < best_key.1)
+            {
                 best = k as u32;
                 best_key = key;
             }
@@ -509,7 +538,10 @@ impl MicroSim {
         for list in &self.lane_veh {
             for &v in list {
                 let veh = self.vehicles[v as usize].as_ref().expect("live");
-                if veh.link == NONE && !self.net.lanes[veh.lane as usize].internal && veh.route_idx + 1 < veh.route_len {
+                if veh.link == NONE
+                    && !self.net.lanes[veh.lane as usize].internal
+                    && veh.route_idx + 1 < veh.route_len
+                {
                     todo.push(v);
                 }
             }
@@ -518,7 +550,9 @@ impl MicroSim {
             let veh = self.vehicles[v as usize].as_ref().expect("live");
             let lane = veh.lane;
             let info = &self.net.lanes[lane as usize];
-            let next = self.route_edge(veh, veh.route_idx + 1).expect("not on the last edge");
+            let next = self
+                .route_edge(veh, veh.route_idx + 1)
+                .expect("not on the last edge");
             let edge_lanes = &self.net.edge_lanes[info.edge as usize];
             // Nearest lane with a link to the next edge.
             let mut target_idx: Option<u32> = None;
@@ -532,8 +566,14 @@ impl MicroSim {
                 }
             }
             let Some(t) = target_idx else { continue };
-            let step_to = if t > info.index { info.index + 1 } else { info.index - 1 };
-            let Some(&target) = edge_lanes.get(step_to as usize) else { continue };
+            let step_to = if t > info.index {
+                info.index + 1
+            } else {
+                info.index - 1
+            };
+            let Some(&target) = edge_lanes.get(step_to as usize) else {
+                continue;
+            };
             if !self.net.lanes[target as usize].allows {
                 continue;
             }
@@ -547,7 +587,10 @@ impl MicroSim {
             let pos = veh.pos;
             let brutto = veh.brutto();
             let list = &mut self.lane_veh[lane as usize];
-            let at = list.iter().position(|&x| x == v).expect("vehicle is on its lane");
+            let at = list
+                .iter()
+                .position(|&x| x == v)
+                .expect("vehicle is on its lane");
             list.remove(at);
             self.lane_brutto[lane as usize] -= brutto;
             self.place_on_lane(v, target, pos);
@@ -565,21 +608,49 @@ impl MicroSim {
     /// and the new follower keep a safe gap.
     fn gap_allows(&self, veh: &Vehicle, target: u32) -> bool {
         let list = &self.lane_veh[target as usize];
-        let at = list.partition_point(|&x| self.vehicles[x as usize].as_ref().expect("live").pos < veh.pos);
+        let at = list
+            .partition_point(|&x| self.vehicles[x as usize].as_ref().expect("live").pos < veh.pos);
         if let Some(&l) = list.get(at) {
             let leader = self.vehicles[l as usize].as_ref().expect("live");
             let gap = leader.pos - leader.length - veh.pos - veh.min_gap;
-            if gap < 0.0 || veh.speed > veh.cf.safe_follow_speed(gap, veh.speed, leader.speed, leader.cf.decel, self.dt) {
+            if gap < 0.0
+                || veh.speed
+                    > veh.cf.safe_follow_speed(
+                        gap,
+                        veh.speed,
+                        leader.speed,
+                        leader.cf.decel,
+                        self.dt,
+                    )
+            {
                 return false;
             }
         }
+        let follower_ok = |follower: &Vehicle, gap: f64| {
+            gap >= 0.0
+                && follower.speed
+                    <= follower.cf.safe_follow_speed(
+                        gap,
+                        follower.speed,
+                        veh.speed,
+                        veh.cf.decel,
+                        self.dt,
+                    )
+        };
         if at > 0 {
             let follower = self.vehicles[list[at - 1] as usize].as_ref().expect("live");
-            let gap = veh.pos - veh.length - follower.pos - follower.min_gap;
-            if gap < 0.0
-                || follower.speed > follower.cf.safe_follow_speed(gap, follower.speed, veh.speed, veh.cf.decel, self.dt)
-            {
-                return false;
+            return follower_ok(
+                follower,
+                veh.pos - veh.length - follower.pos - follower.min_gap,
+            );
+        }
+        // No follower on the lane yet: the vehicles about to enter it are followers too.
+        let info = &self.net.lanes[target as usize];
+        for &f in &self.net.feeders[info.feeders_start as usize..info.feeders_end as usize] {
+            if let Some((d, other)) = self.merge_candidate(f) {
+                if !follower_ok(other, veh.pos - veh.length + d - other.min_gap) {
+                    return false;
+                }
             }
         }
         true
@@ -612,7 +683,8 @@ impl MicroSim {
         let y = (((b + 2.0 * v) * (b + 2.0 * v) + 8.0 * b * seen).sqrt() - b) * 0.5 - v;
         let y = (y / b).max(0.0);
         let y_full = y.floor();
-        let exact = (y_full * y_full + y_full) * 0.5 * b + y_full * v + if y > y_full { v } else { 0.0 };
+        let exact =
+            (y_full * y_full + y_full) * 0.5 * b + y_full * v + if y > y_full { v } else { 0.0 };
         (seen - exact).max(0.0) / dt / (y_full + 1.0) + y_full * cf.decel * dt + max_speed
     }
 
@@ -667,23 +739,37 @@ impl MicroSim {
                 let mut v_pos = veh.cf.max_next_speed(veh.speed, lane_max, dt);
                 let dist = length - veh.pos;
                 let last_edge = !info.internal && veh.route_idx + 1 >= veh.route_len;
-                let horizon = veh.speed * veh.speed / (2.0 * veh.cf.decel) + veh.speed * veh.cf.tau + LOOKAHEAD_SLACK;
+                let horizon = veh.speed * veh.speed / (2.0 * veh.cf.decel)
+                    + veh.speed * veh.cf.tau
+                    + LOOKAHEAD_SLACK;
                 if k + 1 < n {
-                    let leader = self.vehicles[self.lane_veh[lane][k + 1] as usize].as_ref().expect("live");
+                    let leader = self.vehicles[self.lane_veh[lane][k + 1] as usize]
+                        .as_ref()
+                        .expect("live");
                     let gap = leader.pos - leader.length - veh.pos - veh.min_gap;
-                    v_pos = v_pos.min(veh.cf.follow_speed(veh.speed, gap, leader.speed, leader.cf.decel, lane_max, dt));
+                    v_pos = v_pos.min(veh.cf.follow_speed(
+                        veh.speed,
+                        gap,
+                        leader.speed,
+                        leader.cf.decel,
+                        lane_max,
+                        dt,
+                    ));
                 }
                 if !last_edge && dist < horizon {
                     let stop = !info.internal && self.must_stop(veh, dist);
                     if stop {
                         v_pos = v_pos.min(veh.cf.stop_speed(veh.speed, dist, lane_max, dt));
                     } else {
-                        v_pos = v_pos.min(self.look_ahead(veh, lane as u32, dist, horizon, k + 1 == n));
+                        v_pos =
+                            v_pos.min(self.look_ahead(veh, lane as u32, dist, horizon, k + 1 == n));
                     }
                 }
                 let mut rng = veh.rng;
                 let u = uniform(&mut rng);
-                let next = veh.cf.finalize_speed(veh.speed, v_pos, lane_max, veh.type_max, dt, u);
+                let next = veh
+                    .cf
+                    .finalize_speed(veh.speed, v_pos, lane_max, veh.type_max, dt, u);
                 self.vnext[v as usize] = next;
                 self.vehicles[v as usize].as_mut().expect("live").rng = rng;
             }
@@ -691,27 +777,38 @@ impl MicroSim {
     }
 
     /// Speed bound from the lanes beyond the current one: their speed limits,
-    /// their last vehicles (only for the lane's front vehicle, whose leader
-    /// is there), and vehicles merging from other internal lanes.
+    /// their last vehicles and vehicles merging from other links into the
+    /// same lane (both only for the lane's front vehicle; the others follow
+    /// their leader on the lane).
     fn look_ahead(&self, veh: &Vehicle, lane: u32, dist: f64, horizon: f64, front: bool) -> f64 {
         let dt = self.dt;
         let link = &self.net.links[veh.link as usize];
         let info = &self.net.lanes[lane as usize];
-        let mut k = if info.internal { veh.chain as usize + 1 } else { 0 };
+        let mut k = if info.internal {
+            veh.chain as usize + 1
+        } else {
+            0
+        };
         let mut seen = dist;
         let mut bound = f64::INFINITY;
-        if info.internal && k == link.n_via as usize && front {
-            bound = bound.min(self.merge_bound(veh, lane, dist));
-        }
         loop {
             let next = link.lane_at(k);
             let next_max = self.lane_max(veh, next);
             bound = bound.min(Self::free_speed(&veh.cf, seen, next_max, dt));
             if front {
+                if next == link.to_lane {
+                    bound = bound.min(self.merge_bound(veh, seen));
+                }
                 if let Some(&l) = self.lane_veh[next as usize].first() {
                     let leader = self.vehicles[l as usize].as_ref().expect("live");
                     let gap = seen + leader.pos - leader.length - veh.min_gap;
-                    bound = bound.min(veh.cf.safe_follow_speed(gap, veh.speed, leader.speed, leader.cf.decel, dt));
+                    bound = bound.min(veh.cf.safe_follow_speed(
+                        gap,
+                        veh.speed,
+                        leader.speed,
+                        leader.cf.decel,
+                        dt,
+                    ));
                     break;
                 }
             }
@@ -727,25 +824,56 @@ impl MicroSim {
         bound
     }
 
-    /// A vehicle about to leave a junction yields to the vehicle nearer the
-    /// same arrival lane on another internal lane (ties: lower lane index first).
-    fn merge_bound(&self, veh: &Vehicle, lane: u32, dist: f64) -> f64 {
-        let link = &self.net.links[veh.link as usize];
-        let to = &self.net.lanes[link.to_lane as usize];
+    /// Vehicles of different links that end on the same lane enter it in the
+    /// order of their distance to it (ties: lower link index first); `dist` is
+    /// this vehicle's distance to the lane's start.
+    fn merge_bound(&self, veh: &Vehicle, dist: f64) -> f64 {
+        let own = veh.link;
+        let to = &self.net.lanes[self.net.links[own as usize].to_lane as usize];
         let mut bound = f64::INFINITY;
+        if to.feeders_end - to.feeders_start < 2 {
+            return bound;
+        }
         for &f in &self.net.feeders[to.feeders_start as usize..to.feeders_end as usize] {
-            if f == lane {
+            if f == own {
                 continue;
             }
-            let Some(&o) = self.lane_veh[f as usize].last() else { continue };
-            let other = self.vehicles[o as usize].as_ref().expect("live");
-            let other_dist = self.net.lanes[f as usize].length - other.pos;
-            if other_dist < dist || (other_dist == dist && f < lane) {
+            let Some((other_dist, other)) = self.merge_candidate(f) else {
+                continue;
+            };
+            if other_dist < dist || (other_dist == dist && f < own) {
                 let gap = dist - other_dist - other.length - veh.min_gap;
-                bound = bound.min(veh.cf.safe_follow_speed(gap, veh.speed, other.speed, other.cf.decel, self.dt));
+                bound = bound.min(veh.cf.safe_follow_speed(
+                    gap,
+                    veh.speed,
+                    other.speed,
+                    other.cf.decel,
+                    self.dt,
+                ));
             }
         }
         bound
+    }
+
+    /// The vehicle of link `li` nearest its arrival lane, with its distance to
+    /// it: the front vehicle inside the junction, else the approach lane's
+    /// front vehicle if it takes this link and will not stop at the line.
+    fn merge_candidate(&self, li: u32) -> Option<(f64, &Vehicle)> {
+        let link = &self.net.links[li as usize];
+        let mut after = 0.0;
+        for k in (0..link.n_via as usize).rev() {
+            let lane = link.via[k] as usize;
+            if let Some(&v) = self.lane_veh[lane].last() {
+                let veh = self.vehicles[v as usize].as_ref().expect("live");
+                return Some((self.net.lanes[lane].length - veh.pos + after, veh));
+            }
+            after += self.net.lanes[lane].length;
+        }
+        let from = link.from_lane as usize;
+        let &v = self.lane_veh[from].last()?;
+        let veh = self.vehicles[v as usize].as_ref().expect("live");
+        let dist = self.net.lanes[from].length - veh.pos;
+        (veh.link == li && !self.must_stop(veh, dist)).then_some((dist + after, veh))
     }
 
     /// Apply the planned speeds: move, account, pass detectors, change lanes
@@ -758,7 +886,10 @@ impl MicroSim {
             if n == 0 {
                 continue;
             }
-            let (ds, de) = (self.net.lanes[lane].dets_start as usize, self.net.lanes[lane].dets_end as usize);
+            let (ds, de) = (
+                self.net.lanes[lane].dets_start as usize,
+                self.net.lanes[lane].dets_end as usize,
+            );
             let lane_speed = self.net.lanes[lane].speed;
             for k in 0..n {
                 let v = self.lane_veh[lane][k];
@@ -811,7 +942,8 @@ impl MicroSim {
                 if veh.pos < veh.length && veh.prev_lane != NONE {
                     let prev = &self.net.lanes[veh.prev_lane as usize];
                     let back = prev.length - (veh.length - veh.pos);
-                    for &d in &self.net.lane_dets[prev.dets_start as usize..prev.dets_end as usize] {
+                    for &d in &self.net.lane_dets[prev.dets_start as usize..prev.dets_end as usize]
+                    {
                         if back <= self.net.det_pos[d as usize] {
                             self.detectors[d as usize].occupied += dt;
                         }
@@ -967,7 +1099,10 @@ impl MicroSim {
                     }
                     let good = next_edge.is_none_or(|n| self.net.leads_to(l, n));
                     let key = (good, room(l));
-                    if best == NONE || (key.0 && !best_key.0) || (key.0 == best_key.0 && key.1 > best_key.1) {
+                    if best == NONE
+                        || (key.0 && !best_key.0)
+                        || (key.0 == best_key.0 && key.1 > best_key.1)
+                    {
                         best = l;
                         best_key = key;
                     }
@@ -984,7 +1119,8 @@ impl MicroSim {
         let lane_max = (self.net.lanes[lane as usize].speed * speed_factor).min(type_max);
 
         let list = &self.lane_veh[lane as usize];
-        let at = list.partition_point(|&x| self.vehicles[x as usize].as_ref().expect("live").pos < pos);
+        let at =
+            list.partition_point(|&x| self.vehicles[x as usize].as_ref().expect("live").pos < pos);
         let mut safe = lane_max;
         if let Some(&l) = list.get(at) {
             let leader = self.vehicles[l as usize].as_ref().expect("live");
@@ -1086,11 +1222,21 @@ impl Simulation for MicroSim {
             .iter()
             .map(|a| DetectorInterval {
                 count: a.count,
-                mean_speed: if a.count > 0 { a.speed_sum / a.count as f64 } else { 0.0 },
-                occupancy: if span > 0.0 { (a.occupied / span).clamp(0.0, 1.0) } else { 0.0 },
+                mean_speed: if a.count > 0 {
+                    a.speed_sum / a.count as f64
+                } else {
+                    0.0
+                },
+                occupancy: if span > 0.0 {
+                    (a.occupied / span).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                },
             })
             .collect();
-        self.detectors.iter_mut().for_each(|a| *a = DetectorAcc::default());
+        self.detectors
+            .iter_mut()
+            .for_each(|a| *a = DetectorAcc::default());
         self.det_interval_start = now;
         Ok(out)
     }
@@ -1158,7 +1304,11 @@ impl Simulation for MicroSim {
             vehicles_arrived: self.arrived,
             vehicles_unfinished: unfinished,
             vehicles_waiting: waiting,
-            mean_travel_time_s: if self.arrived > 0 { self.sum_duration / self.arrived as f64 } else { 0.0 },
+            mean_travel_time_s: if self.arrived > 0 {
+                self.sum_duration / self.arrived as f64
+            } else {
+                0.0
+            },
             mean_delay_s: if n > 0 { delay / n as f64 } else { 0.0 },
             vehicle_steps: self.vehicle_steps,
         })

@@ -37,8 +37,8 @@ pub struct LaneInfo {
     /// Detectors on this lane: `lane_dets[dets_start..dets_end]`.
     pub dets_start: u32,
     pub dets_end: u32,
-    /// For a normal lane: the last internal lanes of the links ending here,
-    /// `feeders[feeders_start..feeders_end]`; vehicles on them merge in order.
+    /// For a normal lane: the links ending here (indices into `links`),
+    /// `feeders[feeders_start..feeders_end]`; their vehicles merge in order.
     pub feeders_start: u32,
     pub feeders_end: u32,
 }
@@ -46,6 +46,8 @@ pub struct LaneInfo {
 /// One way out of a normal lane: a connection and the internal lanes it uses.
 #[derive(Debug, Clone, Copy)]
 pub struct Link {
+    /// The normal lane the link leaves from (index into `Net::lanes`).
+    pub from_lane: u32,
     /// The edge this link leads to (index into `Net::edges`).
     pub to_edge: u32,
     /// The lane it ends on (index into `Net::lanes`).
@@ -84,7 +86,7 @@ pub struct Network {
     pub lane_dets: Vec<u32>,
     /// Detector positions, indexed like `Scenario::detectors`.
     pub det_pos: Vec<f64>,
-    /// Internal lanes grouped by the normal lane they feed.
+    /// Links grouped by the normal lane they end on.
     pub feeders: Vec<u32>,
     /// Lanes (indices into `lanes`) of each edge, rightmost first.
     pub edge_lanes: Vec<Vec<u32>>,
@@ -148,13 +150,18 @@ impl Network {
             let from = lane_of(c.from_edge, c.from_lane, "a connection")?;
             let to = lane_of(c.to_edge, c.to_lane, "a connection")?;
             let mut link = Link {
+                from_lane: from,
                 to_edge: c.to_edge as u32,
                 to_lane: to,
                 via: [NONE; MAX_VIA],
                 n_via: 0,
                 tl: c.tl.map_or(NONE, |t| t as u32),
                 link_index: c.link_index.unwrap_or(0),
-                state: if c.state.is_ascii() { c.state as u8 } else { b'M' },
+                state: if c.state.is_ascii() {
+                    c.state as u8
+                } else {
+                    b'M'
+                },
             };
             if let (Some(t), Some(k)) = (c.tl, c.link_index) {
                 let logic = &net.tl_logics[t];
@@ -193,14 +200,8 @@ impl Network {
         }
 
         let mut feeders_by: Vec<Vec<u32>> = vec![Vec::new(); lanes.len()];
-        for link in &links {
-            if link.n_via > 0 {
-                let last = link.via[link.n_via as usize - 1];
-                let f = &mut feeders_by[link.to_lane as usize];
-                if !f.contains(&last) {
-                    f.push(last);
-                }
-            }
+        for (k, link) in links.iter().enumerate() {
+            feeders_by[link.to_lane as usize].push(k as u32);
         }
         let mut feeders = Vec::new();
         for (l, fs) in feeders_by.into_iter().enumerate() {
