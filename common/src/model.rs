@@ -150,10 +150,13 @@ pub struct Phase {
 }
 
 impl Phase {
-    /// Phases greenwave adjusts: longer than 2 s and showing at least one green.
-    /// Yellow and all-red inter-phases keep their duration.
+    /// Phases greenwave adjusts: longer than 2 s, showing at least one green
+    /// and no yellow. Inter-phases (yellow, all-red, and the yellow phases
+    /// of real-city programs that keep some links green) keep their duration.
     pub fn is_controlled(&self) -> bool {
-        self.duration > 2.0 && self.state.chars().any(|c| c == 'G' || c == 'g')
+        self.duration > 2.0
+            && self.state.chars().any(|c| c == 'G' || c == 'g')
+            && !self.state.chars().any(|c| c == 'y' || c == 'Y')
     }
 }
 
