@@ -67,7 +67,9 @@ struct DetectorState {
     count: u32,
     /// Σ over counted vehicles of the speed measured when they were counted.
     speed_sum: f64,
-    /// Σ over steps of the occupied fraction of the step.
+    /// Σ over steps of the occupied fraction of the step (from the vehicles'
+    /// entry and leave times; SUMO's last-step occupancy rounds differently
+    /// from its own interval output).
     occupancy_sum: f64,
     steps: u32,
 }
@@ -110,6 +112,8 @@ pub struct SumoSim {
     arrived: u64,
     loaded: u64,
     vehicle_steps: u64,
+    /// TraCI round trips so far: the cost measure of this backend.
+    round_trips: u64,
     /// The final measures, read once SUMO closed at the scenario's end.
     final_summary: Option<TripSummary>,
     /// Set by the first failure: the simulation cannot go on after one.
@@ -180,6 +184,7 @@ impl SumoSim {
             arrived: 0,
             loaded: 0,
             vehicle_steps: 0,
+            round_trips: 0,
             final_summary: None,
             failed: None,
         };
@@ -245,7 +250,9 @@ impl SumoSim {
                 .map(String::from),
             );
             args.extend(opts.extra_args.iter().cloned());
-            let mut process = SumoProcess::spawn(&binary, &args, &log).map_err(sumo_err)?;
+            let home = sumo_home_for(&binary);
+            let mut process =
+                SumoProcess::spawn(&binary, &args, &log, home.as_deref()).map_err(sumo_err)?;
             let addr = SocketAddr::from((Ipv4Addr::LOCALHOST, port));
             match Connection::connect(addr, opts.start_timeout, opts.io_timeout, || {
                 process.check_alive()
@@ -289,6 +296,7 @@ impl SumoSim {
     fn setup(&mut self, scenario: &Scenario) -> Result<(), BackendError> {
         let context = format!("scenario {}", self.scenario_name);
         let result = self.conn_mut()?.handshake();
+        self.round_trips += 1;
         let (_api, _name) = result.map_err(|e| self.fail(e))?;
 
         let mut req = Request::new();
@@ -383,12 +391,13 @@ impl SumoSim {
 
     fn exchange(&mut self, req: &Request, during: &str) -> Result<Vec<Answer>, BackendError> {
         let result = self.conn_mut()?.exchange(req, during);
+        self.round_trips += 1;
         result.map_err(|e| self.fail(e))
     }
 
     /// Round trips so far (a test and benchmark figure).
     pub fn round_trips(&self) -> u64 {
-        self.conn.as_ref().map_or(0, Connection::round_trips)
+        self.round_trips
     }
 
     /// SUMO's process id, while it runs (tests kill it to check recovery).
@@ -419,7 +428,12 @@ impl SumoSim {
             };
             return Err(self.fail(e));
         };
-        for sub in &subs {
+        // The simulation's own variables first: detector times are read
+        // against the new simulation time.
+        let (sim_vars, others): (Vec<_>, Vec<_>) = subs
+            .iter()
+            .partition(|s| s.response == id::RESPONSE_SUBSCRIBE_SIM_VARIABLE);
+        for sub in sim_vars.into_iter().chain(others) {
             self.absorb(sub, false)?;
         }
         self.vehicle_steps += self.departed.saturating_sub(self.arrived);
@@ -466,7 +480,18 @@ impl SumoSim {
                             };
                         }
                     }
-                    d.occupancy_sum += (step.occupancy / 100.0).clamp(0.0, 1.0);
+                    // The occupied part of the step, from entry and leave
+                    // times, as SUMO's own E1 output computes it.
+                    let (t1, t0) = (self.time, self.time - self.step_length);
+                    let occupied: f64 = step
+                        .vehicles
+                        .iter()
+                        .map(|v| {
+                            let leave = if v.leave < 0.0 { t1 } else { v.leave.min(t1) };
+                            (leave - v.entry.max(t0)).max(0.0)
+                        })
+                        .sum();
+                    d.occupancy_sum += (occupied / self.step_length).clamp(0.0, 1.0);
                     d.steps += 1;
                 }
                 d.prev_vehicles = step.vehicles.into_iter().map(|v| v.id).collect();
@@ -591,11 +616,7 @@ impl SumoSim {
     }
 }
 
-const DETECTOR_VARS: [u8; 3] = [
-    id::LAST_STEP_VEHICLE_DATA,
-    id::LAST_STEP_MEAN_SPEED,
-    id::LAST_STEP_OCCUPANCY,
-];
+const DETECTOR_VARS: [u8; 2] = [id::LAST_STEP_VEHICLE_DATA, id::LAST_STEP_MEAN_SPEED];
 
 const TL_VARS: [u8; 3] = [
     id::TL_CURRENT_PHASE,
@@ -763,21 +784,15 @@ struct DetectorStep {
     vehicles: Vec<LoopVehicle>,
     /// Mean speed of the vehicles on the loop in m/s, -1 when none.
     mean_speed: f64,
-    /// Percent of the step the loop was occupied.
-    occupancy: f64,
 }
 
 /// Reads `LAST_STEP_VEHICLE_DATA` (compound: int n, then per vehicle id,
-/// length, entry time, leave time, type), mean speed and occupancy.
+/// length, entry time, leave time, type) and the mean speed.
 fn read_detector_step(sub: &SubscriptionResult) -> Result<DetectorStep, String> {
     let mean_speed = sub
         .var(id::LAST_STEP_MEAN_SPEED)
         .and_then(Value::as_f64)
         .ok_or("no mean speed")?;
-    let occupancy = sub
-        .var(id::LAST_STEP_OCCUPANCY)
-        .and_then(Value::as_f64)
-        .ok_or("no occupancy")?;
     let Some(Value::Compound(items)) = sub.var(id::LAST_STEP_VEHICLE_DATA) else {
         return Err(format!("vehicle data is not a compound in {sub:?}"));
     };
@@ -810,7 +825,6 @@ fn read_detector_step(sub: &SubscriptionResult) -> Result<DetectorStep, String> 
     Ok(DetectorStep {
         vehicles,
         mean_speed,
-        occupancy,
     })
 }
 
@@ -1112,6 +1126,17 @@ pub fn unwrap_python_launcher(binary: &Path) -> PathBuf {
     binary.to_path_buf()
 }
 
+/// The SUMO_HOME of a binary inside a SUMO tree (`<home>/bin/sumo` next to
+/// `<home>/data`), unless the environment already sets one. SUMO reads its
+/// XML schemas from there.
+pub fn sumo_home_for(binary: &Path) -> Option<PathBuf> {
+    if std::env::var_os("SUMO_HOME").is_some_and(|h| !h.is_empty()) {
+        return None;
+    }
+    let home = binary.parent()?.parent()?;
+    home.join("data").is_dir().then(|| home.to_path_buf())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1138,7 +1163,6 @@ mod tests {
             vars: vec![
                 (id::LAST_STEP_VEHICLE_DATA, Ok(data(&[("a", 1.0, -1.0)]))),
                 (id::LAST_STEP_MEAN_SPEED, Ok(Value::Double(12.5))),
-                (id::LAST_STEP_OCCUPANCY, Ok(Value::Double(40.0))),
             ],
         };
         let s = read_detector_step(&sub).unwrap();

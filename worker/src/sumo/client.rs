@@ -215,8 +215,14 @@ pub struct SumoProcess {
 }
 
 impl SumoProcess {
-    /// Starts `binary` with `args`, output to `log`.
-    pub fn spawn(binary: &Path, args: &[String], log: &Path) -> Result<SumoProcess, TraciError> {
+    /// Starts `binary` with `args`, output to `log`, with `SUMO_HOME` set to
+    /// `home` when given.
+    pub fn spawn(
+        binary: &Path,
+        args: &[String],
+        log: &Path,
+        home: Option<&Path>,
+    ) -> Result<SumoProcess, TraciError> {
         let command_line = std::iter::once(binary.display().to_string())
             .chain(args.iter().cloned())
             .collect::<Vec<_>>()
@@ -232,6 +238,9 @@ impl SumoProcess {
             .stdin(Stdio::null())
             .stdout(Stdio::from(out))
             .stderr(Stdio::from(err));
+        if let Some(home) = home {
+            cmd.env("SUMO_HOME", home);
+        }
         let child = spawn_tied(cmd).map_err(|e| {
             TraciError::Start(format!(
                 "cannot run {} ({e}); set SUMO_BINARY or run scripts/setup-sumo",
