@@ -64,7 +64,7 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
     let mut config = ScenarioConfig::default();
     let has = |key: &str| toml.as_ref().is_some_and(|t| t.keys.contains(key));
     let from_toml = toml.as_ref().map(|t| t.config.clone()).unwrap_or_default();
-    config.name = if has("name") {
+    config.name = if has("name") && !from_toml.name.is_empty() {
         from_toml.name.clone()
     } else {
         dir.file_name()
@@ -117,7 +117,7 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
         ),
         Origin::Default => ScenarioError::new(&toml_path, None, format!("`{key}`"), msg),
     };
-    if !(config.end > config.begin) {
+    if !(config.begin.is_finite() && config.end.is_finite() && config.end > config.begin) {
         return Err(source_error(
             "end",
             "end",
@@ -128,7 +128,7 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
             ),
         ));
     }
-    if !(config.step_length > 0.0) {
+    if !(config.step_length.is_finite() && config.step_length > 0.0) {
         return Err(source_error(
             "step_length",
             "step-length",
@@ -137,7 +137,9 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
         ));
     }
     let steps = config.episode_step / config.step_length;
-    if !(config.episode_step > 0.0) || (steps - steps.round()).abs() > 1e-6 {
+    if !(config.episode_step.is_finite() && config.episode_step > 0.0)
+        || (steps - steps.round()).abs() > 1e-6
+    {
         return Err(source_error(
             "episode_step",
             "step-length",
@@ -324,10 +326,17 @@ fn toml_error(path: &Path, text: &str, e: &toml::de::Error) -> ScenarioError {
         .span()
         .map(|s| text[..s.start.min(text.len())].matches('\n').count() as u32 + 1);
     let message = e.message().to_string();
-    // serde names the offending field between backticks: "unknown field `x`, expected ...".
+    // serde names an unknown field between backticks ("unknown field `x`,
+    // expected ..."); for a bad value, the key starts the offending line.
     let element = message
         .split('`')
         .nth(1)
+        .map(str::to_string)
+        .or_else(|| {
+            let line = text.lines().nth(line? as usize - 1)?;
+            let (key, _) = line.split_once('=')?;
+            Some(key.trim().to_string())
+        })
         .map(|field| format!("`{field}`"))
         .unwrap_or_default();
     ScenarioError::new(path, line, element, message)

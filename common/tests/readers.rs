@@ -801,3 +801,57 @@ fn unknown_controlled_traffic_light() {
         "\"J9\"",
     );
 }
+
+#[test]
+fn bad_scenario_toml_value_names_the_key() {
+    let tmp = small_scenario();
+    let p = write(
+        tmp.path(),
+        "scenario.toml",
+        "name = \"x\"\nend = \"late\"\n",
+    );
+    assert_error(load(tmp.path()).unwrap_err(), &p, "`end`", Some(2), "");
+    let p = write(tmp.path(), "scenario.toml", "begin = 100.0\nend = 50.0\n");
+    assert_error(
+        load(tmp.path()).unwrap_err(),
+        &p,
+        "`end`",
+        Some(2),
+        "after begin",
+    );
+}
+
+#[test]
+fn route_files_add_up_and_share_definitions() {
+    let tmp = small_scenario();
+    std::fs::remove_file(tmp.path().join("t.rou.xml")).unwrap();
+    write(
+        tmp.path(),
+        "a.rou.xml",
+        r#"<routes><vType id="slow" maxSpeed="5"/><route id="r" edges="W E"/>
+           <vehicle id="a0" type="slow" route="r" depart="1"/></routes>"#,
+    );
+    write(
+        tmp.path(),
+        "b.rou.xml",
+        r#"<routes><vehicle id="b0" type="slow" route="r" depart="0"/></routes>"#,
+    );
+    let s = load(tmp.path()).unwrap();
+    assert_eq!(s.config.route_files, ["a.rou.xml", "b.rou.xml"]);
+    let ids: Vec<_> = expand_departures(&s, 0).into_iter().map(|d| d.id).collect();
+    assert_eq!(ids, ["b0", "a0"], "sorted by departure time across files");
+    assert_eq!(s.demand.vtypes[s.demand.items[1].vtype].max_speed, 5.0);
+
+    let p = write(
+        tmp.path(),
+        "b.rou.xml",
+        "<routes>\n<vehicle id=\"a0\" route=\"r\" depart=\"0\"/>\n</routes>",
+    );
+    assert_error(
+        load(tmp.path()).unwrap_err(),
+        &p,
+        r#"<vehicle id="a0">"#,
+        Some(2),
+        "duplicate vehicle id",
+    );
+}

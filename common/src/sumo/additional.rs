@@ -60,14 +60,16 @@ pub fn read_detectors(path: &Path, net: &Net) -> Result<Vec<Detector>, ScenarioE
                     "greenwave's state is read from induction loops only; use <inductionLoop>",
                 ))
             }
-            name => return Err(f.unsupported(
-                node,
-                &format!(
+            name => {
+                return Err(f.unsupported(
+                    node,
+                    &format!(
                     "<{name}> may change the traffic or what is measured; greenwave understands \
                          <inductionLoop> (and ignores {})",
                     IGNORED.join(", ")
                 ),
-            )),
+                ))
+            }
         }
     }
     Ok(detectors)

@@ -75,10 +75,11 @@ impl<'a, 'input> XmlFile<'a, 'input> {
     }
 
     /// An optional number; present but not a finite number is an error.
-    pub fn opt_num<T: FromStr>(&self, node: Node, attr: &str) -> Result<Option<T>, ScenarioError>
-    where
-        T: Finite,
-    {
+    pub fn opt_num<T: FromStr + Finite>(
+        &self,
+        node: Node,
+        attr: &str,
+    ) -> Result<Option<T>, ScenarioError> {
         match node.attribute(attr) {
             None => Ok(None),
             Some(raw) => match raw.trim().parse::<T>() {

@@ -7,7 +7,7 @@
 //! would change the traffic and is not understood (stops, persons,
 //! multi-member distributions, random periods) is an error.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::path::Path;
 
 use roxmltree::Node;
@@ -45,6 +45,7 @@ pub fn read_route_files<P: AsRef<Path>>(
         router: Router::new(net),
         routes: HashMap::new(),
         vtype_alias: HashMap::new(),
+        vehicle_ids: demand.items.iter().map(|i| i.id.clone()).collect(),
     };
     for p in paths {
         reader.read_file(p.as_ref(), demand)?;
@@ -59,6 +60,9 @@ struct RouteReader<'a> {
     routes: HashMap<String, Vec<usize>>,
     /// Single-member `vTypeDistribution` ids → the member's id.
     vtype_alias: HashMap<String, String>,
+    /// Ids of vehicles and flows so far: SUMO refuses a second vehicle with
+    /// the same id, and departures are named after them.
+    vehicle_ids: HashSet<String>,
 }
 
 impl<'a> RouteReader<'a> {
@@ -97,12 +101,18 @@ impl<'a> RouteReader<'a> {
         for node in root.children().filter(Node::is_element) {
             match node.tag_name().name() {
                 "vType" | "route" | "routeDistribution" | "vTypeDistribution" | "param" => {}
-                "vehicle" | "trip" => {
-                    let item = self.read_vehicle(&f, node, demand)?;
-                    demand.items.push(item);
-                }
-                "flow" => {
-                    let item = self.read_flow(&f, node, demand)?;
+                tag @ ("vehicle" | "trip" | "flow") => {
+                    let item = if tag == "flow" {
+                        self.read_flow(&f, node, demand)?
+                    } else {
+                        self.read_vehicle(&f, node, demand)?
+                    };
+                    if !self.vehicle_ids.insert(item.id.clone()) {
+                        return Err(f.error(
+                            node,
+                            format!("duplicate vehicle id \"{}\" (vehicles, trips and flows share one id space)", item.id),
+                        ));
+                    }
                     demand.items.push(item);
                 }
                 "person" | "personFlow" | "container" | "containerFlow" => {
