@@ -1,14 +1,192 @@
-//! `greenwave simulate`: one whole scenario on one backend.
+//! `greenwave simulate`: one whole scenario on one backend, with the
+//! scenario's own signal timings (`fixed`) or random phase splits every
+//! episode step (`random`), printing the trip measures and detector totals.
 
-use anyhow::Result;
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use clap::ValueEnum;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+
+use common::model::Scenario;
+use common::phase::PhaseLayout;
+use worker::backend::Simulation;
+use worker::micro::MicroSim;
+use worker::sumo::{SumoOptions, SumoSim};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Backend {
+    /// The built-in engine.
+    Micro,
+    /// Eclipse SUMO over TraCI.
+    Sumo,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Controller {
+    /// The scenario's own timings.
+    Fixed,
+    /// Random factors in [0, 1] per controlled phase every episode step,
+    /// through the cycle-preserving phase adjustment.
+    Random,
+}
 
 #[derive(clap::Args)]
 pub struct Args {
     /// Built-in name, cached name (resco/cologne8) or folder.
     #[arg(long)]
     pub scenario: String,
+    /// Simulation backend.
+    #[arg(long, value_enum, default_value = "micro")]
+    pub backend: Backend,
+    /// Who sets the phase durations.
+    #[arg(long, value_enum, default_value = "fixed")]
+    pub controller: Controller,
+    /// Random seed (flows, drivers, the random controller).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Print one JSON object instead of the readable summary.
+    #[arg(long)]
+    pub json: bool,
 }
 
-pub fn run(_args: Args) -> Result<()> {
-    anyhow::bail!("not yet")
+/// One detector's totals over the whole run.
+#[derive(Debug, Serialize)]
+struct DetectorTotal {
+    id: String,
+    lane: String,
+    count: u64,
+    /// Count-weighted mean speed in m/s (0 when nothing was counted).
+    mean_speed: f64,
+}
+
+#[derive(Debug, Serialize)]
+struct Report {
+    scenario: String,
+    backend: &'static str,
+    controller: &'static str,
+    seed: u64,
+    step_s: f64,
+    sim_seconds: f64,
+    wall_seconds: f64,
+    vehicles_inserted: u64,
+    vehicles_arrived: u64,
+    vehicles_unfinished: u64,
+    vehicles_waiting: u64,
+    mean_travel_time_s: f64,
+    mean_delay_s: f64,
+    vehicle_steps: u64,
+    detectors: Vec<DetectorTotal>,
+}
+
+/// Starts the chosen backend on a loaded scenario.
+pub fn open_backend(backend: Backend, scenario: &Scenario, seed: u64) -> Result<Box<dyn Simulation>> {
+    Ok(match backend {
+        Backend::Micro => Box::new(MicroSim::new(scenario, seed)?),
+        Backend::Sumo => Box::new(SumoSim::new(scenario, seed, SumoOptions::default())?),
+    })
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let dir = crate::catalog::resolve(&args.scenario)?;
+    let scenario = common::scenario::load(&dir)
+        .with_context(|| format!("loading scenario '{}'", args.scenario))?;
+    let started = Instant::now();
+    let mut sim = open_backend(args.backend, &scenario, args.seed)?;
+    let layout = PhaseLayout::from_scenario(&scenario);
+    let mut rng = ChaCha8Rng::seed_from_u64(args.seed ^ 0x5EED_C0A7_7011_E500);
+
+    let n_det = scenario.detectors.len();
+    let mut counts = vec![0u64; n_det];
+    let mut speed_sums = vec![0.0f64; n_det];
+    while !sim.finished() {
+        let until = sim.time() + scenario.config.episode_step;
+        sim.advance_to(until)?;
+        for (i, iv) in sim.take_detector_intervals()?.iter().enumerate() {
+            counts[i] += iv.count as u64;
+            speed_sums[i] += iv.mean_speed * iv.count as f64;
+        }
+        if args.controller == Controller::Random && layout.n_actions() > 0 {
+            let factors: Vec<f64> = (0..layout.n_actions()).map(|_| rng.gen::<f64>()).collect();
+            for (tl, durations) in layout.tls.iter().zip(layout.adjust(&factors)) {
+                sim.set_phase_durations(tl.tl_index, &durations)?;
+            }
+        }
+    }
+    let summary = sim.summary()?;
+    let wall = started.elapsed().as_secs_f64();
+    drop(sim);
+
+    let report = Report {
+        scenario: scenario.config.name.clone(),
+        backend: match args.backend {
+            Backend::Micro => "micro",
+            Backend::Sumo => "sumo",
+        },
+        controller: match args.controller {
+            Controller::Fixed => "fixed",
+            Controller::Random => "random",
+        },
+        seed: args.seed,
+        step_s: scenario.config.step_length,
+        sim_seconds: summary.sim_seconds,
+        wall_seconds: wall,
+        vehicles_inserted: summary.vehicles_inserted,
+        vehicles_arrived: summary.vehicles_arrived,
+        vehicles_unfinished: summary.vehicles_unfinished,
+        vehicles_waiting: summary.vehicles_waiting,
+        mean_travel_time_s: summary.mean_travel_time_s,
+        mean_delay_s: summary.mean_delay_s,
+        vehicle_steps: summary.vehicle_steps,
+        detectors: scenario
+            .detectors
+            .iter()
+            .enumerate()
+            .map(|(i, d)| DetectorTotal {
+                id: d.id.clone(),
+                lane: d.lane.clone(),
+                count: counts[i],
+                mean_speed: if counts[i] > 0 {
+                    speed_sums[i] / counts[i] as f64
+                } else {
+                    0.0
+                },
+            })
+            .collect(),
+    };
+    if args.json {
+        println!("{}", serde_json::to_string(&report)?);
+    } else {
+        print_readable(&report);
+    }
+    Ok(())
+}
+
+fn print_readable(r: &Report) {
+    println!(
+        "{} on {} ({} timings, seed {}): {:.0} s simulated in steps of {} s, {:.3} s wall",
+        r.scenario, r.backend, r.controller, r.seed, r.sim_seconds, r.step_s, r.wall_seconds
+    );
+    println!(
+        "  vehicles: {} inserted, {} arrived, {} still driving, {} never inserted",
+        r.vehicles_inserted, r.vehicles_arrived, r.vehicles_unfinished, r.vehicles_waiting
+    );
+    println!(
+        "  mean travel time {:.1} s, mean delay {:.1} s, {} vehicle-steps ({:.0} per wall second)",
+        r.mean_travel_time_s,
+        r.mean_delay_s,
+        r.vehicle_steps,
+        r.vehicle_steps as f64 / r.wall_seconds.max(1e-9)
+    );
+    if !r.detectors.is_empty() {
+        println!("  detectors (count, mean speed m/s):");
+        for d in &r.detectors {
+            println!(
+                "    {:<24} {:<16} {:>6} {:>6.2}",
+                d.id, d.lane, d.count, d.mean_speed
+            );
+        }
+    }
 }
