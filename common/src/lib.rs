@@ -4,6 +4,7 @@
 //! Nothing here does network I/O or reads a clock; the readers only read the
 //! files they are pointed at.
 
+pub mod actor;
 pub mod error;
 pub mod measures;
 pub mod model;
