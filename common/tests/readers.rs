@@ -23,15 +23,18 @@ fn repo_scenario(name: &str) -> Option<PathBuf> {
     }
 }
 
-/// The RESCO cache: `$GREENWAVE_CACHE/resco`, else the user cache folder.
+/// The RESCO cache, where `greenwave scenario fetch resco` puts it:
+/// `$GREENWAVE_CACHE/resco`, else the user cache folder (Linux's rule:
+/// `$XDG_CACHE_HOME`, else `~/.cache`) plus `greenwave/resco`.
 fn resco_root() -> PathBuf {
     match std::env::var_os("GREENWAVE_CACHE") {
-        Some(c) => PathBuf::from(c).join("resco"),
-        None => {
+        Some(c) if !c.is_empty() => PathBuf::from(c).join("resco"),
+        _ => {
             let home = std::env::var_os("HOME")
                 .map(PathBuf::from)
                 .unwrap_or_default();
             let cache = std::env::var_os("XDG_CACHE_HOME")
+                .filter(|c| !c.is_empty())
                 .map(PathBuf::from)
                 .unwrap_or_else(|| home.join(".cache"));
             cache.join("greenwave").join("resco")

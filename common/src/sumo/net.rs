@@ -346,7 +346,7 @@ fn read_tl_logic(f: &XmlFile, node: Node) -> Result<TlLogic, ScenarioError> {
                     "a positive duration in s",
                 )?;
                 let state = f.req(child, "state")?;
-                if let Some(bad) = state.chars().find(|c| !"GgyYrRsuoO".contains(*c)) {
+                if let Some(bad) = state.chars().find(|c| !"GgyrsuoO".contains(*c)) {
                     return Err(f.error(
                         child,
                         format!("attribute `state`=\"{state}\" has signal '{bad}'; expected letters of GgyrsuoO"),
