@@ -3,7 +3,9 @@
 
 mod catalog;
 mod scenario_cmd;
+mod serve;
 mod simulate;
+mod train;
 
 use clap::{Parser, Subcommand};
 
@@ -20,6 +22,14 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Train on one machine: a learner plus N worker processes on loopback.
+    Train(train::Args),
+    /// Run a learner: replay buffer, networks, gamma schedule, gRPC server.
+    Learner(serve::LearnerArgs),
+    /// Run a worker against a learner (on this or another machine).
+    Worker(serve::WorkerArgs),
+    /// Ask a learner for its training status.
+    Status(serve::StatusArgs),
     /// Run one whole scenario and print its traffic measures.
     Simulate(simulate::Args),
     /// List, show and fetch scenarios.
@@ -30,6 +40,10 @@ enum Command {
 fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Train(args) => train::run(args),
+        Command::Learner(args) => serve::learner(args),
+        Command::Worker(args) => serve::worker(args),
+        Command::Status(args) => serve::status(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Scenario(cmd) => scenario_cmd::run(cmd),
     };

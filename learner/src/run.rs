@@ -1,0 +1,369 @@
+//! The learner process: configuration, resume from the state directory, the
+//! training thread, and the gRPC server (greenwave's service, standard
+//! health and reflection). One shutdown signal stops all of them; the last
+//! act is a checkpoint.
+
+use std::net::SocketAddr;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use anyhow::{bail, Context, Result};
+use common::phase::PhaseLayout;
+use rand::SeedableRng;
+use serde::{Deserialize, Serialize};
+use tokio::sync::watch;
+
+use crate::algo::Algorithm;
+use crate::config::DdpgConfig;
+use crate::core::{Published, RunInfo, Schedule, Shared, State};
+use crate::replay::ReplayBuffer;
+use crate::service::LearnerService;
+use crate::store::{Checkpoint, RunIdentity, Store};
+
+/// Everything a learner process needs, filled from defaults, an optional
+/// TOML file (`--config`) and flags, in that order.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LearnerConfig {
+    pub algo: String,
+    /// Address the gRPC server listens on.
+    pub listen: String,
+    /// Simulation backend the workers run.
+    pub backend: String,
+    /// Episodes to complete; 0 = until stopped.
+    pub episodes: u64,
+    /// Every n-th episode is an evaluation (no noise, fixed seeds).
+    pub eval_every: u64,
+    /// Distinct evaluation seeds, cycled.
+    pub eval_seeds: u64,
+    /// Seed of explore episode e is `seed + e`.
+    pub seed: u64,
+    /// Transitions per batch workers send.
+    pub batch_transitions: u32,
+    /// Bound on updates per acknowledged transition, so a fast learner does
+    /// not overfit a small buffer while workers are still simulating.
+    pub max_updates_per_transition: f64,
+    /// Seconds between checkpoints while training.
+    pub checkpoint_every_s: f64,
+    /// Largest gRPC message in or out, in bytes.
+    pub max_message_bytes: usize,
+    /// A worker silent this long loses its in-flight episode to another.
+    pub stale_after_s: f64,
+    pub ddpg: DdpgConfig,
+}
+
+impl Default for LearnerConfig {
+    fn default() -> Self {
+        LearnerConfig {
+            algo: "ddpg".into(),
+            listen: "127.0.0.1:50051".into(),
+            backend: "micro".into(),
+            episodes: 0,
+            eval_every: 5,
+            eval_seeds: 3,
+            seed: 1,
+            batch_transitions: 10,
+            max_updates_per_transition: 8.0,
+            checkpoint_every_s: 10.0,
+            max_message_bytes: 16 << 20,
+            stale_after_s: 60.0,
+            ddpg: DdpgConfig::default(),
+        }
+    }
+}
+
+impl LearnerConfig {
+    pub fn from_toml_file(path: &Path) -> Result<LearnerConfig> {
+        let text =
+            std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+        let cfg: LearnerConfig =
+            toml::from_str(&text).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+        cfg.ddpg
+            .validate()
+            .map_err(|(k, m)| anyhow::anyhow!("{}: key 'ddpg.{k}': {m}", path.display()))?;
+        Ok(cfg)
+    }
+}
+
+pub const ALGOS: &[&str] = &["ddpg"];
+
+fn make_algorithm(
+    cfg: &LearnerConfig,
+    n_det: usize,
+    layout: &PhaseLayout,
+) -> Result<Box<dyn Algorithm>> {
+    match cfg.algo.as_str() {
+        "ddpg" => Ok(Box::new(crate::ddpg::Ddpg::new(n_det, layout, &cfg.ddpg)?)),
+        other => bail!(
+            "--algo {other}: unknown algorithm, expected one of {}",
+            ALGOS.join(", ")
+        ),
+    }
+}
+
+/// Runs a learner until `shutdown` fires (or the process gets SIGINT/SIGTERM).
+pub async fn run(
+    cfg: LearnerConfig,
+    scenario_dir: &Path,
+    state_dir: &Path,
+    shutdown: watch::Sender<bool>,
+) -> Result<()> {
+    let scenario = common::scenario::load(scenario_dir).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let layout = PhaseLayout::from_scenario(&scenario);
+    let n_det = scenario.detectors.len();
+    let n_act = layout.n_actions();
+    if n_det == 0 || n_act == 0 {
+        bail!(
+            "scenario {} has {n_det} detectors and {n_act} controlled phases; training needs at least one of each",
+            scenario.config.name
+        );
+    }
+    let mut files = Vec::new();
+    for rel in scenario.files() {
+        let p = scenario.dir.join(&rel);
+        let bytes =
+            std::fs::read(&p).with_context(|| format!("reading scenario file {}", p.display()))?;
+        files.push((rel.to_string_lossy().into_owned(), bytes));
+    }
+
+    let store = Store::open(state_dir)?;
+    store.check_identity(&RunIdentity {
+        scenario: scenario.config.name.clone(),
+        algo: cfg.algo.clone(),
+        n_detectors: n_det,
+        n_actions: n_act,
+    })?;
+    let mut algo = make_algorithm(&cfg, n_det, &layout)?;
+    let mut state = State::default();
+    if let Some(ck) = store.load_checkpoint()? {
+        algo.load_state(&ck.algo_state)
+            .context("loading the checkpoint into the algorithm")?;
+        state.counters = ck.counters;
+        tracing::info!(
+            steps = state.counters.learner_steps,
+            version = state.counters.policy_version,
+            "resumed from checkpoint"
+        );
+    }
+    // Episodes already recorded are done; the scheduler continues after the highest id.
+    let history = store.episodes()?;
+    state.episodes_completed = history.len() as u64;
+    if let Some(max) = history.iter().map(|r| r.episode_id).max() {
+        state.counters.next_episode_id = state.counters.next_episode_id.max(max + 1);
+    }
+    for r in history.iter().filter(|r| !r.explore) {
+        state.record_evaluation(r);
+    }
+    if let Some(last) = history.last() {
+        state.last_stats.actor_grad_norm = last.actor_grad_norm;
+        state.last_stats.critic_loss = last.critic_loss;
+    }
+    // A restarted learner never reuses a policy version number.
+    state.counters.policy_version = state
+        .counters
+        .policy_version
+        .max(store.policy_version_high()?)
+        + 1;
+    let mut replay = ReplayBuffer::new(n_det, n_act, cfg.ddpg.replay_capacity);
+    for t in store.load_transitions()? {
+        replay
+            .push(&t)
+            .map_err(|e| anyhow::anyhow!("{}: stored transition: {e}", store.path().display()))?;
+    }
+    state.transitions_acknowledged = store.transitions_acknowledged()?;
+    let schedule = Schedule {
+        episodes: cfg.episodes,
+        eval_every: cfg.eval_every,
+        eval_seeds: cfg.eval_seeds,
+        seed: cfg.seed,
+        stale_after_s: cfg.stale_after_s,
+    };
+    state.gamma = cfg.ddpg.gamma.gamma(state.episodes_completed);
+    let first = Published {
+        version: state.counters.policy_version,
+        algo: algo.name().into(),
+        bytes: algo.policy_bytes()?,
+    };
+    store.note_policy_version(first.version)?;
+    let (policy_tx, _) = watch::channel(Arc::new(first));
+
+    let shared = Arc::new(Shared {
+        run: RunInfo {
+            algo: cfg.algo.clone(),
+            scenario: scenario.config.name.clone(),
+            backend: cfg.backend.clone(),
+            n_detectors: n_det,
+            n_actions: n_act,
+            batch_transitions: cfg.batch_transitions,
+            noise: serde_json::to_string(&cfg.ddpg.noise)?,
+            noise_scale: f64::from(cfg.ddpg.noise.scale),
+            max_message_bytes: cfg.max_message_bytes,
+            files,
+            replay_capacity: cfg.ddpg.replay_capacity,
+        },
+        schedule,
+        store,
+        replay: Mutex::new(replay),
+        state: Mutex::new(state),
+        policy: policy_tx,
+        shutdown,
+        started: Instant::now(),
+        ingest: Mutex::new(()),
+    });
+
+    let trainer = {
+        let shared = shared.clone();
+        let cfg = cfg.clone();
+        std::thread::Builder::new()
+            .name("greenwave-train".into())
+            .spawn(move || train_loop(&shared, algo, &cfg))
+            .context("starting the training thread")?
+    };
+
+    let addr: SocketAddr = cfg.listen.parse().with_context(|| {
+        format!(
+            "--listen {}: expected an address like 127.0.0.1:50051",
+            cfg.listen
+        )
+    })?;
+    let svc = proto::learner_server::LearnerServer::new(LearnerService {
+        shared: shared.clone(),
+    })
+    .max_decoding_message_size(cfg.max_message_bytes)
+    .max_encoding_message_size(cfg.max_message_bytes);
+    let (health_reporter, health) = tonic_health::server::health_reporter();
+    health_reporter
+        .set_serving::<proto::learner_server::LearnerServer<LearnerService>>()
+        .await;
+    let reflection = tonic_reflection::server::Builder::configure()
+        .register_encoded_file_descriptor_set(proto::v1::FILE_DESCRIPTOR_SET)
+        .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+        .build_v1()
+        .context("building the reflection service")?;
+    let listener = tokio::net::TcpListener::bind(addr)
+        .await
+        .with_context(|| format!("listening on {addr}"))?;
+    let local = listener.local_addr()?;
+    tracing::info!(%local, algo = %cfg.algo, scenario = %shared.run.scenario, "learner listening");
+    // Machine-readable for `greenwave train`, which may ask for port 0.
+    println!("greenwave learner listening on {local}");
+
+    let mut stop = shared.shutdown.subscribe();
+    let signals = async move {
+        let mut term =
+            tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()).ok();
+        tokio::select! {
+            _ = tokio::signal::ctrl_c() => {},
+            _ = async { match term.as_mut() { Some(t) => { t.recv().await; } None => std::future::pending().await } } => {},
+            _ = stop.wait_for(|s| *s) => {},
+        }
+    };
+    let shutdown_tx = shared.shutdown.clone();
+    let served = tonic::transport::Server::builder()
+        .add_service(health)
+        .add_service(reflection)
+        .add_service(svc)
+        .serve_with_incoming_shutdown(
+            tokio_stream::wrappers::TcpListenerStream::new(listener),
+            async move {
+                signals.await;
+                let _ = shutdown_tx.send(true);
+            },
+        )
+        .await;
+    let _ = shared.shutdown.send(true);
+    let joined = tokio::task::spawn_blocking(move || trainer.join()).await?;
+    match joined {
+        Ok(r) => r?,
+        Err(_) => bail!("the training thread panicked"),
+    }
+    served.context("gRPC server")?;
+    tracing::info!("learner stopped");
+    Ok(())
+}
+
+fn checkpoint(shared: &Shared, algo: &dyn Algorithm) -> Result<()> {
+    let counters = shared.lock().counters.clone();
+    shared.store.save_checkpoint(&Checkpoint {
+        counters,
+        algo_state: algo.save_state()?,
+    })
+}
+
+/// Trains while transitions arrive: sample, update, publish every K updates,
+/// checkpoint every few seconds and once more at shutdown.
+fn train_loop(shared: &Shared, mut algo: Box<dyn Algorithm>, cfg: &LearnerConfig) -> Result<()> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(cfg.ddpg.seed ^ 0x5eed);
+    let shutdown = shared.shutdown.subscribe();
+    let mut last_checkpoint = Instant::now();
+    let mut dirty = false;
+    let idle = Duration::from_millis(5);
+    while !*shutdown.borrow() {
+        let (episodes, acked, steps) = {
+            let st = shared.lock();
+            (
+                st.episodes_completed,
+                st.transitions_acknowledged,
+                st.counters.learner_steps,
+            )
+        };
+        let gamma = cfg.ddpg.gamma.gamma(episodes);
+        shared.lock().gamma = gamma;
+        let replay_len = shared
+            .replay
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .len();
+        let allowed = (acked as f64 * cfg.max_updates_per_transition) as u64;
+        if !algo.learns() || replay_len < algo.warmup().max(algo.batch_size()) || steps >= allowed {
+            if dirty && last_checkpoint.elapsed().as_secs_f64() >= cfg.checkpoint_every_s {
+                checkpoint(shared, algo.as_ref())?;
+                last_checkpoint = Instant::now();
+                dirty = false;
+            }
+            std::thread::sleep(idle);
+            continue;
+        }
+        let batch = shared
+            .replay
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .sample(algo.batch_size(), &mut rng);
+        let stats = algo.update(&batch, gamma)?;
+        dirty = true;
+        let publish = {
+            let mut st = shared.lock();
+            st.counters.learner_steps += 1;
+            st.last_stats = stats;
+            if st.counters.learner_steps % algo.updates_per_policy().max(1) == 0 {
+                st.counters.policy_version += 1;
+                Some(st.counters.policy_version)
+            } else {
+                None
+            }
+        };
+        if let Some(version) = publish {
+            let bytes = algo.policy_bytes()?;
+            shared.store.note_policy_version(version)?;
+            shared.policy.send_replace(Arc::new(Published {
+                version,
+                algo: algo.name().into(),
+                bytes,
+            }));
+        }
+        if last_checkpoint.elapsed().as_secs_f64() >= cfg.checkpoint_every_s {
+            checkpoint(shared, algo.as_ref())?;
+            last_checkpoint = Instant::now();
+            dirty = false;
+        }
+    }
+    checkpoint(shared, algo.as_ref())?;
+    shared.store.flush()?;
+    Ok(())
+}
+
+/// The state directory `greenwave train` uses when none is given.
+pub fn default_state_dir(scenario: &str, algo: &str) -> PathBuf {
+    PathBuf::from("greenwave-runs").join(format!("{}-{algo}", scenario.replace('/', "-")))
+}

@@ -1,0 +1,433 @@
+//! The learner's gRPC service: the calls of `proto/greenwave.proto`.
+//!
+//! Input from the network is never trusted: wrong dimensions, NaN or
+//! infinite values, unknown workers and unknown episodes are refused with a
+//! status that says what was wrong, counted, and never reach the buffer.
+
+use std::pin::Pin;
+use std::sync::Arc;
+use std::time::Duration;
+
+use proto::learner_server::Learner;
+use proto::{
+    EpisodeAssignment, EpisodeReport, JoinReply, JoinRequest, NextEpisodeRequest, PolicyChunk,
+    PushAck, ReportAck, RunConfig, ScenarioBundle, ScenarioFile, SimMeasures, StatusRequest,
+    TransitionBatch, WatchPolicyRequest, WorkerStatus,
+};
+use tokio_stream::{Stream, StreamExt};
+use tonic::{Request, Response, Status, Streaming};
+
+use crate::core::Shared;
+use crate::replay::Transition;
+use crate::store::{EpisodeRecord, SimRecord};
+
+/// Policy bytes per `PolicyChunk`, well under the message limit.
+pub const POLICY_CHUNK_BYTES: usize = 1 << 20;
+
+pub struct LearnerService {
+    pub shared: Arc<Shared>,
+}
+
+type BoxStream<T> = Pin<Box<dyn Stream<Item = Result<T, Status>> + Send + 'static>>;
+
+fn sim_record(m: Option<&SimMeasures>) -> Result<SimRecord, Status> {
+    let m = m.ok_or_else(|| {
+        Status::invalid_argument("episode report without measures for both simulations")
+    })?;
+    for (name, v) in [
+        ("mean_travel_time_s", m.mean_travel_time_s),
+        ("mean_delay_s", m.mean_delay_s),
+    ] {
+        if !v.is_finite() || v < 0.0 {
+            return Err(Status::invalid_argument(format!(
+                "episode report: {name} is {v}, expected a finite value ≥ 0"
+            )));
+        }
+    }
+    Ok(SimRecord {
+        mean_travel_time_s: m.mean_travel_time_s,
+        mean_delay_s: m.mean_delay_s,
+        vehicles_inserted: m.vehicles_inserted,
+        vehicles_arrived: m.vehicles_arrived,
+        vehicles_unfinished: m.vehicles_unfinished,
+        vehicles_waiting: m.vehicles_waiting,
+    })
+}
+
+impl LearnerService {
+    /// Validates and stores one batch; returns the acknowledgement.
+    fn ingest(&self, batch: TransitionBatch) -> Result<PushAck, Status> {
+        let s = &self.shared;
+        let (n_det, n_act) = (s.run.n_detectors, s.run.n_actions);
+        {
+            let mut st = s.lock();
+            let w = st.touch(batch.worker_id)?;
+            if w.last_batch_seq.is_some_and(|last| batch.batch_seq <= last) {
+                // Already stored: acknowledge again without storing twice.
+                let total = st.transitions_acknowledged;
+                return Ok(PushAck {
+                    batch_seq: batch.batch_seq,
+                    stored: 0,
+                    total_acknowledged: total,
+                });
+            }
+        }
+        let mut ts = Vec::with_capacity(batch.transitions.len());
+        for (i, t) in batch.transitions.into_iter().enumerate() {
+            let t = Transition {
+                state: t.state,
+                action: t.action,
+                reward: t.reward,
+                next_state: t.next_state,
+                done: t.done,
+            };
+            if let Err(e) = t.validate(n_det, n_act) {
+                let mut st = s.lock();
+                st.transitions_rejected += (i + 1) as u64;
+                st.requests_rejected += 1;
+                return Err(Status::invalid_argument(format!(
+                    "batch {} of worker {}: transition {i}: {e}; the whole batch was refused",
+                    batch.batch_seq, batch.worker_id
+                )));
+            }
+            ts.push(t);
+        }
+        let _order = s.ingest.lock().unwrap_or_else(|e| e.into_inner());
+        let total = s
+            .store
+            .append_transitions(&ts, s.run.replay_capacity)
+            .map_err(|e| Status::unavailable(format!("storing transitions failed: {e:#}")))?;
+        {
+            let mut replay = s.replay.lock().unwrap_or_else(|e| e.into_inner());
+            for t in &ts {
+                replay.push(t).expect("validated above");
+            }
+        }
+        let mut st = s.lock();
+        st.transitions_acknowledged = total;
+        if let Some(w) = st.workers.get_mut(&batch.worker_id) {
+            w.transitions += ts.len() as u64;
+            w.last_batch_seq = Some(batch.batch_seq);
+            w.policy_version = w.policy_version.max(batch.policy_version);
+        }
+        Ok(PushAck {
+            batch_seq: batch.batch_seq,
+            stored: ts.len() as u32,
+            total_acknowledged: total,
+        })
+    }
+
+    fn status(&self) -> proto::Status {
+        let s = &self.shared;
+        let version = s.policy.borrow().version;
+        let replay_size = s.replay.lock().unwrap_or_else(|e| e.into_inner()).len() as u64;
+        let st = s.lock();
+        let (recent_reward, recent_delay) = st.recent_means();
+        let now = std::time::Instant::now();
+        proto::Status {
+            algo: s.run.algo.clone(),
+            scenario: s.run.scenario.clone(),
+            episodes_completed: st.episodes_completed,
+            episodes_target: s.schedule.episodes,
+            learner_steps: st.counters.learner_steps,
+            transitions_received: st.transitions_acknowledged,
+            transitions_rejected: st.transitions_rejected,
+            replay_size,
+            policy_version: version,
+            gamma: st.gamma,
+            recent_avg_reward: recent_reward,
+            recent_delay_change_pct: recent_delay,
+            actor_grad_norm: st.last_stats.actor_grad_norm,
+            critic_loss: st.last_stats.critic_loss,
+            workers: st
+                .workers
+                .iter()
+                .map(|(id, w)| WorkerStatus {
+                    id: *id,
+                    name: w.name.clone(),
+                    episodes: w.episodes,
+                    last_seen_s: now.duration_since(w.last_seen).as_secs_f64(),
+                    policy_lag: version.saturating_sub(w.policy_version),
+                    transitions: w.transitions,
+                })
+                .collect(),
+            requests_rejected: st.requests_rejected,
+            uptime_s: s.started.elapsed().as_secs_f64(),
+            finished: st.finished(&s.schedule),
+            evaluations_completed: st.evaluations_completed,
+        }
+    }
+}
+
+#[tonic::async_trait]
+impl Learner for LearnerService {
+    async fn join(&self, req: Request<JoinRequest>) -> Result<Response<JoinReply>, Status> {
+        let req = req.into_inner();
+        let s = &self.shared;
+        let id = s.lock().join(req.name.clone(), req.previous_id);
+        tracing::info!(worker = id, name = %req.name, "worker joined");
+        Ok(Response::new(JoinReply {
+            worker_id: id,
+            config: Some(RunConfig {
+                algo: s.run.algo.clone(),
+                scenario: s.run.scenario.clone(),
+                backend: s.run.backend.clone(),
+                n_detectors: s.run.n_detectors as u32,
+                n_actions: s.run.n_actions as u32,
+                batch_transitions: s.run.batch_transitions,
+                noise: s.run.noise.clone(),
+                noise_scale: s.run.noise_scale,
+                max_message_bytes: s.run.max_message_bytes as u64,
+            }),
+            scenario: Some(ScenarioBundle {
+                name: s.run.scenario.clone(),
+                files: s
+                    .run
+                    .files
+                    .iter()
+                    .map(|(path, content)| ScenarioFile {
+                        path: path.clone(),
+                        content: content.clone(),
+                    })
+                    .collect(),
+            }),
+        }))
+    }
+
+    async fn next_episode(
+        &self,
+        req: Request<NextEpisodeRequest>,
+    ) -> Result<Response<EpisodeAssignment>, Status> {
+        let worker = req.into_inner().worker_id;
+        let s = &self.shared;
+        let mut st = s.lock();
+        st.touch(worker)?;
+        let reply = match st.next_episode(worker, &s.schedule) {
+            Ok(Some(a)) => EpisodeAssignment {
+                episode_id: a.episode_id,
+                seed: a.seed,
+                explore: a.explore,
+                ..Default::default()
+            },
+            Ok(None) => EpisodeAssignment {
+                stop: true,
+                ..Default::default()
+            },
+            Err(ms) => EpisodeAssignment {
+                retry_after_ms: ms,
+                ..Default::default()
+            },
+        };
+        Ok(Response::new(reply))
+    }
+
+    type PushTransitionsStream = BoxStream<PushAck>;
+
+    async fn push_transitions(
+        &self,
+        req: Request<Streaming<TransitionBatch>>,
+    ) -> Result<Response<Self::PushTransitionsStream>, Status> {
+        let mut input = req.into_inner();
+        let svc = LearnerService {
+            shared: self.shared.clone(),
+        };
+        // Bounded: a client that does not read its acks stops being read.
+        let (tx, rx) = tokio::sync::mpsc::channel(16);
+        tokio::spawn(async move {
+            while let Some(item) = input.next().await {
+                let reply = match item {
+                    Ok(batch) => {
+                        let shared = svc.shared.clone();
+                        // sled's flush blocks: keep it off the async workers.
+                        match tokio::task::spawn_blocking(move || {
+                            LearnerService { shared }.ingest(batch)
+                        })
+                        .await
+                        {
+                            Ok(r) => r,
+                            Err(e) => Err(Status::internal(format!("ingest task failed: {e}"))),
+                        }
+                    }
+                    Err(e) => {
+                        svc.shared.lock().requests_rejected += 1;
+                        Err(e)
+                    }
+                };
+                let fatal = reply.is_err();
+                if tx.send(reply).await.is_err() || fatal {
+                    break;
+                }
+            }
+        });
+        Ok(Response::new(Box::pin(
+            tokio_stream::wrappers::ReceiverStream::new(rx),
+        )))
+    }
+
+    type WatchPolicyStream = BoxStream<PolicyChunk>;
+
+    async fn watch_policy(
+        &self,
+        req: Request<WatchPolicyRequest>,
+    ) -> Result<Response<Self::WatchPolicyStream>, Status> {
+        let req = req.into_inner();
+        self.shared.lock().touch(req.worker_id)?;
+        let mut rx = self.shared.policy.subscribe();
+        let mut shutdown = self.shared.shutdown.subscribe();
+        let have = req.have_version;
+        let stream = async_stream(move |tx| async move {
+            let mut first = true;
+            loop {
+                let p = rx.borrow_and_update().clone();
+                if !(first && p.version == have && have != 0) {
+                    let chunks: Vec<&[u8]> = if p.bytes.is_empty() {
+                        vec![&[][..]]
+                    } else {
+                        p.bytes.chunks(POLICY_CHUNK_BYTES).collect()
+                    };
+                    let n = chunks.len() as u32;
+                    for (i, c) in chunks.into_iter().enumerate() {
+                        let chunk = PolicyChunk {
+                            version: p.version,
+                            algo: p.algo.clone(),
+                            chunk_index: i as u32,
+                            chunk_count: n,
+                            data: c.to_vec(),
+                        };
+                        if tx.send(Ok(chunk)).await.is_err() {
+                            return;
+                        }
+                    }
+                }
+                first = false;
+                tokio::select! {
+                    r = rx.changed() => if r.is_err() { return },
+                    _ = shutdown.changed() => return,
+                }
+            }
+        });
+        Ok(Response::new(stream))
+    }
+
+    async fn report_episode(
+        &self,
+        req: Request<EpisodeReport>,
+    ) -> Result<Response<ReportAck>, Status> {
+        let r = req.into_inner();
+        let s = self.shared.clone();
+        let agent = sim_record(r.agent.as_ref());
+        let baseline = sim_record(r.baseline.as_ref());
+        let (agent, baseline) = match (agent, baseline, r.avg_reward.is_finite()) {
+            (Ok(a), Ok(b), true) => (a, b),
+            (a, b, _) => {
+                s.lock().requests_rejected += 1;
+                return Err(a.err().or(b.err()).unwrap_or_else(|| {
+                    Status::invalid_argument(format!(
+                        "episode report: avg_reward is {}, expected a finite value",
+                        r.avg_reward
+                    ))
+                }));
+            }
+        };
+        let record = {
+            let mut st = s.lock();
+            st.touch(r.worker_id)?;
+            let a = st.complete(r.worker_id, r.episode_id)?;
+            EpisodeRecord {
+                episode_id: r.episode_id,
+                algo: s.run.algo.clone(),
+                seed: a.seed,
+                explore: a.explore,
+                worker_id: r.worker_id,
+                policy_version: r.policy_version,
+                avg_reward: r.avg_reward,
+                gamma: st.gamma,
+                actor_grad_norm: st.last_stats.actor_grad_norm,
+                critic_loss: st.last_stats.critic_loss,
+                learner_steps: st.counters.learner_steps,
+                delay_change_pct: common::measures::delay_change_pct(
+                    agent.mean_delay_s,
+                    baseline.mean_delay_s,
+                ),
+                agent,
+                baseline,
+                wall_seconds: r.wall_seconds,
+                completed_at_s: s.started.elapsed().as_secs_f64(),
+            }
+        };
+        let store_shared = s.clone();
+        let rec = record.clone();
+        tokio::task::spawn_blocking(move || store_shared.store.append_episode(&rec))
+            .await
+            .map_err(|e| Status::internal(format!("store task failed: {e}")))?
+            .map_err(|e| Status::unavailable(format!("storing the episode failed: {e:#}")))?;
+        let mut st = s.lock();
+        st.episodes_completed += 1;
+        if !record.explore {
+            st.record_evaluation(&record);
+        }
+        if let Some(w) = st.workers.get_mut(&r.worker_id) {
+            w.episodes += 1;
+            w.policy_version = w.policy_version.max(r.policy_version);
+        }
+        tracing::info!(
+            episode = record.episode_id,
+            worker = r.worker_id,
+            explore = record.explore,
+            reward = record.avg_reward,
+            delay_change_pct = record.delay_change_pct,
+            "episode completed"
+        );
+        Ok(Response::new(ReportAck {
+            episodes_completed: st.episodes_completed,
+        }))
+    }
+
+    async fn get_status(
+        &self,
+        _req: Request<StatusRequest>,
+    ) -> Result<Response<proto::Status>, Status> {
+        Ok(Response::new(self.status()))
+    }
+
+    type WatchStatusStream = BoxStream<proto::Status>;
+
+    async fn watch_status(
+        &self,
+        req: Request<StatusRequest>,
+    ) -> Result<Response<Self::WatchStatusStream>, Status> {
+        let interval = match req.into_inner().interval_ms {
+            0 => Duration::from_secs(1),
+            ms => Duration::from_millis(u64::from(ms.clamp(50, 60_000))),
+        };
+        let shared = self.shared.clone();
+        let mut shutdown = self.shared.shutdown.subscribe();
+        let stream = async_stream(move |tx| async move {
+            let svc = LearnerService { shared };
+            let mut tick = tokio::time::interval(interval);
+            loop {
+                tokio::select! {
+                    _ = tick.tick() => {
+                        if tx.send(Ok(svc.status())).await.is_err() {
+                            return;
+                        }
+                    }
+                    _ = shutdown.changed() => return,
+                }
+            }
+        });
+        Ok(Response::new(stream))
+    }
+}
+
+/// A server stream fed by a task that owns a bounded sender.
+fn async_stream<T, F, Fut>(f: F) -> BoxStream<T>
+where
+    T: Send + 'static,
+    F: FnOnce(tokio::sync::mpsc::Sender<Result<T, Status>>) -> Fut,
+    Fut: std::future::Future<Output = ()> + Send + 'static,
+{
+    let (tx, rx) = tokio::sync::mpsc::channel(4);
+    tokio::spawn(f(tx));
+    Box::pin(tokio_stream::wrappers::ReceiverStream::new(rx))
+}

@@ -1,0 +1,354 @@
+//! The learner's state directory, kept in sled: checkpoints, the replay
+//! buffer and the per-episode metric history.
+//!
+//! What must survive a crash is flushed before it is acknowledged: a batch of
+//! transitions is written (with the acknowledged count, in one atomic sled
+//! batch) and flushed before its `PushAck` goes out; an episode record is
+//! flushed before its `ReportAck`. A checkpoint is one value under one key,
+//! so a kill in the middle of writing one leaves the previous one in place.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use serde::{Deserialize, Serialize};
+
+use crate::replay::Transition;
+
+/// Counters that only ever grow, persisted with every checkpoint.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Counters {
+    pub learner_steps: u64,
+    pub policy_version: u64,
+    pub next_episode_id: u64,
+    pub next_worker_id: u64,
+}
+
+/// What the learner checkpoints: counters plus the algorithm's own state
+/// (networks, optimiser moments, noise and sampling state).
+#[derive(Debug, Clone)]
+pub struct Checkpoint {
+    pub counters: Counters,
+    pub algo_state: Vec<u8>,
+}
+
+/// Measures of one simulation over one episode.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct SimRecord {
+    pub mean_travel_time_s: f64,
+    pub mean_delay_s: f64,
+    pub vehicles_inserted: u64,
+    pub vehicles_arrived: u64,
+    pub vehicles_unfinished: u64,
+    pub vehicles_waiting: u64,
+}
+
+/// One episode's record in the metric history.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeRecord {
+    pub episode_id: u64,
+    pub algo: String,
+    pub seed: u64,
+    pub explore: bool,
+    pub worker_id: u64,
+    pub policy_version: u64,
+    /// The paper's measure: mean reward over detectors and episode steps.
+    pub avg_reward: f64,
+    /// Discount factor in force when the episode completed.
+    pub gamma: f64,
+    /// The actor's gradient norm at the last update before the episode completed.
+    pub actor_grad_norm: f64,
+    pub critic_loss: f64,
+    pub learner_steps: u64,
+    pub agent: SimRecord,
+    pub baseline: SimRecord,
+    /// (agent − baseline) / baseline mean delay, in percent.
+    pub delay_change_pct: f64,
+    pub wall_seconds: f64,
+    /// Seconds since the learner's run started (across restarts: since this process started).
+    pub completed_at_s: f64,
+}
+
+/// Identity of a run, written once: a state directory belongs to one scenario and algorithm.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunIdentity {
+    pub scenario: String,
+    pub algo: String,
+    pub n_detectors: usize,
+    pub n_actions: usize,
+}
+
+pub struct Store {
+    path: PathBuf,
+    db: sled::Db,
+    meta: sled::Tree,
+    replay: sled::Tree,
+    episodes: sled::Tree,
+}
+
+const KEY_CHECKPOINT: &[u8] = b"checkpoint";
+const KEY_IDENTITY: &[u8] = b"identity";
+const KEY_ACKED: &[u8] = b"transitions_acknowledged";
+const KEY_POLICY_HIGH: &[u8] = b"policy_version_high";
+
+impl Store {
+    pub fn open(dir: &Path) -> Result<Store> {
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("creating state directory {}", dir.display()))?;
+        let path = dir.join("greenwave.sled");
+        let db = sled::Config::new()
+            .path(&path)
+            .open()
+            .with_context(|| format!("opening the learner store {}", path.display()))?;
+        Ok(Store {
+            meta: db.open_tree("meta")?,
+            replay: db.open_tree("replay")?,
+            episodes: db.open_tree("episodes")?,
+            db,
+            path,
+        })
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Checks that this directory holds the same run, or records it when new.
+    pub fn check_identity(&self, id: &RunIdentity) -> Result<()> {
+        match self.meta.get(KEY_IDENTITY)? {
+            Some(bytes) => {
+                let have: RunIdentity =
+                    serde_json::from_slice(&bytes).context("reading the run identity")?;
+                if &have != id {
+                    anyhow::bail!(
+                        "state directory {} belongs to another run ({} with {} on {} detectors/{} actions), \
+                         expected {} with {} on {} detectors/{} actions; use a new --state-dir",
+                        self.path.display(),
+                        have.scenario,
+                        have.algo,
+                        have.n_detectors,
+                        have.n_actions,
+                        id.scenario,
+                        id.algo,
+                        id.n_detectors,
+                        id.n_actions
+                    );
+                }
+            }
+            None => {
+                self.meta.insert(KEY_IDENTITY, serde_json::to_vec(id)?)?;
+                self.db.flush()?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Writes a checkpoint atomically (one key) and flushes it.
+    pub fn save_checkpoint(&self, c: &Checkpoint) -> Result<()> {
+        let header = serde_json::to_vec(&c.counters)?;
+        let mut value = Vec::with_capacity(8 + header.len() + c.algo_state.len());
+        value.extend_from_slice(&(header.len() as u64).to_le_bytes());
+        value.extend_from_slice(&header);
+        value.extend_from_slice(&c.algo_state);
+        self.meta.insert(KEY_CHECKPOINT, value)?;
+        self.db.flush()?;
+        Ok(())
+    }
+
+    pub fn load_checkpoint(&self) -> Result<Option<Checkpoint>> {
+        let Some(value) = self.meta.get(KEY_CHECKPOINT)? else {
+            return Ok(None);
+        };
+        let bad = || {
+            anyhow::anyhow!(
+                "{}: the checkpoint is damaged (truncated header)",
+                self.path.display()
+            )
+        };
+        let n = u64::from_le_bytes(value.get(..8).ok_or_else(bad)?.try_into().expect("8 bytes"))
+            as usize;
+        let header = value.get(8..8 + n).ok_or_else(bad)?;
+        let counters: Counters =
+            serde_json::from_slice(header).context("reading the checkpoint's counters")?;
+        Ok(Some(Checkpoint {
+            counters,
+            algo_state: value[8 + n..].to_vec(),
+        }))
+    }
+
+    /// Records the highest policy version ever published, so that a learner
+    /// restarted from an older checkpoint never reuses a version number.
+    pub fn note_policy_version(&self, v: u64) -> Result<()> {
+        self.meta.insert(KEY_POLICY_HIGH, &v.to_be_bytes())?;
+        Ok(())
+    }
+
+    pub fn policy_version_high(&self) -> Result<u64> {
+        Ok(self
+            .meta
+            .get(KEY_POLICY_HIGH)?
+            .map(|v| be_u64(&v))
+            .unwrap_or(0))
+    }
+
+    /// Total transitions ever acknowledged.
+    pub fn transitions_acknowledged(&self) -> Result<u64> {
+        Ok(self.replay.get(KEY_ACKED)?.map(|v| be_u64(&v)).unwrap_or(0))
+    }
+
+    /// Stores transitions under sequence numbers following the acknowledged
+    /// count, evicts the oldest beyond `capacity`, and flushes. Returns the
+    /// new acknowledged total.
+    pub fn append_transitions(&self, ts: &[Transition], capacity: usize) -> Result<u64> {
+        let first = self.transitions_acknowledged()?;
+        let mut batch = sled::Batch::default();
+        for (i, t) in ts.iter().enumerate() {
+            batch.insert(&seq_key(first + i as u64), t.to_bytes());
+        }
+        let total = first + ts.len() as u64;
+        // Evict what falls out of the window [total - capacity, total).
+        let keep_from = total.saturating_sub(capacity as u64);
+        let evict_from = first.saturating_sub(capacity as u64);
+        for s in evict_from..keep_from {
+            batch.remove(&seq_key(s));
+        }
+        batch.insert(KEY_ACKED, &total.to_be_bytes());
+        self.replay.apply_batch(batch)?;
+        self.db.flush()?;
+        Ok(total)
+    }
+
+    /// The stored transitions, oldest first (at most the buffer's capacity).
+    pub fn load_transitions(&self) -> Result<Vec<Transition>> {
+        let mut out = Vec::new();
+        for kv in self.replay.range(seq_key(0)..seq_key(u64::MAX)) {
+            let (k, v) = kv?;
+            if k.len() != 9 {
+                continue;
+            }
+            let t = Transition::from_bytes(&v)
+                .map_err(|e| anyhow::anyhow!("{}: stored transition: {e}", self.path.display()))?;
+            out.push(t);
+        }
+        Ok(out)
+    }
+
+    pub fn append_episode(&self, r: &EpisodeRecord) -> Result<()> {
+        self.episodes
+            .insert(r.episode_id.to_be_bytes(), serde_json::to_vec(r)?)?;
+        self.db.flush()?;
+        Ok(())
+    }
+
+    pub fn episodes(&self) -> Result<Vec<EpisodeRecord>> {
+        self.episodes
+            .iter()
+            .map(|kv| {
+                let (_, v) = kv?;
+                Ok(serde_json::from_slice(&v)?)
+            })
+            .collect()
+    }
+
+    pub fn episode_count(&self) -> usize {
+        self.episodes.len()
+    }
+
+    pub fn flush(&self) -> Result<()> {
+        self.db.flush()?;
+        Ok(())
+    }
+}
+
+/// Transition keys: a 't' prefix, then the sequence number big-endian so that
+/// sled's order is insertion order.
+fn seq_key(s: u64) -> [u8; 9] {
+    let mut k = [0u8; 9];
+    k[0] = b't';
+    k[1..].copy_from_slice(&s.to_be_bytes());
+    k
+}
+
+fn be_u64(v: &[u8]) -> u64 {
+    let mut b = [0u8; 8];
+    let n = v.len().min(8);
+    b[..n].copy_from_slice(&v[..n]);
+    u64::from_be_bytes(b)
+}
+
+/// Reads a state directory's episode history without taking the learner's
+/// lock for long (sled allows one process per directory, so this opens it
+/// only when no learner is running there).
+pub fn read_history(dir: &Path) -> Result<Vec<EpisodeRecord>> {
+    Store::open(dir)?.episodes()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn t(x: f32) -> Transition {
+        Transition {
+            state: vec![x; 2],
+            action: vec![1.0],
+            reward: vec![x; 2],
+            next_state: vec![x; 2],
+            done: false,
+        }
+    }
+
+    #[test]
+    fn transitions_survive_reopen_and_evict_oldest() {
+        let dir = tempfile::tempdir().unwrap();
+        {
+            let s = Store::open(dir.path()).unwrap();
+            assert_eq!(
+                s.append_transitions(&[t(1.0), t(2.0), t(3.0)], 4).unwrap(),
+                3
+            );
+            assert_eq!(s.append_transitions(&[t(4.0), t(5.0)], 4).unwrap(), 5);
+        }
+        let s = Store::open(dir.path()).unwrap();
+        assert_eq!(s.transitions_acknowledged().unwrap(), 5);
+        let got: Vec<f32> = s
+            .load_transitions()
+            .unwrap()
+            .iter()
+            .map(|t| t.state[0])
+            .collect();
+        assert_eq!(got, vec![2.0, 3.0, 4.0, 5.0]);
+    }
+
+    #[test]
+    fn checkpoint_round_trip_and_identity() {
+        let dir = tempfile::tempdir().unwrap();
+        let s = Store::open(dir.path()).unwrap();
+        assert!(s.load_checkpoint().unwrap().is_none());
+        let c = Checkpoint {
+            counters: Counters {
+                learner_steps: 7,
+                policy_version: 2,
+                next_episode_id: 3,
+                next_worker_id: 1,
+            },
+            algo_state: vec![1, 2, 3],
+        };
+        s.save_checkpoint(&c).unwrap();
+        let back = s.load_checkpoint().unwrap().unwrap();
+        assert_eq!(back.counters, c.counters);
+        assert_eq!(back.algo_state, c.algo_state);
+        let id = RunIdentity {
+            scenario: "a".into(),
+            algo: "ddpg".into(),
+            n_detectors: 8,
+            n_actions: 2,
+        };
+        s.check_identity(&id).unwrap();
+        s.check_identity(&id).unwrap();
+        let other = RunIdentity {
+            algo: "random".into(),
+            ..id
+        };
+        let e = s.check_identity(&other).unwrap_err().to_string();
+        assert!(e.contains("another run") && e.contains("random"), "{e}");
+    }
+}

@@ -1,0 +1,267 @@
+//! `greenwave learner`, `greenwave worker` and `greenwave status`: the
+//! processes of a training run, and the status client.
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use anyhow::{Context, Result};
+use learner::run::LearnerConfig;
+use proto::learner_client::LearnerClient;
+use proto::StatusRequest;
+use serde_json::json;
+use tokio_stream::StreamExt;
+
+use crate::catalog;
+
+/// Flags shared by `learner` and `train`: they fill one `LearnerConfig`
+/// after the defaults and the optional `--config` file.
+#[derive(clap::Args, Clone, Debug)]
+pub struct RunFlags {
+    /// Built-in name, cached name (resco/cologne8) or folder.
+    #[arg(long)]
+    pub scenario: String,
+    /// Algorithm: ddpg.
+    #[arg(long)]
+    pub algo: Option<String>,
+    /// Simulation backend the workers run: micro or sumo.
+    #[arg(long)]
+    pub backend: Option<String>,
+    /// Episodes to complete (0 = until stopped).
+    #[arg(long)]
+    pub episodes: Option<u64>,
+    /// TOML file with learner and DDPG settings ([ddpg] section).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Seed of the run (explore episode e runs seed + e).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Every n-th episode is an evaluation without noise on fixed seeds.
+    #[arg(long)]
+    pub eval_every: Option<u64>,
+}
+
+impl RunFlags {
+    pub fn config(&self) -> Result<LearnerConfig> {
+        let mut cfg = match &self.config {
+            Some(p) => LearnerConfig::from_toml_file(p)?,
+            None => LearnerConfig::default(),
+        };
+        if let Some(a) = &self.algo {
+            cfg.algo = a.clone();
+        }
+        if let Some(b) = &self.backend {
+            cfg.backend = b.clone();
+        }
+        if let Some(e) = self.episodes {
+            cfg.episodes = e;
+        }
+        if let Some(s) = self.seed {
+            cfg.seed = s;
+        }
+        if let Some(e) = self.eval_every {
+            cfg.eval_every = e;
+        }
+        if !learner::run::ALGOS.contains(&cfg.algo.as_str()) {
+            anyhow::bail!(
+                "--algo {}: unknown algorithm, expected one of {}",
+                cfg.algo,
+                learner::run::ALGOS.join(", ")
+            );
+        }
+        if !["micro", "sumo"].contains(&cfg.backend.as_str()) {
+            anyhow::bail!("--backend {}: expected micro or sumo", cfg.backend);
+        }
+        Ok(cfg)
+    }
+}
+
+#[derive(clap::Args)]
+pub struct LearnerArgs {
+    #[command(flatten)]
+    pub run: RunFlags,
+    /// Address to listen on.
+    #[arg(long, default_value = "127.0.0.1:50051")]
+    pub listen: String,
+    /// State directory (checkpoints, replay buffer, episode history); resumed when it exists.
+    #[arg(long)]
+    pub state_dir: PathBuf,
+}
+
+pub fn init_tracing() {
+    let filter = tracing_subscriber::EnvFilter::try_from_default_env()
+        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info"));
+    use std::io::IsTerminal;
+    let _ = tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_ansi(std::io::stderr().is_terminal())
+        .with_writer(std::io::stderr)
+        .try_init();
+}
+
+fn runtime() -> Result<tokio::runtime::Runtime> {
+    tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+        .context("starting the async runtime")
+}
+
+pub fn learner(args: LearnerArgs) -> Result<()> {
+    init_tracing();
+    let mut cfg = args.run.config()?;
+    cfg.listen = args.listen.clone();
+    let dir = catalog::resolve(&args.run.scenario)?;
+    let (shutdown, _) = tokio::sync::watch::channel(false);
+    runtime()?.block_on(learner::run::run(cfg, &dir, &args.state_dir, shutdown))
+}
+
+#[derive(clap::Args)]
+pub struct WorkerArgs {
+    /// The learner's URL, e.g. http://127.0.0.1:50051.
+    #[arg(long)]
+    pub learner: String,
+    /// Name in the learner's worker table (default host:pid).
+    #[arg(long)]
+    pub name: Option<String>,
+    /// Give up after the learner has been unreachable this many seconds (0 = never).
+    #[arg(long, default_value_t = 120)]
+    pub give_up_after_s: u64,
+}
+
+pub fn worker(args: WorkerArgs) -> Result<()> {
+    init_tracing();
+    let mut opts = worker::client::WorkerOptions::new(&normalise_url(&args.learner));
+    if let Some(n) = args.name {
+        opts.name = n;
+    }
+    opts.give_up_after =
+        (args.give_up_after_s > 0).then(|| Duration::from_secs(args.give_up_after_s));
+    runtime()?.block_on(worker::client::run(opts))
+}
+
+/// `127.0.0.1:50051` → `http://127.0.0.1:50051`.
+pub fn normalise_url(s: &str) -> String {
+    if s.contains("://") {
+        s.to_string()
+    } else {
+        format!("http://{s}")
+    }
+}
+
+#[derive(clap::Args)]
+pub struct StatusArgs {
+    /// The learner's URL.
+    #[arg(long, default_value = "http://127.0.0.1:50051")]
+    pub learner: String,
+    /// Print the status as one JSON object (per line with --watch).
+    #[arg(long)]
+    pub json: bool,
+    /// Keep printing, once per interval.
+    #[arg(long)]
+    pub watch: bool,
+    /// Interval for --watch, in milliseconds.
+    #[arg(long, default_value_t = 1000)]
+    pub interval_ms: u32,
+}
+
+pub fn status_json(s: &proto::Status) -> serde_json::Value {
+    json!({
+        "algo": s.algo,
+        "scenario": s.scenario,
+        "episodes_completed": s.episodes_completed,
+        "episodes_target": s.episodes_target,
+        "evaluations_completed": s.evaluations_completed,
+        "learner_steps": s.learner_steps,
+        "transitions_received": s.transitions_received,
+        "transitions_rejected": s.transitions_rejected,
+        "requests_rejected": s.requests_rejected,
+        "replay_size": s.replay_size,
+        "policy_version": s.policy_version,
+        "gamma": s.gamma,
+        "recent_avg_reward": s.recent_avg_reward,
+        "recent_delay_change_pct": s.recent_delay_change_pct,
+        "actor_grad_norm": s.actor_grad_norm,
+        "critic_loss": s.critic_loss,
+        "uptime_s": s.uptime_s,
+        "finished": s.finished,
+        "workers": s.workers.iter().map(|w| json!({
+            "id": w.id,
+            "name": w.name,
+            "episodes": w.episodes,
+            "transitions": w.transitions,
+            "last_seen_s": w.last_seen_s,
+            "policy_lag": w.policy_lag,
+        })).collect::<Vec<_>>(),
+    })
+}
+
+pub fn status_text(s: &proto::Status) -> String {
+    let mut out = format!(
+        "{} on {}: {} episodes ({} evaluations), {} updates, policy v{}, gamma {:.3}\n\
+         transitions {} received, {} rejected; replay {}\n\
+         recent evaluation: reward {:.4}, delay change {:+.1} %; actor grad norm {:.4}, critic loss {:.5}\n",
+        s.algo,
+        s.scenario,
+        s.episodes_completed,
+        s.evaluations_completed,
+        s.learner_steps,
+        s.policy_version,
+        s.gamma,
+        s.transitions_received,
+        s.transitions_rejected,
+        s.replay_size,
+        s.recent_avg_reward,
+        s.recent_delay_change_pct,
+        s.actor_grad_norm,
+        s.critic_loss
+    );
+    for w in &s.workers {
+        out.push_str(&format!(
+            "  worker {} ({}): {} episodes, seen {:.1} s ago, policy lag {}\n",
+            w.id, w.name, w.episodes, w.last_seen_s, w.policy_lag
+        ));
+    }
+    out
+}
+
+pub async fn connect(url: &str) -> Result<LearnerClient<tonic::transport::Channel>> {
+    let url = normalise_url(url);
+    let ch = tonic::transport::Endpoint::from_shared(url.clone())
+        .with_context(|| format!("--learner {url}: expected a URL like http://host:50051"))?
+        .connect_timeout(Duration::from_secs(5))
+        .connect()
+        .await
+        .with_context(|| format!("connecting to the learner at {url}"))?;
+    Ok(LearnerClient::new(ch))
+}
+
+pub fn status(args: StatusArgs) -> Result<()> {
+    runtime()?.block_on(async {
+        let mut client = connect(&args.learner).await?;
+        let print = |s: &proto::Status| {
+            if args.json {
+                println!("{}", status_json(s));
+            } else {
+                print!("{}", status_text(s));
+            }
+        };
+        if args.watch {
+            let mut stream = client
+                .watch_status(StatusRequest {
+                    interval_ms: args.interval_ms,
+                })
+                .await?
+                .into_inner();
+            while let Some(s) = stream.next().await {
+                print(&s?);
+            }
+        } else {
+            let s = client
+                .get_status(StatusRequest::default())
+                .await
+                .context("GetStatus")?
+                .into_inner();
+            print(&s);
+        }
+        Ok(())
+    })
+}

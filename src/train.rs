@@ -1,0 +1,287 @@
+//! `greenwave train`: the main job on one machine — a learner and N worker
+//! processes on loopback (real processes, real gRPC), a progress bar, a clean
+//! stop after the episodes, and a summary.
+
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use anyhow::{anyhow, bail, Context, Result};
+use proto::StatusRequest;
+
+use crate::serve::{connect, status_json, RunFlags};
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub run: RunFlags,
+    /// Worker processes to start.
+    #[arg(long, default_value_t = 2)]
+    pub workers: usize,
+    /// State directory (default greenwave-runs/<scenario>-<algo>); an existing one is resumed.
+    #[arg(long)]
+    pub state_dir: Option<PathBuf>,
+    /// Print the final status as one JSON object instead of the summary.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Default episode budget of `train`: a few minutes on a laptop.
+pub const DEFAULT_EPISODES: u64 = 100;
+
+/// A child process that is killed when dropped, so that an error or a
+/// Ctrl-C in `train` never leaves a learner or worker behind.
+struct Owned {
+    name: String,
+    child: Child,
+}
+
+impl Owned {
+    fn terminate(&mut self) {
+        // SIGTERM first: the learner writes a last checkpoint.
+        unsafe {
+            libc::kill(self.child.id() as i32, libc::SIGTERM);
+        }
+    }
+
+    fn wait_timeout(&mut self, t: Duration) -> Option<std::process::ExitStatus> {
+        let until = Instant::now() + t;
+        while Instant::now() < until {
+            if let Ok(Some(s)) = self.child.try_wait() {
+                return Some(s);
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        None
+    }
+}
+
+impl Drop for Owned {
+    fn drop(&mut self) {
+        if let Ok(None) = self.child.try_wait() {
+            self.terminate();
+            if self.wait_timeout(Duration::from_secs(10)).is_none() {
+                let _ = self.child.kill();
+                let _ = self.child.wait();
+            }
+        }
+    }
+}
+
+fn log_file(dir: &Path, name: &str) -> Result<std::fs::File> {
+    std::fs::create_dir_all(dir)?;
+    let p = dir.join(format!("{name}.log"));
+    std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(&p)
+        .with_context(|| format!("opening {}", p.display()))
+}
+
+pub fn run(mut args: Args) -> Result<()> {
+    if args.workers == 0 {
+        bail!("--workers 0: training needs at least one worker");
+    }
+    if args.run.episodes.is_none() && args.run.config.is_none() {
+        args.run.episodes = Some(DEFAULT_EPISODES);
+    }
+    let cfg = args.run.config()?;
+    let state_dir = args
+        .state_dir
+        .clone()
+        .unwrap_or_else(|| learner::run::default_state_dir(&args.run.scenario, &cfg.algo));
+    let logs = state_dir.join("logs");
+    let exe = std::env::current_exe().context("locating the greenwave binary")?;
+
+    let mut cmd = Command::new(&exe);
+    cmd.arg("learner")
+        .arg("--scenario")
+        .arg(&args.run.scenario)
+        .arg("--listen")
+        .arg("127.0.0.1:0")
+        .arg("--state-dir")
+        .arg(&state_dir)
+        .arg("--algo")
+        .arg(&cfg.algo)
+        .arg("--backend")
+        .arg(&cfg.backend)
+        .arg("--episodes")
+        .arg(cfg.episodes.to_string())
+        .arg("--seed")
+        .arg(cfg.seed.to_string())
+        .arg("--eval-every")
+        .arg(cfg.eval_every.to_string());
+    if let Some(c) = &args.run.config {
+        cmd.arg("--config").arg(c);
+    }
+    let mut learner = Owned {
+        name: "learner".into(),
+        child: cmd
+            .stdout(Stdio::piped())
+            .stderr(log_file(&logs, "learner")?)
+            .spawn()
+            .context("starting the learner process")?,
+    };
+    let stdout = learner.child.stdout.take().expect("piped");
+    let mut line = String::new();
+    let mut reader = BufReader::new(stdout);
+    let addr = loop {
+        line.clear();
+        if reader.read_line(&mut line)? == 0 {
+            let status = learner.child.wait()?;
+            bail!(
+                "the learner exited ({status}) before listening; its log: {}\n{}",
+                logs.join("learner.log").display(),
+                tail(&logs.join("learner.log"))
+            );
+        }
+        if let Some(a) = line.trim().strip_prefix("greenwave learner listening on ") {
+            break a.to_string();
+        }
+    };
+    // Keep draining the learner's stdout so it never blocks on a full pipe.
+    std::thread::spawn(move || for _ in reader.lines() {});
+    let url = format!("http://{addr}");
+
+    let mut workers: Vec<Owned> = (0..args.workers)
+        .map(|i| -> Result<Owned> {
+            Ok(Owned {
+                name: format!("worker-{}", i + 1),
+                child: Command::new(&exe)
+                    .args([
+                        "worker",
+                        "--learner",
+                        &url,
+                        "--name",
+                        &format!("local-{}", i + 1),
+                    ])
+                    .stdout(Stdio::null())
+                    .stderr(log_file(&logs, &format!("worker-{}", i + 1))?)
+                    .spawn()
+                    .with_context(|| format!("starting worker {}", i + 1))?,
+            })
+        })
+        .collect::<Result<_>>()?;
+
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(1)
+        .enable_all()
+        .build()?;
+    let final_status = rt.block_on(follow(
+        &url,
+        cfg.episodes,
+        args.json,
+        &mut learner,
+        &mut workers,
+    ))?;
+
+    // Workers leave by themselves once the learner says stop.
+    for w in &mut workers {
+        if w.wait_timeout(Duration::from_secs(30)).is_none() {
+            eprintln!("{} did not stop; terminating it", w.name);
+        }
+    }
+    drop(workers);
+    learner.terminate();
+    if learner.wait_timeout(Duration::from_secs(60)).is_none() {
+        eprintln!("the learner did not stop in 60 s; killing it");
+    }
+    drop(learner);
+
+    if args.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&status_json(&final_status))?
+        );
+    } else {
+        print_summary(&final_status, &state_dir)?;
+    }
+    Ok(())
+}
+
+async fn follow(
+    url: &str,
+    episodes: u64,
+    quiet: bool,
+    learner: &mut Owned,
+    workers: &mut [Owned],
+) -> Result<proto::Status> {
+    let mut client = connect(url).await?;
+    let bar = if quiet || episodes == 0 {
+        indicatif::ProgressBar::hidden()
+    } else {
+        let b = indicatif::ProgressBar::new(episodes);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{elapsed_precise} [{bar:30}] {pos}/{len} episodes  {msg}",
+            )
+            .expect("valid template")
+            .progress_chars("=> "),
+        );
+        b
+    };
+    let mut last = None;
+    loop {
+        if let Ok(Some(s)) = learner.child.try_wait() {
+            bail!("the learner exited unexpectedly ({s}); see its log under the state directory's logs/");
+        }
+        if workers
+            .iter_mut()
+            .all(|w| matches!(w.child.try_wait(), Ok(Some(_))))
+        {
+            let done = last.as_ref().is_some_and(|s: &proto::Status| s.finished);
+            if !done {
+                bail!("every worker exited before training finished; see the logs under the state directory's logs/");
+            }
+        }
+        match client.get_status(StatusRequest::default()).await {
+            Ok(r) => {
+                let s = r.into_inner();
+                bar.set_position(s.episodes_completed);
+                bar.set_message(format!(
+                    "reward {:+.4}  delay {:+.1}%  gamma {:.2}  updates {}  v{}",
+                    s.recent_avg_reward,
+                    s.recent_delay_change_pct,
+                    s.gamma,
+                    s.learner_steps,
+                    s.policy_version
+                ));
+                let finished = s.finished;
+                last = Some(s);
+                if finished {
+                    bar.finish();
+                    return last.ok_or_else(|| anyhow!("no status"));
+                }
+            }
+            Err(e) => tracing::warn!("status: {}", e.message()),
+        }
+        tokio::time::sleep(Duration::from_millis(250)).await;
+    }
+}
+
+fn tail(p: &Path) -> String {
+    let text = std::fs::read_to_string(p).unwrap_or_default();
+    let lines: Vec<&str> = text.lines().collect();
+    lines[lines.len().saturating_sub(15)..].join("\n")
+}
+
+fn print_summary(s: &proto::Status, state_dir: &Path) -> Result<()> {
+    println!(
+        "trained {} on {}: {} episodes, {} learner updates, policy v{}",
+        s.algo, s.scenario, s.episodes_completed, s.learner_steps, s.policy_version
+    );
+    println!(
+        "last evaluations (no noise, fixed seeds): average reward {:+.4}, mean delay change {:+.1} % vs the fixed timings",
+        s.recent_avg_reward, s.recent_delay_change_pct
+    );
+    println!(
+        "transitions {} received, {} rejected; gamma now {:.3}",
+        s.transitions_received, s.transitions_rejected, s.gamma
+    );
+    println!(
+        "state directory: {} (run `greenwave train` again with it to continue)",
+        state_dir.display()
+    );
+    Ok(())
+}
