@@ -1,8 +1,13 @@
 //! The learner side of greenwave.
 pub mod adam;
+pub mod algo;
 pub mod autograd;
 pub mod config;
+pub mod core;
 pub mod ddpg;
 pub mod gamma;
 pub mod nets;
 pub mod replay;
+pub mod run;
+pub mod service;
+pub mod store;

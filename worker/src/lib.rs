@@ -3,5 +3,8 @@
 //! agent+baseline episode runner.
 
 pub mod backend;
+pub mod client;
+pub mod episode;
 pub mod micro;
+pub mod policy;
 pub mod sumo;
