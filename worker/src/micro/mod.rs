@@ -39,6 +39,11 @@ const JAM_SPEED: f64 = 1.0;
 /// distance) ignore the junction ahead; it saves work on long lanes.
 const LOOKAHEAD_SLACK: f64 = 20.0;
 
+/// A vehicle on a wrong lane this close to the lane's end asks the vehicles
+/// behind it on the target lane to leave a gap (SUMO's cooperative lane
+/// changing, simplified).
+const COURTESY_DISTANCE: f64 = 60.0;
+
 /// Speed-factor bounds relative to the type's mean, as SUMO's default
 /// `normc(mean, dev, 0.2, 2)` distribution clips them.
 const SPEED_FACTOR_MIN: f64 = 0.2;
@@ -140,6 +145,9 @@ pub struct MicroSim {
     lane_brutto: Vec<f64>,
     /// Per lane, the same sum for vehicles inside a junction heading to it.
     incoming_brutto: Vec<f64>,
+    /// Per lane, the back position of a vehicle beside it that needs to
+    /// change onto it (`-inf`: none); the vehicle behind that spot leaves a gap.
+    yield_to: Vec<f64>,
     /// Flattened routes of the demand items (edge indices).
     routes: Vec<u32>,
     /// Per demand item: (route start, route length).
@@ -341,6 +349,7 @@ impl MicroSim {
             lane_veh: vec![Vec::new(); n_lanes],
             lane_brutto: vec![0.0; n_lanes],
             incoming_brutto: vec![0.0; n_lanes],
+            yield_to: vec![f64::NEG_INFINITY; n_lanes],
             routes,
             item_route,
             item_type,
@@ -406,6 +415,42 @@ impl MicroSim {
                 )
             })
             .collect()
+    }
+
+    /// One line per lane whose front vehicle stands within a metre of the
+    /// lane's end: what holds it. For diagnosing jams.
+    pub fn standing_fronts(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for (lane, list) in self.lane_veh.iter().enumerate() {
+            let Some(&v) = list.last() else { continue };
+            let veh = self.vehicles[v as usize].as_ref().expect("live");
+            let info = &self.net.lanes[lane];
+            if veh.speed > 0.1 || info.length - veh.pos > 1.0 {
+                continue;
+            }
+            let why = if info.internal {
+                "inside a junction".to_string()
+            } else if veh.link == NONE {
+                "on a lane without a link to its next edge".to_string()
+            } else {
+                let link = &self.net.links[veh.link as usize];
+                let to = link.to_lane as usize;
+                format!(
+                    "signal '{}', arrival lane #{to} holds {} vehicles ({:.1} of {:.1} m used, {:.1} m incoming)",
+                    self.signal(link) as char,
+                    self.lane_veh[to].len(),
+                    self.lane_brutto[to],
+                    self.net.lanes[to].length,
+                    self.incoming_brutto[to]
+                )
+            };
+            out.push(format!(
+                "lane #{lane}: '{}' ({} queued): {why}",
+                self.departures[veh.departure as usize].id,
+                list.len()
+            ));
+        }
+        out
     }
 
     /// Checks the engine's structural invariants: every live vehicle is on
@@ -533,6 +578,9 @@ impl MicroSim {
     /// Vehicles on a lane without a link to their next edge move one lane
     /// toward a lane that has one, when the gaps on the target lane allow.
     fn change_lanes(&mut self) {
+        self.yield_to
+            .iter_mut()
+            .for_each(|y| *y = f64::NEG_INFINITY);
         let mut todo = std::mem::take(&mut self.scratch);
         todo.clear();
         for list in &self.lane_veh {
@@ -548,60 +596,112 @@ impl MicroSim {
         }
         for &v in &todo {
             let veh = self.vehicles[v as usize].as_ref().expect("live");
+            if veh.link != NONE {
+                // Already moved by a swap this step.
+                continue;
+            }
             let lane = veh.lane;
-            let info = &self.net.lanes[lane as usize];
-            let next = self
-                .route_edge(veh, veh.route_idx + 1)
-                .expect("not on the last edge");
-            let edge_lanes = &self.net.edge_lanes[info.edge as usize];
-            // Nearest lane with a link to the next edge.
-            let mut target_idx: Option<u32> = None;
-            for &l in edge_lanes {
-                let li = &self.net.lanes[l as usize];
-                if li.allows && self.net.leads_to(l, next) {
-                    let d = li.index.abs_diff(info.index);
-                    if target_idx.is_none_or(|t| d < t.abs_diff(info.index)) {
-                        target_idx = Some(li.index);
+            let Some(target) = self.wanted_lane(veh) else {
+                continue;
+            };
+            if self.gap_allows(veh, target) {
+                self.move_to_lane(v, target);
+                continue;
+            }
+            let length = self.net.lanes[lane as usize].length;
+            let standing_at_end = |x: &Vehicle, len: f64| x.speed < 0.1 && len - x.pos < 1.0;
+            // Two vehicles standing side by side at the lane ends, each
+            // needing the other's lane, swap places.
+            if self.lane_veh[lane as usize].last() == Some(&v) && standing_at_end(veh, length) {
+                if let Some(&w) = self.lane_veh[target as usize].last() {
+                    let other = self.vehicles[w as usize].as_ref().expect("live");
+                    let t_len = self.net.lanes[target as usize].length;
+                    if other.link == NONE
+                        && standing_at_end(other, t_len)
+                        && self.wanted_lane(other) == Some(lane)
+                        && self.swap_fits(v, w)
+                    {
+                        self.move_to_lane(v, target);
+                        self.move_to_lane(w, lane);
+                        continue;
                     }
                 }
             }
-            let Some(t) = target_idx else { continue };
-            let step_to = if t > info.index {
-                info.index + 1
-            } else {
-                info.index - 1
-            };
-            let Some(&target) = edge_lanes.get(step_to as usize) else {
-                continue;
-            };
-            if !self.net.lanes[target as usize].allows {
-                continue;
+            // Ask the target lane's vehicles behind to leave a gap.
+            if length - veh.pos < COURTESY_DISTANCE {
+                let back = veh.pos - veh.length;
+                let y = &mut self.yield_to[target as usize];
+                *y = y.max(back);
             }
-            // The target lane must be long enough where the vehicle is.
-            if veh.pos > self.net.lanes[target as usize].length {
-                continue;
-            }
-            if !self.gap_allows(veh, target) {
-                continue;
-            }
-            let pos = veh.pos;
-            let brutto = veh.brutto();
-            let list = &mut self.lane_veh[lane as usize];
-            let at = list
-                .iter()
-                .position(|&x| x == v)
-                .expect("vehicle is on its lane");
-            list.remove(at);
-            self.lane_brutto[lane as usize] -= brutto;
-            self.place_on_lane(v, target, pos);
-            self.lane_brutto[target as usize] += brutto;
-            let veh = self.vehicles[v as usize].as_ref().expect("live");
-            let link = self.choose_link(veh, target);
-            let veh = self.vehicles[v as usize].as_mut().expect("live");
-            veh.lane = target;
-            veh.link = link;
         }
         self.scratch = todo;
+    }
+
+    /// The adjacent lane a vehicle on a lane without a link to its next edge
+    /// moves to: one step toward the nearest lane that has such a link.
+    fn wanted_lane(&self, veh: &Vehicle) -> Option<u32> {
+        let info = &self.net.lanes[veh.lane as usize];
+        let next = self.route_edge(veh, veh.route_idx + 1)?;
+        let edge_lanes = &self.net.edge_lanes[info.edge as usize];
+        let mut target_idx: Option<u32> = None;
+        for &l in edge_lanes {
+            let li = &self.net.lanes[l as usize];
+            if li.allows && self.net.leads_to(l, next) {
+                let d = li.index.abs_diff(info.index);
+                if target_idx.is_none_or(|t| d < t.abs_diff(info.index)) {
+                    target_idx = Some(li.index);
+                }
+            }
+        }
+        let t = target_idx?;
+        let step_to = if t > info.index {
+            info.index + 1
+        } else {
+            info.index - 1
+        };
+        let &target = edge_lanes.get(step_to as usize)?;
+        let ti = &self.net.lanes[target as usize];
+        // The target lane must exist where the vehicle is.
+        (ti.allows && veh.pos <= ti.length).then_some(target)
+    }
+
+    /// Whether vehicles `a` and `b`, each the front of its lane, fit into
+    /// each other's lane ahead of the other lane's next vehicle.
+    fn swap_fits(&self, a: u32, b: u32) -> bool {
+        let fits = |x: u32, onto_front: u32| {
+            let x = self.vehicles[x as usize].as_ref().expect("live");
+            let front = self.vehicles[onto_front as usize].as_ref().expect("live");
+            let list = &self.lane_veh[front.lane as usize];
+            match list.len().checked_sub(2).map(|i| list[i]) {
+                Some(f) => {
+                    let follower = self.vehicles[f as usize].as_ref().expect("live");
+                    x.pos - x.length - follower.pos - follower.min_gap >= 0.0
+                        && follower.speed < 0.1
+                }
+                None => true,
+            }
+        };
+        fits(a, b) && fits(b, a)
+    }
+
+    /// Move vehicle `v` sideways onto `target` at its position.
+    fn move_to_lane(&mut self, v: u32, target: u32) {
+        let veh = self.vehicles[v as usize].as_ref().expect("live");
+        let (lane, pos, brutto) = (veh.lane, veh.pos, veh.brutto());
+        let list = &mut self.lane_veh[lane as usize];
+        let at = list
+            .iter()
+            .position(|&x| x == v)
+            .expect("vehicle is on its lane");
+        list.remove(at);
+        self.lane_brutto[lane as usize] -= brutto;
+        self.place_on_lane(v, target, pos);
+        self.lane_brutto[target as usize] += brutto;
+        let veh = self.vehicles[v as usize].as_mut().expect("live");
+        veh.lane = target;
+        let veh = self.vehicles[v as usize].as_ref().expect("live");
+        let link = self.choose_link(veh, target);
+        self.vehicles[v as usize].as_mut().expect("live").link = link;
     }
 
     /// Whether `veh` fits into `target` at its position: both the new leader
@@ -732,6 +832,7 @@ impl MicroSim {
             }
             let info = &self.net.lanes[lane];
             let length = info.length;
+            let mut yield_back = self.yield_to[lane];
             for k in (0..n).rev() {
                 let v = self.lane_veh[lane][k];
                 let veh = self.vehicles[v as usize].as_ref().expect("live");
@@ -763,6 +864,13 @@ impl MicroSim {
                     } else {
                         v_pos =
                             v_pos.min(self.look_ahead(veh, lane as u32, dist, horizon, k + 1 == n));
+                    }
+                }
+                if veh.pos < yield_back {
+                    let gap = yield_back - veh.pos - veh.min_gap;
+                    if gap >= 0.0 && Krauss::brake_gap(veh.speed, veh.cf.decel, dt) <= gap {
+                        v_pos = v_pos.min(veh.cf.stop_speed(veh.speed, gap, lane_max, dt));
+                        yield_back = f64::NEG_INFINITY;
                     }
                 }
                 let mut rng = veh.rng;
