@@ -9,6 +9,7 @@ pub mod error;
 pub mod measures;
 pub mod model;
 pub mod phase;
+pub mod policies;
 pub mod router;
 pub mod scenario;
 pub mod sumo;
