@@ -190,6 +190,7 @@ pub fn status_json(s: &proto::Status) -> serde_json::Value {
             "transitions": w.transitions,
             "last_seen_s": w.last_seen_s,
             "policy_lag": w.policy_lag,
+            "policy_version": w.policy_version,
         })).collect::<Vec<_>>(),
     })
 }

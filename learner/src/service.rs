@@ -149,6 +149,7 @@ impl LearnerService {
                     last_seen_s: now.duration_since(w.last_seen).as_secs_f64(),
                     policy_lag: version.saturating_sub(w.policy_version),
                     transitions: w.transitions,
+                    policy_version: w.policy_version,
                 })
                 .collect(),
             requests_rejected: st.requests_rejected,
