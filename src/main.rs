@@ -2,6 +2,8 @@
 //! actor–learner service. One binary, one subcommand per job.
 
 mod catalog;
+mod experiment;
+mod report;
 mod scenario_cmd;
 mod serve;
 mod simulate;
@@ -32,6 +34,10 @@ enum Command {
     Status(serve::StatusArgs),
     /// Run one whole scenario and print its traffic measures.
     Simulate(simulate::Args),
+    /// Compare algorithms: repeated trainings, results, summary and report.
+    Experiment(experiment::Args),
+    /// Figures, tables and report.html from finished runs' state directories.
+    Report(report::Args),
     /// List, show and fetch scenarios.
     #[command(subcommand)]
     Scenario(scenario_cmd::Command),
@@ -46,6 +52,8 @@ fn main() {
         Command::Status(args) => serve::status(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Scenario(cmd) => scenario_cmd::run(cmd),
+        Command::Experiment(args) => experiment::run(args),
+        Command::Report(args) => report::run(args),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

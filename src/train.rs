@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-use anyhow::{anyhow, bail, Context, Result};
+use anyhow::{bail, Context, Result};
 use proto::StatusRequest;
 
 use crate::serve::{connect, status_json, RunFlags};
@@ -221,20 +221,16 @@ async fn follow(
         );
         b
     };
-    let mut last = None;
     loop {
         if let Ok(Some(s)) = learner.child.try_wait() {
             bail!("the learner exited unexpectedly ({s}); see its log under the state directory's logs/");
         }
-        if workers
+        // Workers leave as soon as the learner says stop, which can be before
+        // this loop has seen `finished`: look at them before asking for the
+        // status, so a status taken after they left decides.
+        let workers_gone = workers
             .iter_mut()
-            .all(|w| matches!(w.child.try_wait(), Ok(Some(_))))
-        {
-            let done = last.as_ref().is_some_and(|s: &proto::Status| s.finished);
-            if !done {
-                bail!("every worker exited before training finished; see the logs under the state directory's logs/");
-            }
-        }
+            .all(|w| matches!(w.child.try_wait(), Ok(Some(_))));
         match client.get_status(StatusRequest::default()).await {
             Ok(r) => {
                 let s = r.into_inner();
@@ -247,14 +243,15 @@ async fn follow(
                     s.learner_steps,
                     s.policy_version
                 ));
-                let finished = s.finished;
-                last = Some(s);
-                if finished {
+                if s.finished {
                     bar.finish();
-                    return last.ok_or_else(|| anyhow!("no status"));
+                    return Ok(s);
                 }
             }
             Err(e) => tracing::warn!("status: {}", e.message()),
+        }
+        if workers_gone {
+            bail!("every worker exited before training finished; see the logs under the state directory's logs/");
         }
         tokio::time::sleep(Duration::from_millis(250)).await;
     }
