@@ -7,7 +7,9 @@
 //! with candle's autograd. When `scripts/bench/run-torch-reference` has run,
 //! prints the ratio against PyTorch on the same architecture.
 //!
-//!     cargo run --release -p greenwave-learner --example bench_ddpg [seconds]
+//!     cargo run --release -p greenwave-learner --example bench_ddpg [seconds] [--no-candle]
+//!
+//! `--no-candle` skips the candle comparison (for profiling greenwave's update).
 
 use std::time::{Duration, Instant};
 
@@ -124,6 +126,7 @@ fn main() -> anyhow::Result<()> {
         .map(|s| s.parse())
         .transpose()?
         .unwrap_or(3.0);
+    let no_candle = std::env::args().any(|a| a == "--no-candle");
     let torch = torch_reference();
     if torch.is_none() {
         println!("(no PyTorch reference: run scripts/bench/run-torch-reference for ratios)");
@@ -144,7 +147,11 @@ fn main() -> anyhow::Result<()> {
         if let Some(e) = failed {
             return Err(e.into());
         }
-        let candle = candle_grads_rate(&ddpg, &buf, seconds)?;
+        let candle = if no_candle {
+            None
+        } else {
+            Some(candle_grads_rate(&ddpg, &buf, seconds)?)
+        };
         let widths = (
             cfg.actor_widths(n_det, n_act),
             cfg.critic_widths(n_det, n_act),
@@ -154,10 +161,12 @@ fn main() -> anyhow::Result<()> {
             widths.0, widths.1
         );
         println!("  greenwave update           {ours:9.1} updates/s");
-        println!(
-            "  candle autograd, grads only {candle:8.1} /s  (greenwave ×{:.2})",
-            ours / candle
-        );
+        if let Some(candle) = candle {
+            println!(
+                "  candle autograd, grads only {candle:8.1} /s  (greenwave ×{:.2})",
+                ours / candle
+            );
+        }
         if let Some(t) = torch
             .as_ref()
             .and_then(|t| t[name]["updates_per_s"].as_f64())

@@ -57,24 +57,81 @@ impl Adam {
             .zip(&mut self.m)
             .zip(&mut self.v)
         {
-            for (((p, &g), m), v) in p.iter_mut().zip(g).zip(m.iter_mut()).zip(v.iter_mut()) {
-                let g = g * grad_scale;
-                *m = b1 * *m + (1.0 - b1) * g;
-                *v = b2 * *v + (1.0 - b2) * g * g;
-                *p -= step_size * *m / (v.sqrt() + eps);
-            }
+            let k = Kernel {
+                b1,
+                b2,
+                step_size,
+                eps,
+                grad_scale,
+            };
+            k.run(p, g, m, v);
         }
+    }
+}
+
+/// One Adam step over one parameter tensor.
+struct Kernel {
+    b1: f32,
+    b2: f32,
+    step_size: f32,
+    eps: f32,
+    grad_scale: f32,
+}
+
+impl Kernel {
+    #[inline(always)]
+    fn apply(&self, p: &mut [f32], g: &[f32], m: &mut [f32], v: &mut [f32]) {
+        let Kernel {
+            b1,
+            b2,
+            step_size,
+            eps,
+            grad_scale,
+        } = *self;
+        for (((p, &g), m), v) in p.iter_mut().zip(g).zip(m.iter_mut()).zip(v.iter_mut()) {
+            let g = g * grad_scale;
+            *m = b1 * *m + (1.0 - b1) * g;
+            *v = b2 * *v + (1.0 - b2) * g * g;
+            *p -= step_size * *m / (v.sqrt() + eps);
+        }
+    }
+
+    /// The same arithmetic compiled for AVX2: the square root and division
+    /// per weight dominate the update's non-matmul time, and the portable
+    /// build only uses 4-wide SSE. Rust does not fuse or reorder float
+    /// operations, so both paths give identical bits.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn apply_avx2(&self, p: &mut [f32], g: &[f32], m: &mut [f32], v: &mut [f32]) {
+        self.apply(p, g, m, v)
+    }
+
+    fn run(&self, p: &mut [f32], g: &[f32], m: &mut [f32], v: &mut [f32]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            return unsafe { self.apply_avx2(p, g, m, v) };
+        }
+        self.apply(p, g, m, v)
     }
 }
 
 /// Global L2 norm over every gradient of one network.
 pub fn global_norm(grads: &[Vec<f32>]) -> f64 {
-    grads
-        .iter()
-        .flatten()
-        .map(|&g| f64::from(g) * f64::from(g))
-        .sum::<f64>()
-        .sqrt()
+    // Eight independent accumulators let the compiler vectorise the sum.
+    let mut acc = [0.0f64; 8];
+    for g in grads {
+        let chunks = g.chunks_exact(8);
+        for (a, &x) in acc.iter_mut().zip(chunks.remainder()) {
+            *a += f64::from(x) * f64::from(x);
+        }
+        for c in chunks {
+            for (a, &x) in acc.iter_mut().zip(c) {
+                *a += f64::from(x) * f64::from(x);
+            }
+        }
+    }
+    acc.iter().sum::<f64>().sqrt()
 }
 
 /// The factor that brings a gradient of norm `norm` down to `max_norm`
