@@ -8,8 +8,11 @@ resources:
   - learner-service.yaml
   - learner-statefulset.yaml
   - worker-deployment.yaml
-# Point at the image you pushed:
-#   cd deploy/k8s && kustomize edit set image greenwave=REGISTRY/greenwave:TAG
+# Point at the image you pushed: set newName (REGISTRY/greenwave) and newTag.
 images:
   - name: greenwave
+    newName: greenwave
     newTag: latest
+# TLS between workers and the learner (see components/tls/kustomization.yaml):
+# components:
+#   - components/tls
