@@ -141,6 +141,10 @@ pub struct MicroSim {
     vnext: Vec<f64>,
     /// Per lane, the vehicles on it sorted by position, back first.
     lane_veh: Vec<Vec<u32>>,
+    /// One bit per lane: whether its list is non-empty.
+    occupied: Vec<u64>,
+    /// Scratch: the occupied lanes of the current pass, in lane order.
+    active: Vec<u32>,
     /// Per lane, the summed length + min gap of the vehicles on it.
     lane_brutto: Vec<f64>,
     /// Per lane, the same sum for vehicles inside a junction heading to it.
@@ -350,6 +354,8 @@ impl MicroSim {
             lane_brutto: vec![0.0; n_lanes],
             incoming_brutto: vec![0.0; n_lanes],
             yield_to: vec![f64::NEG_INFINITY; n_lanes],
+            occupied: vec![0; n_lanes.div_ceil(64)],
+            active: Vec::new(),
             routes,
             item_route,
             item_type,
@@ -583,8 +589,9 @@ impl MicroSim {
             .for_each(|y| *y = f64::NEG_INFINITY);
         let mut todo = std::mem::take(&mut self.scratch);
         todo.clear();
-        for list in &self.lane_veh {
-            for &v in list {
+        self.collect_active();
+        for &lane in &self.active {
+            for &v in &self.lane_veh[lane as usize] {
                 let veh = self.vehicles[v as usize].as_ref().expect("live");
                 if veh.link == NONE
                     && !self.net.lanes[veh.lane as usize].internal
@@ -694,6 +701,7 @@ impl MicroSim {
             .position(|&x| x == v)
             .expect("vehicle is on its lane");
         list.remove(at);
+        self.note_removal(lane as usize);
         self.lane_brutto[lane as usize] -= brutto;
         self.place_on_lane(v, target, pos);
         self.lane_brutto[target as usize] += brutto;
@@ -763,6 +771,29 @@ impl MicroSim {
         let list = &mut self.lane_veh[lane as usize];
         let at = list.partition_point(|&x| vehicles[x as usize].as_ref().expect("live").pos < pos);
         list.insert(at, v);
+        self.occupied[lane as usize / 64] |= 1 << (lane % 64);
+    }
+
+    /// Clear `lane`'s occupied bit if its list became empty.
+    #[inline]
+    fn note_removal(&mut self, lane: usize) {
+        if self.lane_veh[lane].is_empty() {
+            self.occupied[lane / 64] &= !(1 << (lane % 64));
+        }
+    }
+
+    /// Fill `active` with the occupied lanes, in lane order (which keeps
+    /// every pass in one deterministic order without visiting empty lanes).
+    fn collect_active(&mut self) {
+        self.active.clear();
+        for (w, &bits) in self.occupied.iter().enumerate() {
+            let mut b = bits;
+            while b != 0 {
+                let i = b.trailing_zeros();
+                self.active.push(w as u32 * 64 + i);
+                b &= b - 1;
+            }
+        }
     }
 
     /// The vehicle's speed limit on a lane (SUMO's `getVehicleMaxSpeed`).
@@ -825,7 +856,10 @@ impl MicroSim {
         if self.vnext.len() < self.vehicles.len() {
             self.vnext.resize(self.vehicles.len(), 0.0);
         }
-        for lane in 0..self.lane_veh.len() {
+        // Lane changes may have filled lanes that were empty.
+        self.collect_active();
+        for i in 0..self.active.len() {
+            let lane = self.active[i] as usize;
             let n = self.lane_veh[lane].len();
             if n == 0 {
                 continue;
@@ -989,7 +1023,8 @@ impl MicroSim {
     fn execute(&mut self) {
         let dt = self.dt;
         let arrival_time = (self.begin_ms + (self.steps as i64 + 1) * self.dt_ms) as f64 / 1000.0;
-        for lane in 0..self.lane_veh.len() {
+        for i in 0..self.active.len() {
+            let lane = self.active[i] as usize;
             let n = self.lane_veh[lane].len();
             if n == 0 {
                 continue;
@@ -1023,21 +1058,25 @@ impl MicroSim {
             self.vehicle_steps += n as u64;
         }
         // Lane ends: the vehicles past their lane's end are the last ones of its list.
-        for lane in 0..self.lane_veh.len() {
+        for i in 0..self.active.len() {
+            let lane = self.active[i] as usize;
             while let Some(&v) = self.lane_veh[lane].last() {
                 let length = self.net.lanes[lane].length;
                 let veh = self.vehicles[v as usize].as_ref().expect("live");
                 if veh.pos < length {
                     break;
                 }
-                self.lane_veh[lane].pop();
                 let brutto = veh.brutto();
+                self.lane_veh[lane].pop();
+                self.note_removal(lane);
                 self.lane_brutto[lane] -= brutto;
                 self.leave_lane(v, lane as u32, arrival_time);
             }
         }
         // Occupancy: bodies over detector positions at the end of the step.
-        for lane in 0..self.lane_veh.len() {
+        self.collect_active();
+        for i in 0..self.active.len() {
+            let lane = self.active[i] as usize;
             let info = &self.net.lanes[lane];
             for &v in &self.lane_veh[lane] {
                 let veh = self.vehicles[v as usize].as_ref().expect("live");
