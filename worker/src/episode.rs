@@ -26,11 +26,24 @@ pub struct Action {
     pub policy_version: u64,
 }
 
-/// Decides phase durations from the state.
+/// What a controller sees at the start of an episode step.
+#[derive(Debug, Clone, Copy)]
+pub struct StepInput<'a> {
+    /// The agent simulation's speed score per detector (the DDPG state).
+    pub state: &'a [f32],
+    /// The baseline simulation's speed score per detector at the same
+    /// moment: Q-learning's state is the difference to it.
+    pub baseline_state: &'a [f32],
+    /// The agent simulation's raw readings of the last episode step (all
+    /// zero before the first): Webster counts vehicles from them.
+    pub intervals: &'a [DetectorInterval],
+}
+
+/// Decides phase durations from what the detectors read.
 pub trait Controller {
     /// Called once before an episode's first step.
     fn begin_episode(&mut self, seed: u64, explore: bool);
-    fn act(&mut self, state: &[f32]) -> Action;
+    fn act(&mut self, input: &StepInput<'_>) -> Action;
 }
 
 /// One episode step's transition.
@@ -43,6 +56,11 @@ pub struct Step {
     pub next_state: Vec<f32>,
     pub done: bool,
     pub policy_version: u64,
+    /// The baseline simulation's speed scores at the step's start and end,
+    /// so that a learner can form the difference to baseline (Q-learning's
+    /// state) without the detector counts.
+    pub baseline_state: Vec<f32>,
+    pub baseline_next_state: Vec<f32>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -79,13 +97,18 @@ pub fn run_paired(
     let cfg = &scenario.config;
     controller.begin_episode(seed, explore);
     // Before anything moves, every road is empty: the readings say so.
-    let mut state = speed_scores(scenario, &agent.take_detector_intervals()?);
-    baseline.take_detector_intervals()?;
+    let mut intervals = agent.take_detector_intervals()?;
+    let mut state = speed_scores(scenario, &intervals);
+    let mut base_state = speed_scores(scenario, &baseline.take_detector_intervals()?);
     let mut t = cfg.begin;
     let mut index = 0u32;
     let mut reward_sum = 0.0f64;
     while t < cfg.end - 1e-9 {
-        let action = controller.act(&state);
+        let action = controller.act(&StepInput {
+            state: &state,
+            baseline_state: &base_state,
+            intervals: &intervals,
+        });
         if let Some(durations) = &action.durations {
             if durations.len() != layout.tls.len() {
                 return Err(BackendError::Invalid(format!(
@@ -124,7 +147,10 @@ pub fn run_paired(
             next_state,
             done,
             policy_version: action.policy_version,
+            baseline_state: std::mem::replace(&mut base_state, base_scores.clone()),
+            baseline_next_state: base_scores,
         });
+        intervals = a;
         index += 1;
         t = next_t;
     }
@@ -148,7 +174,7 @@ pub struct FixedController {
 
 impl Controller for FixedController {
     fn begin_episode(&mut self, _seed: u64, _explore: bool) {}
-    fn act(&mut self, _state: &[f32]) -> Action {
+    fn act(&mut self, _input: &StepInput<'_>) -> Action {
         Action {
             values: vec![1.0; self.n_actions],
             durations: None,
@@ -173,5 +199,93 @@ pub fn open_backend(
         other => Err(BackendError::Invalid(format!(
             "--backend {other}: unknown backend, expected micro or sumo"
         ))),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use common::policies::BaselinePolicy;
+
+    use super::*;
+    use crate::policy::{decode, PolicyController};
+
+    fn network_a() -> Option<Scenario> {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/network-a");
+        if !dir.join("scenario.toml").is_file() {
+            eprintln!("skipping: {} is not there", dir.display());
+            return None;
+        }
+        Some(common::scenario::load(&dir).expect("network-a loads"))
+    }
+
+    fn paired(sc: &Scenario, policy: &BaselinePolicy, seed: u64) -> (EpisodeOutcome, Vec<Step>) {
+        let layout = PhaseLayout::from_scenario(sc);
+        let algo = match policy {
+            BaselinePolicy::Random => "random",
+            BaselinePolicy::Fixed => "fixed",
+            BaselinePolicy::Webster(_) => "webster",
+        };
+        let p = decode(algo, 1, &serde_json::to_vec(policy).unwrap(), &layout).unwrap();
+        let mut c = PolicyController::fixed_policy(layout.clone(), p);
+        let mut agent = open_backend("micro", sc, seed).unwrap();
+        let mut baseline = open_backend("micro", sc, seed).unwrap();
+        let mut steps = Vec::new();
+        let out = run_paired(
+            sc,
+            &layout,
+            agent.as_mut(),
+            baseline.as_mut(),
+            &mut c,
+            seed,
+            true,
+            &mut |s| steps.push(s),
+        )
+        .unwrap();
+        (out, steps)
+    }
+
+    #[test]
+    fn fixed_gives_exactly_zero_rewards_and_no_delay_change() {
+        let Some(sc) = network_a() else { return };
+        let (out, steps) = paired(&sc, &BaselinePolicy::Fixed, 5);
+        assert_eq!(out.steps, 30);
+        assert_eq!(steps.len(), 30);
+        assert!(out.agent.vehicles_arrived > 0);
+        assert_eq!(out.agent, out.baseline);
+        assert_eq!(out.avg_reward, 0.0);
+        assert_eq!(
+            common::measures::delay_change_pct(out.agent.mean_delay_s, out.baseline.mean_delay_s),
+            0.0
+        );
+        for s in &steps {
+            assert!(
+                s.reward.iter().all(|r| *r == 0.0),
+                "step {}: {:?}",
+                s.index,
+                s.reward
+            );
+            assert_eq!(s.state, s.baseline_state);
+            assert_eq!(s.next_state, s.baseline_next_state);
+            assert_eq!(s.action, vec![1.0; 2]);
+        }
+        assert!(steps.last().unwrap().done && !steps[0].done);
+    }
+
+    #[test]
+    fn random_changes_the_agent_only_and_is_seeded() {
+        let Some(sc) = network_a() else { return };
+        let (a, sa) = paired(&sc, &BaselinePolicy::Random, 5);
+        let (b, sb) = paired(&sc, &BaselinePolicy::Random, 5);
+        assert_eq!(a, b);
+        assert_eq!(sa, sb);
+        let (f, _) = paired(&sc, &BaselinePolicy::Fixed, 5);
+        assert_eq!(
+            a.baseline, f.baseline,
+            "the baseline never sees the controller"
+        );
+        assert_ne!(a.agent, a.baseline);
+        assert!(sa.iter().any(|s| s.reward.iter().any(|r| *r != 0.0)));
     }
 }
