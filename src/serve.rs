@@ -85,6 +85,17 @@ pub struct LearnerArgs {
     /// State directory (checkpoints, replay buffer, episode history); resumed when it exists.
     #[arg(long)]
     pub state_dir: PathBuf,
+    /// File holding the bearer token every call must carry (else GREENWAVE_TOKEN).
+    #[arg(long)]
+    pub token_file: Option<PathBuf>,
+    /// Listen on a non-loopback address without a token.
+    #[arg(long)]
+    pub insecure: bool,
+}
+
+/// The token from `--token-file`, else `GREENWAVE_TOKEN`.
+pub fn token(file: Option<&std::path::Path>) -> Result<Option<String>> {
+    proto::auth::load_token(file).map_err(|e| anyhow::anyhow!(e))
 }
 
 pub fn init_tracing() {
@@ -109,6 +120,8 @@ pub fn learner(args: LearnerArgs) -> Result<()> {
     init_tracing();
     let mut cfg = args.run.config()?;
     cfg.listen = args.listen.clone();
+    cfg.token = token(args.token_file.as_deref())?;
+    cfg.insecure = args.insecure;
     let dir = catalog::resolve(&args.run.scenario)?;
     let (shutdown, _) = tokio::sync::watch::channel(false);
     runtime()?.block_on(learner::run::run(cfg, &dir, &args.state_dir, shutdown))
@@ -125,6 +138,9 @@ pub struct WorkerArgs {
     /// Give up after the learner has been unreachable this many seconds (0 = never).
     #[arg(long, default_value_t = 120)]
     pub give_up_after_s: u64,
+    /// File holding the learner's bearer token (else GREENWAVE_TOKEN).
+    #[arg(long)]
+    pub token_file: Option<PathBuf>,
 }
 
 pub fn worker(args: WorkerArgs) -> Result<()> {
@@ -133,6 +149,7 @@ pub fn worker(args: WorkerArgs) -> Result<()> {
     if let Some(n) = args.name {
         opts.name = n;
     }
+    opts.token = token(args.token_file.as_deref())?;
     opts.give_up_after =
         (args.give_up_after_s > 0).then(|| Duration::from_secs(args.give_up_after_s));
     runtime()?.block_on(worker::client::run(opts))
@@ -161,6 +178,9 @@ pub struct StatusArgs {
     /// Interval for --watch, in milliseconds.
     #[arg(long, default_value_t = 1000)]
     pub interval_ms: u32,
+    /// File holding the learner's bearer token (else GREENWAVE_TOKEN).
+    #[arg(long)]
+    pub token_file: Option<PathBuf>,
 }
 
 pub fn status_json(s: &proto::Status) -> serde_json::Value {
@@ -170,6 +190,7 @@ pub fn status_json(s: &proto::Status) -> serde_json::Value {
         "episodes_completed": s.episodes_completed,
         "episodes_target": s.episodes_target,
         "evaluations_completed": s.evaluations_completed,
+        "unauthenticated": s.unauthenticated,
         "learner_steps": s.learner_steps,
         "transitions_received": s.transitions_received,
         "transitions_rejected": s.transitions_rejected,
@@ -224,7 +245,9 @@ pub fn status_text(s: &proto::Status) -> String {
     out
 }
 
-pub async fn connect(url: &str) -> Result<LearnerClient<tonic::transport::Channel>> {
+pub type Client = worker::client::Client;
+
+pub async fn connect(url: &str, token: Option<&str>) -> Result<Client> {
     let url = normalise_url(url);
     let ch = tonic::transport::Endpoint::from_shared(url.clone())
         .with_context(|| format!("--learner {url}: expected a URL like http://host:50051"))?
@@ -232,12 +255,16 @@ pub async fn connect(url: &str) -> Result<LearnerClient<tonic::transport::Channe
         .connect()
         .await
         .with_context(|| format!("connecting to the learner at {url}"))?;
-    Ok(LearnerClient::new(ch))
+    Ok(LearnerClient::with_interceptor(
+        ch,
+        proto::auth::SendToken::new(token),
+    ))
 }
 
 pub fn status(args: StatusArgs) -> Result<()> {
     runtime()?.block_on(async {
-        let mut client = connect(&args.learner).await?;
+        let mut client =
+            connect(&args.learner, token(args.token_file.as_deref())?.as_deref()).await?;
         let print = |s: &proto::Status| {
             if args.json {
                 println!("{}", status_json(s));

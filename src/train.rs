@@ -94,7 +94,11 @@ pub fn run(mut args: Args) -> Result<()> {
     let logs = state_dir.join("logs");
     let exe = std::env::current_exe().context("locating the greenwave binary")?;
 
+    // The local processes share a fresh token: nothing else on this machine
+    // can feed the run.
+    let token = fresh_token();
     let mut cmd = Command::new(&exe);
+    cmd.env("GREENWAVE_TOKEN", &token);
     cmd.arg("learner")
         .arg("--scenario")
         .arg(&args.run.scenario)
@@ -170,6 +174,7 @@ pub fn run(mut args: Args) -> Result<()> {
         .build()?;
     let final_status = rt.block_on(follow(
         &url,
+        &token,
         cfg.episodes,
         args.json,
         &mut learner,
@@ -202,12 +207,13 @@ pub fn run(mut args: Args) -> Result<()> {
 
 async fn follow(
     url: &str,
+    token: &str,
     episodes: u64,
     quiet: bool,
     learner: &mut Owned,
     workers: &mut [Owned],
 ) -> Result<proto::Status> {
-    let mut client = connect(url).await?;
+    let mut client = connect(url, Some(token)).await?;
     let bar = if quiet || episodes == 0 {
         indicatif::ProgressBar::hidden()
     } else {
@@ -281,4 +287,11 @@ fn print_summary(s: &proto::Status, state_dir: &Path) -> Result<()> {
         state_dir.display()
     );
     Ok(())
+}
+
+fn fresh_token() -> String {
+    use rand::RngCore;
+    let mut bytes = [0u8; 24];
+    rand::rngs::OsRng.fill_bytes(&mut bytes);
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
 }

@@ -252,6 +252,8 @@ pub struct Shared {
     pub started: Instant,
     /// Serialises sled writes of transitions so sequence numbers stay contiguous.
     pub ingest: Mutex<()>,
+    /// Calls refused for a missing or wrong token.
+    pub unauthenticated: std::sync::atomic::AtomicU64,
 }
 
 impl Shared {

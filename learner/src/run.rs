@@ -50,6 +50,13 @@ pub struct LearnerConfig {
     pub max_message_bytes: usize,
     /// A worker silent this long loses its in-flight episode to another.
     pub stale_after_s: f64,
+    /// Bearer token every call but health checks must carry (from
+    /// `--token-file` or `GREENWAVE_TOKEN`, never from the TOML file).
+    #[serde(skip)]
+    pub token: Option<String>,
+    /// Allow listening on a non-loopback address without a token.
+    #[serde(skip)]
+    pub insecure: bool,
     pub ddpg: DdpgConfig,
 }
 
@@ -68,6 +75,8 @@ impl Default for LearnerConfig {
             checkpoint_every_s: 10.0,
             max_message_bytes: 16 << 20,
             stale_after_s: 60.0,
+            token: None,
+            insecure: false,
             ddpg: DdpgConfig::default(),
         }
     }
@@ -210,6 +219,7 @@ pub async fn run(
         shutdown,
         started: Instant::now(),
         ingest: Mutex::new(()),
+        unauthenticated: Default::default(),
     });
 
     let trainer = {
@@ -227,11 +237,34 @@ pub async fn run(
             cfg.listen
         )
     })?;
+    if !addr.ip().is_loopback() && cfg.token.is_none() && !cfg.insecure {
+        bail!(
+            "--listen {addr}: a learner reachable from other machines needs a token (--token-file or \
+             GREENWAVE_TOKEN); pass --insecure to listen without one"
+        );
+    }
     let svc = proto::learner_server::LearnerServer::new(LearnerService {
         shared: shared.clone(),
     })
     .max_decoding_message_size(cfg.max_message_bytes)
     .max_encoding_message_size(cfg.max_message_bytes);
+    let auth = {
+        let shared = shared.clone();
+        let token = cfg.token.clone();
+        move |req: tonic::Request<()>| -> Result<tonic::Request<()>, tonic::Status> {
+            let Some(expected) = &token else {
+                return Ok(req);
+            };
+            proto::auth::check(expected, &req)
+                .map(|()| req)
+                .inspect_err(|_| {
+                    shared
+                        .unauthenticated
+                        .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                })
+        }
+    };
+    let svc = tonic::service::interceptor::InterceptedService::new(svc, auth.clone());
     let (health_reporter, health) = tonic_health::server::health_reporter();
     health_reporter
         .set_serving::<proto::learner_server::LearnerServer<LearnerService>>()
@@ -262,7 +295,9 @@ pub async fn run(
     let shutdown_tx = shared.shutdown.clone();
     let served = tonic::transport::Server::builder()
         .add_service(health)
-        .add_service(reflection)
+        .add_service(tonic::service::interceptor::InterceptedService::new(
+            reflection, auth,
+        ))
         .add_service(svc)
         .serve_with_incoming_shutdown(
             tokio_stream::wrappers::TcpListenerStream::new(listener),

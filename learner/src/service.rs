@@ -156,6 +156,7 @@ impl LearnerService {
             uptime_s: s.started.elapsed().as_secs_f64(),
             finished: st.finished(&s.schedule),
             evaluations_completed: st.evaluations_completed,
+            unauthenticated: s.unauthenticated.load(std::sync::atomic::Ordering::Relaxed),
         }
     }
 }

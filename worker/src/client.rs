@@ -24,7 +24,11 @@ use proto::{
 };
 use tokio::sync::watch;
 use tokio_stream::StreamExt;
+use tonic::service::interceptor::InterceptedService;
 use tonic::transport::{Channel, Endpoint};
+
+/// A learner client that sends the run's bearer token with every call.
+pub type Client = LearnerClient<InterceptedService<Channel, proto::auth::SendToken>>;
 
 use crate::episode::{open_backend, run_paired, Step};
 use crate::policy::{decode, LoadedPolicy, PolicyController};
@@ -44,6 +48,8 @@ pub struct WorkerOptions {
     pub outbox_batches: usize,
     /// Where to unpack the scenario the learner sends.
     pub scratch: Option<PathBuf>,
+    /// Bearer token for the learner (`--token-file` or `GREENWAVE_TOKEN`).
+    pub token: Option<String>,
 }
 
 impl WorkerOptions {
@@ -56,6 +62,7 @@ impl WorkerOptions {
             give_up_after: Some(Duration::from_secs(120)),
             outbox_batches: 256,
             scratch: None,
+            token: None,
         }
     }
 }
@@ -138,7 +145,7 @@ impl Outbox {
 }
 
 struct Session {
-    client: LearnerClient<Channel>,
+    client: Client,
     worker_id: u64,
     config: RunConfig,
     scenario: Arc<Scenario>,
@@ -207,9 +214,12 @@ async fn connect(
         .connect()
         .await
         .with_context(|| format!("connecting to {}", opts.learner))?;
-    let mut client = LearnerClient::new(channel)
-        .max_decoding_message_size(64 << 20)
-        .max_encoding_message_size(64 << 20);
+    let mut client = LearnerClient::with_interceptor(
+        channel,
+        proto::auth::SendToken::new(opts.token.as_deref()),
+    )
+    .max_decoding_message_size(64 << 20)
+    .max_encoding_message_size(64 << 20);
     let reply = client
         .join(JoinRequest {
             name: opts.name.clone(),
@@ -335,6 +345,14 @@ async fn episodes(
             tokio::time::sleep(Duration::from_millis(u64::from(a.retry_after_ms))).await;
             continue;
         }
+        // The learner publishes a policy when it starts; an episode begun
+        // before it arrives would run its first steps on the own timings.
+        let mut have_policy = policy_rx.clone();
+        let _ = tokio::time::timeout(
+            Duration::from_secs(10),
+            have_policy.wait_for(|p| p.is_some()),
+        )
+        .await;
         let started = Instant::now();
         let scenario = session.scenario.clone();
         let layout = session.layout.clone();
@@ -383,6 +401,8 @@ async fn episodes(
                         next_state: s.next_state,
                         done: s.done,
                         step: s.index,
+                        baseline_state: s.baseline_state,
+                        baseline_next_state: s.baseline_next_state,
                     });
                     if pending.len() >= batch_n || s.done {
                         flush(&mut pending, pending_version, &mut last_seq);
@@ -430,7 +450,7 @@ async fn episodes(
 }
 
 async fn watch_policy(
-    mut client: LearnerClient<Channel>,
+    mut client: Client,
     worker_id: u64,
     algo: String,
     layout: PhaseLayout,
@@ -498,7 +518,7 @@ async fn watch_policy(
 }
 
 async fn send_transitions(
-    mut client: LearnerClient<Channel>,
+    mut client: Client,
     worker_id: u64,
     outbox: Arc<Outbox>,
     fail: tokio::sync::mpsc::Sender<anyhow::Error>,
