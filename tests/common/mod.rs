@@ -64,7 +64,14 @@ impl Learner {
 pub fn start_learner(state_dir: &Path, listen: &str, extra: &[&str]) -> Learner {
     let log = std::fs::File::create(state_dir.with_extension("learner.log")).unwrap();
     let mut child = Command::new(exe())
-        .args(["learner", "--scenario", "network-a", "--listen", listen, "--state-dir"])
+        .args([
+            "learner",
+            "--scenario",
+            "network-a",
+            "--listen",
+            listen,
+            "--state-dir",
+        ])
         .arg(state_dir)
         .args(extra)
         .env("RUST_LOG", "info")
@@ -77,13 +84,20 @@ pub fn start_learner(state_dir: &Path, listen: &str, extra: &[&str]) -> Learner 
     let mut line = String::new();
     let addr = loop {
         line.clear();
-        assert!(reader.read_line(&mut line).unwrap() > 0, "learner exited before listening; see {}", state_dir.with_extension("learner.log").display());
+        assert!(
+            reader.read_line(&mut line).unwrap() > 0,
+            "learner exited before listening; see {}",
+            state_dir.with_extension("learner.log").display()
+        );
         if let Some(a) = line.trim().strip_prefix("greenwave learner listening on ") {
             break a.to_string();
         }
     };
     std::thread::spawn(move || for _ in reader.lines() {});
-    Learner { proc: Proc { child }, addr }
+    Learner {
+        proc: Proc { child },
+        addr,
+    }
 }
 
 pub fn start_worker(url: &str, name: &str, log: PathBuf) -> Proc {
@@ -101,7 +115,10 @@ pub fn start_worker(url: &str, name: &str, log: PathBuf) -> Proc {
 
 /// `greenwave status --json`, or None while the learner does not answer.
 pub fn status(url: &str) -> Option<serde_json::Value> {
-    let out = Command::new(exe()).args(["status", "--learner", url, "--json"]).output().ok()?;
+    let out = Command::new(exe())
+        .args(["status", "--learner", url, "--json"])
+        .output()
+        .ok()?;
     if !out.status.success() {
         return None;
     }
@@ -109,7 +126,12 @@ pub fn status(url: &str) -> Option<serde_json::Value> {
 }
 
 /// Polls the status until `pred` holds; panics with the last status after `timeout`.
-pub fn wait_for(url: &str, timeout: Duration, what: &str, pred: impl Fn(&serde_json::Value) -> bool) -> serde_json::Value {
+pub fn wait_for(
+    url: &str,
+    timeout: Duration,
+    what: &str,
+    pred: impl Fn(&serde_json::Value) -> bool,
+) -> serde_json::Value {
     let start = Instant::now();
     let mut last = None;
     while start.elapsed() < timeout {
@@ -125,7 +147,9 @@ pub fn wait_for(url: &str, timeout: Duration, what: &str, pred: impl Fn(&serde_j
 }
 
 pub fn u(v: &serde_json::Value, key: &str) -> u64 {
-    v[key].as_u64().unwrap_or_else(|| panic!("status field {key} missing or not a number: {v}"))
+    v[key]
+        .as_u64()
+        .unwrap_or_else(|| panic!("status field {key} missing or not a number: {v}"))
 }
 
 pub fn worker_named<'a>(v: &'a serde_json::Value, name: &str) -> Option<&'a serde_json::Value> {
