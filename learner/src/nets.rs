@@ -292,10 +292,15 @@ impl ActorNet {
         let beta = &self.params[self.bn_index() + 1].data;
         let mut xhat = vec![0.0; batch * n_act];
         let mut bn_out = vec![0.0; batch * n_act];
-        for (k, (xh, y)) in xhat.iter_mut().zip(bn_out.iter_mut()).enumerate() {
-            let j = k % n_act;
-            *xh = (x[k] - mean[j]) * inv_std[j];
-            *y = *xh * gamma[j] + beta[j];
+        for ((xh, y), x) in xhat
+            .chunks_exact_mut(n_act)
+            .zip(bn_out.chunks_exact_mut(n_act))
+            .zip(x.chunks_exact(n_act))
+        {
+            for j in 0..n_act {
+                xh[j] = (x[j] - mean[j]) * inv_std[j];
+                y[j] = xh[j] * gamma[j] + beta[j];
+            }
         }
         let z = dense_forward(
             &bn_out,
@@ -395,24 +400,30 @@ impl ActorNet {
         let (hidden_grads, dgamma_beta) = head.split_at_mut(bn);
         let mut sum_dxhat = vec![0.0f32; n_act];
         let mut sum_dxhat_xhat = vec![0.0f32; n_act];
-        for (k, &d) in d_bn_out.iter().enumerate() {
-            let j = k % n_act;
-            dgamma_beta[0][j] += d * tape.xhat[k];
-            dgamma_beta[1][j] += d;
-            let dxh = d * gamma[j];
-            sum_dxhat[j] += dxh;
-            sum_dxhat_xhat[j] += dxh * tape.xhat[k];
+        for (d, xh) in d_bn_out
+            .chunks_exact(n_act)
+            .zip(tape.xhat.chunks_exact(n_act))
+        {
+            for j in 0..n_act {
+                dgamma_beta[0][j] += d[j] * xh[j];
+                dgamma_beta[1][j] += d[j];
+                let dxh = d[j] * gamma[j];
+                sum_dxhat[j] += dxh;
+                sum_dxhat_xhat[j] += dxh * xh[j];
+            }
         }
         let bf = batch as f32;
-        let mut dx: Vec<f32> = d_bn_out
-            .iter()
-            .enumerate()
-            .map(|(k, &d)| {
-                let j = k % n_act;
-                tape.inv_std[j] / bf
-                    * (bf * d * gamma[j] - sum_dxhat[j] - tape.xhat[k] * sum_dxhat_xhat[j])
-            })
-            .collect();
+        let mut dx = vec![0.0f32; batch * n_act];
+        for ((out, d), xh) in dx
+            .chunks_exact_mut(n_act)
+            .zip(d_bn_out.chunks_exact(n_act))
+            .zip(tape.xhat.chunks_exact(n_act))
+        {
+            for j in 0..n_act {
+                out[j] = tape.inv_std[j] / bf
+                    * (bf * d[j] * gamma[j] - sum_dxhat[j] - xh[j] * sum_dxhat_xhat[j]);
+            }
+        }
 
         for i in (0..self.n_leaky).rev() {
             leaky_backward(&tape.hs[i], &mut dx, self.leaky_slope);
