@@ -33,10 +33,14 @@ RUN apt-get update \
         libx11-6 libxext6 libxrender1 zlib1g \
     && rm -rf /var/lib/apt/lists/*
 # SUMO from PyPI in its own virtual environment, pinned like scripts/setup-sumo.
+# /opt/sumo/home names the wheel's SUMO tree without the Python version in
+# its path, so the backend runs the sumo binary itself rather than the
+# wheel's Python wrapper (one process less per simulation, signals reach it).
 RUN python -m venv /opt/sumo \
     && /opt/sumo/bin/pip install --no-cache-dir --disable-pip-version-check \
         "eclipse-sumo==${SUMO_VERSION}" \
-    && /opt/sumo/bin/sumo --version > /dev/null
+    && ln -s "$(/opt/sumo/bin/python -c 'import sumo; print(sumo.SUMO_HOME)')" /opt/sumo/home \
+    && SUMO_HOME=/opt/sumo/home /opt/sumo/home/bin/sumo --version > /dev/null
 COPY --from=builder /out/greenwave /usr/local/bin/greenwave
 
 # A fixed uid/gid so Kubernetes' runAsUser/fsGroup and volume owners agree.
@@ -45,11 +49,16 @@ RUN groupadd --system --gid 10001 greenwave \
         --shell /usr/sbin/nologin greenwave \
     && install -d -o greenwave -g greenwave -m 0750 /var/lib/greenwave /var/cache/greenwave
 
-# SUMO_BINARY is where the sumo backend looks first; the wrapper script sets
-# SUMO_HOME itself. GREENWAVE_CACHE receives the built-in scenarios on first
-# use and `greenwave scenario fetch resco` downloads.
-ENV SUMO_BINARY=/opt/sumo/bin/sumo \
+# SUMO_BINARY is where the sumo backend looks first; SUMO_HOME and PROJ_DATA
+# are what the wheel's wrapper would set. GREENWAVE_CACHE receives the
+# built-in scenarios on first use and `greenwave scenario fetch resco`
+# downloads.
+ENV SUMO_HOME=/opt/sumo/home \
+    SUMO_BINARY=/opt/sumo/home/bin/sumo \
+    PROJ_DATA=/opt/sumo/home/data/proj \
+    PATH=/opt/sumo/bin:$PATH \
     GREENWAVE_CACHE=/var/cache/greenwave \
+    PYTHONDONTWRITEBYTECODE=1 \
     RUST_LOG=info
 
 USER greenwave:greenwave
