@@ -232,7 +232,7 @@ impl MicroSim {
                 cfg.step_length
             )));
         }
-        if !(cfg.end > cfg.begin) {
+        if cfg.end.partial_cmp(&cfg.begin) != Some(std::cmp::Ordering::Greater) {
             return Err(BackendError::Invalid(format!(
                 "{where_}: end {} is not after begin {} in scenario.toml",
                 cfg.end, cfg.begin
@@ -829,10 +829,8 @@ impl MicroSim {
         let link = &self.net.links[veh.link as usize];
         match self.signal(link) {
             b'r' | b'u' | b's' => return true,
-            b'y' | b'Y' => {
-                if Krauss::brake_gap(veh.speed, veh.cf.decel, self.dt) <= dist {
-                    return true;
-                }
+            b'y' | b'Y' if Krauss::brake_gap(veh.speed, veh.cf.decel, self.dt) <= dist => {
+                return true
             }
             _ => {}
         }
