@@ -1,0 +1,162 @@
+//! The non-learning controllers of the comparison, as the learner holds
+//! them: `random`, `fixed` and `webster`. They go through the same pipeline
+//! as DDPG (workers, seeds, paired baseline, transitions, episode records)
+//! so their measures compare one to one; the learner never updates them.
+//! Their policy bytes are a small JSON object (`common::policies::BaselinePolicy`)
+//! carrying what the workers need.
+
+use std::collections::BTreeSet;
+
+use anyhow::{bail, Result};
+use common::model::Scenario;
+use common::phase::PhaseLayout;
+use common::policies::{BaselinePolicy, WebsterPlan};
+
+use crate::algo::{Algorithm, StepStats};
+use crate::replay::Batch;
+
+/// Saturation flow of one lane in vehicles per hour of green (the usual
+/// planning value for a through lane).
+pub const SATURATION_FLOW_VEH_H: f64 = 1800.0;
+
+/// For every controlled phase (action order), the incoming lanes green in it
+/// (lanes of the connections whose link shows `G` or `g`), each with the
+/// indices of the detectors on it.
+pub fn webster_plan(scenario: &Scenario, layout: &PhaseLayout) -> WebsterPlan {
+    let net = &scenario.net;
+    let mut phases = Vec::with_capacity(layout.n_actions());
+    for t in &layout.tls {
+        let logic = &net.tl_logics[t.tl_index];
+        for (phase, _) in logic.phases.iter().zip(&t.controlled).filter(|(_, c)| **c) {
+            let green: Vec<bool> = phase.state.chars().map(|c| c == 'G' || c == 'g').collect();
+            let lanes: BTreeSet<usize> = net
+                .connections
+                .iter()
+                .filter(|c| c.tl == Some(t.tl_index))
+                .filter(|c| {
+                    c.link_index
+                        .is_some_and(|li| green.get(li as usize).copied().unwrap_or(false))
+                })
+                .filter_map(|c| {
+                    net.edges
+                        .get(c.from_edge)?
+                        .lanes
+                        .get(c.from_lane as usize)
+                        .copied()
+                })
+                .collect();
+            phases.push(
+                lanes
+                    .iter()
+                    .map(|&lane| {
+                        scenario
+                            .detectors
+                            .iter()
+                            .enumerate()
+                            .filter(|(_, d)| d.lane_index == lane)
+                            .map(|(i, _)| i as u32)
+                            .collect()
+                    })
+                    .collect(),
+            );
+        }
+    }
+    WebsterPlan {
+        saturation_flow_veh_h: SATURATION_FLOW_VEH_H,
+        interval_s: scenario.config.episode_step,
+        phases,
+    }
+}
+
+/// A controller the learner publishes but never trains.
+pub struct Baseline {
+    policy: BaselinePolicy,
+}
+
+impl Baseline {
+    /// The baseline `algo` names, set up for `scenario`.
+    pub fn new(algo: &str, scenario: &Scenario, layout: &PhaseLayout) -> Result<Baseline> {
+        let policy = match algo {
+            "random" => BaselinePolicy::Random,
+            "fixed" => BaselinePolicy::Fixed,
+            "webster" => BaselinePolicy::Webster(webster_plan(scenario, layout)),
+            other => bail!("'{other}' is not a baseline; expected random, fixed or webster"),
+        };
+        Ok(Baseline { policy })
+    }
+
+    pub fn policy(&self) -> &BaselinePolicy {
+        &self.policy
+    }
+}
+
+impl Algorithm for Baseline {
+    fn name(&self) -> &'static str {
+        match self.policy {
+            BaselinePolicy::Random => "random",
+            BaselinePolicy::Fixed => "fixed",
+            BaselinePolicy::Webster(_) => "webster",
+        }
+    }
+    fn learns(&self) -> bool {
+        false
+    }
+    fn batch_size(&self) -> usize {
+        1
+    }
+    fn warmup(&self) -> usize {
+        0
+    }
+    fn updates_per_policy(&self) -> u64 {
+        1
+    }
+    fn update(&mut self, _batch: &Batch, _gamma: f64) -> Result<StepStats> {
+        Ok(StepStats::default())
+    }
+    fn policy_bytes(&self) -> Result<Vec<u8>> {
+        Ok(serde_json::to_vec(&self.policy)?)
+    }
+    /// Nothing changes while training: the state is rebuilt from the scenario.
+    fn save_state(&self) -> Result<Vec<u8>> {
+        Ok(Vec::new())
+    }
+    fn load_state(&mut self, _bytes: &[u8]) -> Result<()> {
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn network_a_webster_plan_measures_both_phases() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/network-a");
+        if !dir.join("scenario.toml").is_file() {
+            return;
+        }
+        let sc = common::scenario::load(&dir).unwrap();
+        let layout = PhaseLayout::from_scenario(&sc);
+        let plan = webster_plan(&sc, &layout);
+        assert_eq!(plan.phases.len(), 2);
+        assert_eq!(plan.interval_s, 120.0);
+        let mut all = BTreeSet::new();
+        for (p, lanes) in plan.phases.iter().enumerate() {
+            // Two two-lane roads: each phase serves one road in both
+            // directions (4 lanes), and only lane 0 of each arm has a loop.
+            assert_eq!(lanes.len(), 4, "phase {p}: {lanes:?}");
+            let dets: Vec<u32> = lanes.iter().flatten().copied().collect();
+            assert_eq!(dets.len(), 2, "phase {p}: {lanes:?}");
+            for d in dets {
+                assert!(sc.detectors[d as usize].id.ends_with("_before"));
+                assert!(all.insert(d), "a detector in two phases");
+            }
+        }
+        let b = Baseline::new("webster", &sc, &layout).unwrap();
+        assert_eq!(b.name(), "webster");
+        let back: BaselinePolicy = serde_json::from_slice(&b.policy_bytes().unwrap()).unwrap();
+        assert_eq!(&back, b.policy());
+        assert!(!Baseline::new("fixed", &sc, &layout).unwrap().learns());
+        assert!(Baseline::new("ddpg", &sc, &layout).is_err());
+    }
+}
