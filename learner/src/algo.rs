@@ -4,7 +4,17 @@
 
 use anyhow::Result;
 
-use crate::replay::Batch;
+use crate::replay::{Batch, Transition};
+
+/// A transition as ingested, with what only some algorithms need beside
+/// it: the baseline simulation's speed scores at the step's start and end
+/// (Q-learning's state is the agent's scores minus these).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Observation {
+    pub transition: Transition,
+    pub baseline_state: Vec<f32>,
+    pub baseline_next_state: Vec<f32>,
+}
 
 /// What one learner update reports.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -33,6 +43,19 @@ pub trait Algorithm: Send {
     /// Everything needed to resume exactly.
     fn save_state(&self) -> Result<Vec<u8>>;
     fn load_state(&mut self, bytes: &[u8]) -> Result<()>;
+    /// Whether the learner hands this algorithm every ingested transition
+    /// once, in arrival order (`observe`), instead of sampling batches from
+    /// the replay buffer (`update`).
+    fn observes(&self) -> bool {
+        false
+    }
+    /// Learns from transitions just ingested, with discount factor `gamma`.
+    fn observe(&mut self, _observations: &[Observation], _gamma: f64) -> Result<StepStats> {
+        Ok(StepStats::default())
+    }
+    /// Episodes completed so far, before a policy is published (e.g. for an
+    /// exploration rate that decays per episode).
+    fn set_episodes_completed(&mut self, _episodes: u64) {}
 }
 
 impl Algorithm for crate::ddpg::Ddpg {

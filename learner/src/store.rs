@@ -89,6 +89,7 @@ const KEY_CHECKPOINT: &[u8] = b"checkpoint";
 const KEY_IDENTITY: &[u8] = b"identity";
 const KEY_ACKED: &[u8] = b"transitions_acknowledged";
 const KEY_POLICY_HIGH: &[u8] = b"policy_version_high";
+const KEY_LEARNER_CONFIG: &[u8] = b"learner_config";
 
 impl Store {
     pub fn open(dir: &Path) -> Result<Store> {
@@ -110,6 +111,38 @@ impl Store {
 
     pub fn path(&self) -> &Path {
         &self.path
+    }
+
+    /// The run this directory belongs to, once a learner has recorded it.
+    pub fn identity(&self) -> Result<Option<RunIdentity>> {
+        match self.meta.get(KEY_IDENTITY)? {
+            Some(bytes) => Ok(Some(
+                serde_json::from_slice(&bytes).context("reading the run identity")?,
+            )),
+            None => Ok(None),
+        }
+    }
+
+    /// Records the learner's configuration (as JSON), so that tools can
+    /// rebuild the algorithm with the settings it was trained with.
+    pub fn save_learner_config<T: Serialize>(&self, cfg: &T) -> Result<()> {
+        self.meta
+            .insert(KEY_LEARNER_CONFIG, serde_json::to_vec(cfg)?)?;
+        self.db.flush()?;
+        Ok(())
+    }
+
+    /// The configuration `save_learner_config` recorded, if any.
+    pub fn learner_config<T: serde::de::DeserializeOwned>(&self) -> Result<Option<T>> {
+        match self.meta.get(KEY_LEARNER_CONFIG)? {
+            Some(bytes) => Ok(Some(serde_json::from_slice(&bytes).with_context(|| {
+                format!(
+                    "{}: reading the recorded learner configuration",
+                    self.path.display()
+                )
+            })?)),
+            None => Ok(None),
+        }
     }
 
     /// Checks that this directory holds the same run, or records it when new.
