@@ -82,7 +82,11 @@ struct Report {
 }
 
 /// Starts the chosen backend on a loaded scenario.
-pub fn open_backend(backend: Backend, scenario: &Scenario, seed: u64) -> Result<Box<dyn Simulation>> {
+pub fn open_backend(
+    backend: Backend,
+    scenario: &Scenario,
+    seed: u64,
+) -> Result<Box<dyn Simulation>> {
     Ok(match backend {
         Backend::Micro => Box::new(MicroSim::new(scenario, seed)?),
         Backend::Sumo => Box::new(SumoSim::new(scenario, seed, SumoOptions::default())?),
@@ -157,36 +161,48 @@ pub fn run(args: Args) -> Result<()> {
             .collect(),
     };
     if args.json {
-        println!("{}", serde_json::to_string(&report)?);
+        use std::io::Write;
+        writeln!(
+            std::io::stdout().lock(),
+            "{}",
+            serde_json::to_string(&report)?
+        )?;
     } else {
-        print_readable(&report);
+        print_readable(&report)?;
     }
     Ok(())
 }
 
-fn print_readable(r: &Report) {
-    println!(
+fn print_readable(r: &Report) -> std::io::Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock()?;
+    writeln!(
+        out,
         "{} on {} ({} timings, seed {}): {:.0} s simulated in steps of {} s, {:.3} s wall",
         r.scenario, r.backend, r.controller, r.seed, r.sim_seconds, r.step_s, r.wall_seconds
-    );
-    println!(
+    )?;
+    writeln!(
+        out,
         "  vehicles: {} inserted, {} arrived, {} still driving, {} never inserted",
         r.vehicles_inserted, r.vehicles_arrived, r.vehicles_unfinished, r.vehicles_waiting
-    );
-    println!(
+    )?;
+    writeln!(
+        out,
         "  mean travel time {:.1} s, mean delay {:.1} s, {} vehicle-steps ({:.0} per wall second)",
         r.mean_travel_time_s,
         r.mean_delay_s,
         r.vehicle_steps,
         r.vehicle_steps as f64 / r.wall_seconds.max(1e-9)
-    );
+    )?;
     if !r.detectors.is_empty() {
-        println!("  detectors (count, mean speed m/s):");
+        writeln!(out, "  detectors (count, mean speed m/s):")?;
         for d in &r.detectors {
-            println!(
+            writeln!(
+                out,
                 "    {:<24} {:<16} {:>6} {:>6.2}",
                 d.id, d.lane, d.count, d.mean_speed
-            );
+            )?;
         }
     }
+    Ok(())
 }
