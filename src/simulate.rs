@@ -175,7 +175,7 @@ pub fn run(args: Args) -> Result<()> {
 
 fn print_readable(r: &Report) -> std::io::Result<()> {
     use std::io::Write;
-    let mut out = std::io::stdout().lock()?;
+    let mut out = std::io::stdout().lock();
     writeln!(
         out,
         "{} on {} ({} timings, seed {}): {:.0} s simulated in steps of {} s, {:.3} s wall",
