@@ -153,6 +153,7 @@ pub fn run(mut args: Args) -> Result<()> {
             Ok(Owned {
                 name: format!("worker-{}", i + 1),
                 child: Command::new(&exe)
+                    .env("GREENWAVE_TOKEN", &token)
                     .args([
                         "worker",
                         "--learner",
