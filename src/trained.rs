@@ -1,0 +1,114 @@
+//! A trained policy read back from a learner's state directory: the run's
+//! identity and configuration, the algorithm rebuilt from its last
+//! checkpoint, and the policy bytes the workers would receive. Used by
+//! `greenwave simulate --controller policy:DIR` and `greenwave export`.
+//!
+//! sled allows one process per directory, so this works while no learner
+//! runs on it.
+
+use std::path::Path;
+
+use anyhow::{bail, Context, Result};
+use common::model::Scenario;
+use common::phase::PhaseLayout;
+use learner::run::LearnerConfig;
+use learner::store::{RunIdentity, Store};
+
+pub struct Trained {
+    pub identity: RunIdentity,
+    /// Version of the last published policy at checkpoint time (0 without a checkpoint).
+    pub policy_version: u64,
+    pub learner_steps: u64,
+    /// The policy as workers receive it (for DDPG: the target actor as safetensors).
+    pub policy_bytes: Vec<u8>,
+}
+
+/// Checks that `scenario` is the one the run trained on.
+pub fn check_scenario(id: &RunIdentity, dir: &Path, scenario: &Scenario) -> Result<()> {
+    let layout = PhaseLayout::from_scenario(scenario);
+    if id.scenario != scenario.config.name
+        || id.n_detectors != scenario.detectors.len()
+        || id.n_actions != layout.n_actions()
+    {
+        bail!(
+            "{} holds a run on scenario {} ({} detectors, {} controlled phases), \
+             but scenario {} has {} detectors and {} controlled phases",
+            dir.display(),
+            id.scenario,
+            id.n_detectors,
+            id.n_actions,
+            scenario.config.name,
+            scenario.detectors.len(),
+            layout.n_actions()
+        );
+    }
+    Ok(())
+}
+
+/// The run's identity, without rebuilding anything.
+pub fn identity(dir: &Path) -> Result<RunIdentity> {
+    let store = open(dir)?;
+    store.identity()?.ok_or_else(|| {
+        anyhow::anyhow!(
+            "{}: no run recorded (a learner never started on it)",
+            dir.display()
+        )
+    })
+}
+
+fn open(dir: &Path) -> Result<Store> {
+    if !dir.join("greenwave.sled").exists() {
+        bail!(
+            "{}: not a learner state directory (no greenwave.sled inside)",
+            dir.display()
+        );
+    }
+    Store::open(dir).with_context(|| {
+        format!(
+            "opening {} (is a learner still running on it? sled allows one process per directory)",
+            dir.display()
+        )
+    })
+}
+
+/// Rebuilds the run's algorithm on `scenario` from the last checkpoint.
+pub fn load(dir: &Path, scenario: &Scenario) -> Result<Trained> {
+    let store = open(dir)?;
+    let identity = store.identity()?.ok_or_else(|| {
+        anyhow::anyhow!(
+            "{}: no run recorded (a learner never started on it)",
+            dir.display()
+        )
+    })?;
+    check_scenario(&identity, dir, scenario)?;
+    // The configuration the learner recorded (defaults for a directory
+    // that recorded none): the networks' widths come from it.
+    let mut config: LearnerConfig = store.learner_config()?.unwrap_or_default();
+    config.algo = identity.algo.clone();
+    let layout = PhaseLayout::from_scenario(scenario);
+    let mut algo = learner::run::make_algorithm(&config, scenario, &layout)?;
+    let (mut policy_version, mut learner_steps) = (0, 0);
+    if let Some(ck) = store.load_checkpoint()? {
+        algo.load_state(&ck.algo_state).with_context(|| {
+            format!(
+                "{}: loading the checkpoint into a fresh {}",
+                dir.display(),
+                identity.algo
+            )
+        })?;
+        policy_version = ck.counters.policy_version;
+        learner_steps = ck.counters.learner_steps;
+    } else if algo.learns() {
+        bail!(
+            "{}: no checkpoint yet; train first (the learner writes one every few seconds and when it stops)",
+            dir.display()
+        );
+    }
+    let policy_bytes = algo.policy_bytes()?;
+    Ok(Trained {
+        identity,
+        policy_version,
+        learner_steps,
+        policy_bytes,
+    })
+}
