@@ -2,12 +2,14 @@
 //! actor–learner service. One binary, one subcommand per job.
 
 mod catalog;
+mod export;
 mod experiment;
 mod report;
 mod scenario_cmd;
 mod serve;
 mod simulate;
 mod train;
+mod trained;
 
 use clap::{Parser, Subcommand};
 
@@ -38,6 +40,8 @@ enum Command {
     Experiment(experiment::Args),
     /// Figures, tables and report.html from finished runs' state directories.
     Report(report::Args),
+    /// Write a trained DDPG actor as safetensors plus a JSON sidecar (inputs, outputs).
+    Export(export::Args),
     /// List, show and fetch scenarios.
     #[command(subcommand)]
     Scenario(scenario_cmd::Command),
@@ -52,6 +56,7 @@ fn main() {
         Command::Status(args) => serve::status(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Scenario(cmd) => scenario_cmd::run(cmd),
+        Command::Export(args) => export::run(args),
         Command::Experiment(args) => experiment::run(args),
         Command::Report(args) => report::run(args),
     };

@@ -2,6 +2,7 @@
 //! scenario's own signal timings (`fixed`) or random phase splits every
 //! episode step (`random`), printing the trip measures and detector totals.
 
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Context, Result};
@@ -24,13 +25,30 @@ pub enum Backend {
     Sumo,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Controller {
     /// The scenario's own timings.
     Fixed,
     /// Random factors in [0, 1] per controlled phase every episode step,
     /// through the cycle-preserving phase adjustment.
     Random,
+    /// The trained policy of a learner's state directory, without
+    /// exploration, against a baseline on the scenario's own timings.
+    Policy(PathBuf),
+}
+
+impl std::str::FromStr for Controller {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "fixed" => Ok(Controller::Fixed),
+            "random" => Ok(Controller::Random),
+            _ => match s.strip_prefix("policy:") {
+                Some(dir) if !dir.is_empty() => Ok(Controller::Policy(PathBuf::from(dir))),
+                _ => Err(format!("'{s}': expected fixed, random or policy:STATE_DIR")),
+            },
+        }
+    }
 }
 
 #[derive(clap::Args)]
@@ -41,8 +59,9 @@ pub struct Args {
     /// Simulation backend.
     #[arg(long, value_enum, default_value = "micro")]
     pub backend: Backend,
-    /// Who sets the phase durations.
-    #[arg(long, value_enum, default_value = "fixed")]
+    /// Who sets the phase durations: fixed, random, or policy:STATE_DIR (a
+    /// trained run's policy, reported against the scenario's own timings).
+    #[arg(long, default_value = "fixed")]
     pub controller: Controller,
     /// Random seed (flows, drivers, the random controller).
     #[arg(long, default_value_t = 0)]
@@ -97,6 +116,9 @@ pub fn run(args: Args) -> Result<()> {
     let dir = crate::catalog::resolve(&args.scenario)?;
     let scenario = common::scenario::load(&dir)
         .with_context(|| format!("loading scenario '{}'", args.scenario))?;
+    if let Controller::Policy(state_dir) = &args.controller {
+        return run_policy(&args, &scenario, state_dir);
+    }
     let started = Instant::now();
     let mut sim = open_backend(args.backend, &scenario, args.seed)?;
     let layout = PhaseLayout::from_scenario(&scenario);
@@ -132,6 +154,7 @@ pub fn run(args: Args) -> Result<()> {
         controller: match args.controller {
             Controller::Fixed => "fixed",
             Controller::Random => "random",
+            Controller::Policy(_) => "policy",
         },
         seed: args.seed,
         step_s: scenario.config.step_length,
@@ -204,5 +227,128 @@ fn print_readable(r: &Report) -> std::io::Result<()> {
             )?;
         }
     }
+    Ok(())
+}
+
+/// One simulation's measures in the policy report.
+#[derive(Debug, Serialize)]
+struct SimMeasures {
+    vehicles_inserted: u64,
+    vehicles_arrived: u64,
+    vehicles_unfinished: u64,
+    vehicles_waiting: u64,
+    mean_travel_time_s: f64,
+    mean_delay_s: f64,
+}
+
+impl From<&common::measures::TripSummary> for SimMeasures {
+    fn from(s: &common::measures::TripSummary) -> Self {
+        SimMeasures {
+            vehicles_inserted: s.vehicles_inserted,
+            vehicles_arrived: s.vehicles_arrived,
+            vehicles_unfinished: s.vehicles_unfinished,
+            vehicles_waiting: s.vehicles_waiting,
+            mean_travel_time_s: s.mean_travel_time_s,
+            mean_delay_s: s.mean_delay_s,
+        }
+    }
+}
+
+/// What `--controller policy:DIR` reports: the measures training records
+/// per episode, for one evaluation run.
+#[derive(Debug, Serialize)]
+struct PolicyReport {
+    scenario: String,
+    backend: &'static str,
+    controller: String,
+    algo: String,
+    policy_version: u64,
+    seed: u64,
+    steps: u32,
+    wall_seconds: f64,
+    /// The paper's measure: mean reward over detectors and episode steps.
+    avg_reward: f64,
+    /// (agent − baseline) / baseline mean delay, in percent.
+    delay_change_pct: f64,
+    agent: SimMeasures,
+    baseline: SimMeasures,
+}
+
+/// Runs a trained policy (no exploration) in the agent simulation and the
+/// scenario's own timings in the baseline simulation, same seed.
+fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path) -> Result<()> {
+    let trained = crate::trained::load(state_dir, scenario)?;
+    let layout = PhaseLayout::from_scenario(scenario);
+    let policy = worker::policy::decode(
+        &trained.identity.algo,
+        trained.policy_version,
+        &trained.policy_bytes,
+        &layout,
+    )
+    .map_err(|e| anyhow::anyhow!("{}: the trained policy: {e}", state_dir.display()))?;
+    let mut controller = worker::policy::PolicyController::fixed_policy(layout.clone(), policy);
+    let started = Instant::now();
+    let mut agent = open_backend(args.backend, scenario, args.seed)?;
+    let mut baseline = open_backend(args.backend, scenario, args.seed)?;
+    let outcome = worker::episode::run_paired(
+        scenario,
+        &layout,
+        agent.as_mut(),
+        baseline.as_mut(),
+        &mut controller,
+        args.seed,
+        false,
+        &mut |_| {},
+    )?;
+    let report = PolicyReport {
+        scenario: scenario.config.name.clone(),
+        backend: match args.backend {
+            Backend::Micro => "micro",
+            Backend::Sumo => "sumo",
+        },
+        controller: format!("policy:{}", state_dir.display()),
+        algo: trained.identity.algo.clone(),
+        policy_version: trained.policy_version,
+        seed: args.seed,
+        steps: outcome.steps,
+        wall_seconds: started.elapsed().as_secs_f64(),
+        avg_reward: outcome.avg_reward,
+        delay_change_pct: common::measures::delay_change_pct(
+            outcome.agent.mean_delay_s,
+            outcome.baseline.mean_delay_s,
+        ),
+        agent: (&outcome.agent).into(),
+        baseline: (&outcome.baseline).into(),
+    };
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if args.json {
+        writeln!(out, "{}", serde_json::to_string(&report)?)?;
+        return Ok(());
+    }
+    writeln!(
+        out,
+        "{} on {}: {} policy v{} from {} (no exploration) vs the own timings, seed {}, {} steps, {:.3} s wall",
+        report.scenario,
+        report.backend,
+        report.algo,
+        report.policy_version,
+        state_dir.display(),
+        report.seed,
+        report.steps,
+        report.wall_seconds
+    )?;
+    for (name, m) in [("agent", &report.agent), ("baseline", &report.baseline)] {
+        writeln!(
+            out,
+            "  {name:<8} mean delay {:>7.1} s, mean travel time {:>7.1} s, {} arrived, {} still driving, {} never inserted",
+            m.mean_delay_s, m.mean_travel_time_s, m.vehicles_arrived, m.vehicles_unfinished, m.vehicles_waiting
+        )?;
+    }
+    writeln!(
+        out,
+        "  delay change {:+.1} %, average reward {:+.5}",
+        report.delay_change_pct, report.avg_reward
+    )?;
     Ok(())
 }
