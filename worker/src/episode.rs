@@ -83,6 +83,9 @@ pub fn speed_scores(scenario: &Scenario, intervals: &[DetectorInterval]) -> Vec<
 }
 
 /// Runs one paired episode from the scenario's begin to its end.
+// Each argument is one independent part of the episode (two simulations, a
+// controller, the seed, the mode, the sink); a struct would only rename them.
+#[allow(clippy::too_many_arguments)]
 pub fn run_paired(
     scenario: &Scenario,
     layout: &PhaseLayout,

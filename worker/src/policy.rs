@@ -27,8 +27,8 @@ pub const KNOWN_ALGOS: &[&str] = &["ddpg", "qlearning", "random", "fixed", "webs
 /// A decoded policy of one version.
 #[derive(Debug, Clone)]
 pub enum PolicyModel {
-    /// DDPG's target actor.
-    Actor(PolicyActor),
+    /// DDPG's target actor (boxed: it is far larger than the other variants).
+    Actor(Box<PolicyActor>),
     /// One Q-table per controlled phase.
     QTables(QTables),
     /// A non-learning controller.
@@ -51,7 +51,7 @@ pub fn decode(
 ) -> Result<LoadedPolicy, String> {
     let n_act = layout.n_actions();
     let model = match algo {
-        "ddpg" => PolicyModel::Actor(PolicyActor::from_safetensors(bytes, layout)?),
+        "ddpg" => PolicyModel::Actor(Box::new(PolicyActor::from_safetensors(bytes, layout)?)),
         "qlearning" => {
             let t = QTables::from_bytes(bytes)?;
             if t.agents.len() != n_act {
