@@ -196,9 +196,10 @@ pub fn run(args: Args) -> Result<()> {
             .with_context(|| format!("reading {}", files.summary_md.display()))?
     );
     println!(
-        "\nresults: {}\nsummary: {}\nreport:  {}",
-        files.results_csv.display(),
-        files.summary_csv.display(),
+        "\n{} trials under {}; wrote {} files, the report is {}",
+        trials.len(),
+        runs_dir.display(),
+        files.all().len(),
         files.html.display()
     );
     Ok(())

@@ -66,6 +66,22 @@ pub struct ReportFiles {
     pub figures: Vec<PathBuf>,
 }
 
+impl ReportFiles {
+    /// Every file written, page first.
+    pub fn all(&self) -> Vec<&Path> {
+        let mut v: Vec<&Path> = vec![
+            &self.html,
+            &self.results_csv,
+            &self.results_json,
+            &self.summary_csv,
+            &self.summary_md,
+            &self.summary_json,
+        ];
+        v.extend(self.figures.iter().map(PathBuf::as_path));
+        v
+    }
+}
+
 /// Options every report honours.
 #[derive(Debug, Clone)]
 pub struct ReportOptions {
@@ -82,7 +98,9 @@ pub fn run(args: Args) -> Result<()> {
         last_fraction: args.last_fraction,
     };
     let files = write(&runs, &args.out, &opts)?;
-    println!("report: {}", files.html.display());
+    for f in files.all() {
+        println!("wrote {}", f.display());
+    }
     Ok(())
 }
 
