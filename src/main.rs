@@ -2,8 +2,8 @@
 //! actor–learner service. One binary, one subcommand per job.
 
 mod catalog;
-mod export;
 mod experiment;
+mod export;
 mod report;
 mod scenario_cmd;
 mod serve;

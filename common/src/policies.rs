@@ -210,16 +210,29 @@ pub struct WebsterPlan {
     pub saturation_flow_veh_h: f64,
     /// Length of one episode step in s (the counting interval).
     pub interval_s: f64,
-    /// Per controlled phase, per incoming lane green in it, the detector
-    /// indices on that lane.
-    pub phases: Vec<Vec<Vec<u32>>>,
+    /// Per controlled phase, the incoming lanes green in it.
+    pub phases: Vec<Vec<WebsterLane>>,
+}
+
+/// One incoming lane as one phase sees it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WebsterLane {
+    /// Indices of the detectors on the lane.
+    pub detectors: Vec<u32>,
+    /// Share of the lane's flow that this phase serves. A lane green in
+    /// several phases (a through lane whose left turns get their own
+    /// phase) is served by all of them; its count is split in proportion to
+    /// their own durations, so a short phase is not credited with the
+    /// whole lane's flow.
+    pub share: f64,
 }
 
 impl WebsterPlan {
     /// Flow ratio y_p of every controlled phase from one interval's counts:
-    /// the largest of its lanes' flow over saturation flow (a lane with
-    /// several detectors reads the largest count). `None` for a phase none
-    /// of whose lanes has a detector.
+    /// the largest of its lanes' flow (times the phase's share of it) over
+    /// saturation flow; a lane with several detectors reads the largest
+    /// count. `None` for a phase none of whose lanes has a detector.
     pub fn flow_ratios(&self, counts: &[u32]) -> Vec<Option<f64>> {
         let per_hour = 3600.0 / self.interval_s.max(1e-9);
         self.phases
@@ -227,14 +240,15 @@ impl WebsterPlan {
             .map(|lanes| {
                 lanes
                     .iter()
-                    .filter(|dets| !dets.is_empty())
-                    .map(|dets| {
-                        let count = dets
+                    .filter(|lane| !lane.detectors.is_empty())
+                    .map(|lane| {
+                        let count = lane
+                            .detectors
                             .iter()
                             .map(|d| counts.get(*d as usize).copied().unwrap_or(0))
                             .max()
                             .unwrap_or(0);
-                        f64::from(count) * per_hour / self.saturation_flow_veh_h
+                        f64::from(count) * lane.share * per_hour / self.saturation_flow_veh_h
                     })
                     .reduce(f64::max)
             })
@@ -334,17 +348,26 @@ mod tests {
         // One junction, two phases of 30 s and 60 s; 120 s counting interval.
         // Phase 0: lanes with 12 and 18 vehicles → y = 18·30/1800 = 0.3.
         // Phase 1: one lane with 6 vehicles → y = 6·30/1800 = 0.1.
+        // Phase 1's lane 3 is also green in another phase and serves half its flow:
+        // 12 vehicles → y = 6·30/1800.
+        let lane = |detectors: Vec<u32>, share| WebsterLane { detectors, share };
         let plan = WebsterPlan {
             saturation_flow_veh_h: 1800.0,
             interval_s: 120.0,
-            phases: vec![vec![vec![0], vec![1, 2]], vec![vec![3]]],
+            phases: vec![
+                vec![lane(vec![0], 1.0), lane(vec![1, 2], 1.0)],
+                vec![lane(vec![3], 0.5), lane(vec![], 1.0)],
+            ],
         };
-        let y = plan.flow_ratios(&[12, 18, 4, 6]);
+        let y = plan.flow_ratios(&[12, 18, 4, 12]);
         assert!((y[0].unwrap() - 0.3).abs() < 1e-12 && (y[1].unwrap() - 0.1).abs() < 1e-12);
         let w = webster_weights(&y, &[30.0, 60.0], &[0, 0]);
         let d = crate::phase::adjust_group(&[30.0, 60.0], &w);
         // d'_0 = 0.2·30 + 0.8·90·0.3/0.4 = 60, d'_1 = 0.2·60 + 0.8·90·0.1/0.4 = 30.
-        assert!((d[0] - 60.0).abs() < 1e-9 && (d[1] - 30.0).abs() < 1e-9, "{d:?}");
+        assert!(
+            (d[0] - 60.0).abs() < 1e-9 && (d[1] - 30.0).abs() < 1e-9,
+            "{d:?}"
+        );
     }
 
     #[test]
@@ -363,7 +386,10 @@ mod tests {
         let p = BaselinePolicy::Webster(WebsterPlan {
             saturation_flow_veh_h: 1800.0,
             interval_s: 120.0,
-            phases: vec![vec![vec![1]]],
+            phases: vec![vec![WebsterLane {
+                detectors: vec![1],
+                share: 1.0,
+            }]],
         });
         let s = serde_json::to_string(&p).unwrap();
         assert!(s.contains("\"algo\":\"webster\""), "{s}");

@@ -10,7 +10,7 @@ use std::collections::BTreeSet;
 use anyhow::{bail, Result};
 use common::model::Scenario;
 use common::phase::PhaseLayout;
-use common::policies::{BaselinePolicy, WebsterPlan};
+use common::policies::{BaselinePolicy, WebsterLane, WebsterPlan};
 
 use crate::algo::{Algorithm, StepStats};
 use crate::replay::Batch;
@@ -21,41 +21,61 @@ pub const SATURATION_FLOW_VEH_H: f64 = 1800.0;
 
 /// For every controlled phase (action order), the incoming lanes green in it
 /// (lanes of the connections whose link shows `G` or `g`), each with the
-/// indices of the detectors on it.
+/// indices of the detectors on it and the phase's share of its flow: own
+/// duration over the summed own durations of the controlled phases the
+/// lane is green in.
 pub fn webster_plan(scenario: &Scenario, layout: &PhaseLayout) -> WebsterPlan {
     let net = &scenario.net;
     let mut phases = Vec::with_capacity(layout.n_actions());
     for t in &layout.tls {
         let logic = &net.tl_logics[t.tl_index];
-        for (phase, _) in logic.phases.iter().zip(&t.controlled).filter(|(_, c)| **c) {
-            let green: Vec<bool> = phase.state.chars().map(|c| c == 'G' || c == 'g').collect();
-            let lanes: BTreeSet<usize> = net
-                .connections
-                .iter()
-                .filter(|c| c.tl == Some(t.tl_index))
-                .filter(|c| {
-                    c.link_index
-                        .is_some_and(|li| green.get(li as usize).copied().unwrap_or(false))
-                })
-                .filter_map(|c| {
-                    net.edges
-                        .get(c.from_edge)?
-                        .lanes
-                        .get(c.from_lane as usize)
-                        .copied()
-                })
-                .collect();
+        // (own duration, green incoming lanes) of each controlled phase.
+        let green_lanes: Vec<(f64, BTreeSet<usize>)> = logic
+            .phases
+            .iter()
+            .zip(&t.controlled)
+            .filter(|(_, c)| **c)
+            .map(|(phase, _)| {
+                let green: Vec<bool> = phase.state.chars().map(|c| c == 'G' || c == 'g').collect();
+                let lanes = net
+                    .connections
+                    .iter()
+                    .filter(|c| c.tl == Some(t.tl_index))
+                    .filter(|c| {
+                        c.link_index
+                            .is_some_and(|li| green.get(li as usize).copied().unwrap_or(false))
+                    })
+                    .filter_map(|c| {
+                        net.edges
+                            .get(c.from_edge)?
+                            .lanes
+                            .get(c.from_lane as usize)
+                            .copied()
+                    })
+                    .collect();
+                (phase.duration, lanes)
+            })
+            .collect();
+        for (own, lanes) in &green_lanes {
             phases.push(
                 lanes
                     .iter()
                     .map(|&lane| {
-                        scenario
-                            .detectors
+                        let served: f64 = green_lanes
                             .iter()
-                            .enumerate()
-                            .filter(|(_, d)| d.lane_index == lane)
-                            .map(|(i, _)| i as u32)
-                            .collect()
+                            .filter(|(_, l)| l.contains(&lane))
+                            .map(|(d, _)| d)
+                            .sum();
+                        WebsterLane {
+                            detectors: scenario
+                                .detectors
+                                .iter()
+                                .enumerate()
+                                .filter(|(_, d)| d.lane_index == lane)
+                                .map(|(i, _)| i as u32)
+                                .collect(),
+                            share: own / served,
+                        }
                     })
                     .collect(),
             );
@@ -145,7 +165,11 @@ mod tests {
             // Two two-lane roads: each phase serves one road in both
             // directions (4 lanes), and only lane 0 of each arm has a loop.
             assert_eq!(lanes.len(), 4, "phase {p}: {lanes:?}");
-            let dets: Vec<u32> = lanes.iter().flatten().copied().collect();
+            assert!(
+                lanes.iter().all(|l| l.share == 1.0),
+                "no lane is green in both phases"
+            );
+            let dets: Vec<u32> = lanes.iter().flat_map(|l| l.detectors.clone()).collect();
             assert_eq!(dets.len(), 2, "phase {p}: {lanes:?}");
             for d in dets {
                 assert!(sc.detectors[d as usize].id.ends_with("_before"));
@@ -158,5 +182,31 @@ mod tests {
         assert_eq!(&back, b.policy());
         assert!(!Baseline::new("fixed", &sc, &layout).unwrap().learns());
         assert!(Baseline::new("ddpg", &sc, &layout).is_err());
+    }
+
+    #[test]
+    fn network_b_shared_lanes_split_their_flow() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/network-b");
+        if !dir.join("scenario.toml").is_file() {
+            return;
+        }
+        let sc = common::scenario::load(&dir).unwrap();
+        let layout = PhaseLayout::from_scenario(&sc);
+        let plan = webster_plan(&sc, &layout);
+        assert_eq!(plan.phases.len(), 30);
+        // Summed over the phases a lane is green in, its shares make one.
+        let mut total = std::collections::BTreeMap::<(usize, Vec<u32>), f64>::new();
+        for (lanes, g) in plan.phases.iter().zip(layout.action_groups()) {
+            for l in lanes.iter().filter(|l| !l.detectors.is_empty()) {
+                assert!(l.share > 0.0 && l.share <= 1.0);
+                *total.entry((g, l.detectors.clone())).or_default() += l.share;
+            }
+        }
+        assert!(!total.is_empty());
+        for (k, v) in &total {
+            // Lanes that share detectors but not phases add up to more than one.
+            assert!(*v >= 1.0 - 1e-9, "{k:?}: {v}");
+        }
+        assert!(plan.phases.iter().flatten().any(|l| l.share < 1.0));
     }
 }

@@ -14,6 +14,11 @@
 //! being the sum of its detectors' rewards. Exploration is ε-greedy in the
 //! workers on explore episodes, with ε decaying per completed episode and
 //! published with the tables.
+//!
+//! Resuming: the tables are checkpointed every few seconds; transitions
+//! acknowledged after the last checkpoint of a killed learner stay in the
+//! replay buffer but are not learned from again (the store keeps no
+//! baseline scores), so a crash costs Q-learning at most those updates.
 
 use std::collections::BTreeSet;
 

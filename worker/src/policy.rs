@@ -261,7 +261,7 @@ mod tests {
     use super::*;
     use common::measures::DetectorInterval;
     use common::phase::TlPhases;
-    use common::policies::QAgent;
+    use common::policies::{QAgent, WebsterLane};
 
     fn layout() -> PhaseLayout {
         PhaseLayout {
@@ -350,7 +350,19 @@ mod tests {
         let plan = WebsterPlan {
             saturation_flow_veh_h: 1800.0,
             interval_s: 120.0,
-            phases: vec![vec![vec![0]], vec![vec![1]], vec![], vec![], vec![]],
+            phases: vec![
+                vec![WebsterLane {
+                    detectors: vec![0],
+                    share: 1.0,
+                }],
+                vec![WebsterLane {
+                    detectors: vec![1],
+                    share: 1.0,
+                }],
+                vec![],
+                vec![],
+                vec![],
+            ],
         };
         let bytes = serde_json::to_vec(&BaselinePolicy::Webster(plan)).unwrap();
         let mut c = controller("webster", &bytes);
