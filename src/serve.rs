@@ -20,7 +20,7 @@ pub struct RunFlags {
     /// Built-in name, cached name (resco/cologne8) or folder.
     #[arg(long)]
     pub scenario: String,
-    /// Algorithm: ddpg.
+    /// Algorithm: ddpg, qlearning, random, fixed or webster.
     #[arg(long)]
     pub algo: Option<String>,
     /// Simulation backend the workers run: micro or sumo.

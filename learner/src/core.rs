@@ -164,7 +164,7 @@ impl State {
         } else if schedule.episodes == 0 || self.counters.next_episode_id < schedule.episodes {
             let e = self.counters.next_episode_id;
             self.counters.next_episode_id += 1;
-            let evaluate = schedule.eval_every > 0 && (e + 1) % schedule.eval_every == 0;
+            let evaluate = schedule.eval_every > 0 && (e + 1).is_multiple_of(schedule.eval_every);
             let seed = if evaluate {
                 EVAL_SEED_BASE + ((e + 1) / schedule.eval_every - 1) % schedule.eval_seeds.max(1)
             } else {
@@ -238,6 +238,9 @@ pub struct RunInfo {
     /// Scenario files (relative path, bytes), shipped to joining workers.
     pub files: Vec<(String, Vec<u8>)>,
     pub replay_capacity: usize,
+    /// The algorithm learns from every ingested transition once
+    /// (`Algorithm::observe`): ingest queues them in `Shared::observed`.
+    pub observes: bool,
 }
 
 pub struct Shared {
@@ -252,6 +255,9 @@ pub struct Shared {
     pub started: Instant,
     /// Serialises sled writes of transitions so sequence numbers stay contiguous.
     pub ingest: Mutex<()>,
+    /// Transitions ingested but not yet observed by the algorithm (only
+    /// when `RunInfo::observes`), with their baseline scores.
+    pub observed: Mutex<Vec<crate::algo::Observation>>,
     /// Calls refused for a missing or wrong token.
     pub unauthenticated: std::sync::atomic::AtomicU64,
 }

@@ -9,14 +9,17 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use anyhow::{bail, Context, Result};
+use common::model::Scenario;
 use common::phase::PhaseLayout;
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 use tokio::sync::watch;
 
 use crate::algo::Algorithm;
+use crate::baselines::Baseline;
 use crate::config::DdpgConfig;
 use crate::core::{Published, RunInfo, Schedule, Shared, State};
+use crate::qlearning::{QLearning, QLearningConfig};
 use crate::replay::ReplayBuffer;
 use crate::service::LearnerService;
 use crate::store::{Checkpoint, RunIdentity, Store};
@@ -58,6 +61,8 @@ pub struct LearnerConfig {
     #[serde(skip)]
     pub insecure: bool,
     pub ddpg: DdpgConfig,
+    /// Settings of `--algo qlearning` (its discount factor is `ddpg.gamma`'s schedule).
+    pub qlearning: QLearningConfig,
 }
 
 impl Default for LearnerConfig {
@@ -78,6 +83,7 @@ impl Default for LearnerConfig {
             token: None,
             insecure: false,
             ddpg: DdpgConfig::default(),
+            qlearning: QLearningConfig::default(),
         }
     }
 }
@@ -91,19 +97,26 @@ impl LearnerConfig {
         cfg.ddpg
             .validate()
             .map_err(|(k, m)| anyhow::anyhow!("{}: key 'ddpg.{k}': {m}", path.display()))?;
+        cfg.qlearning
+            .validate()
+            .map_err(|(k, m)| anyhow::anyhow!("{}: key 'qlearning.{k}': {m}", path.display()))?;
         Ok(cfg)
     }
 }
 
-pub const ALGOS: &[&str] = &["ddpg"];
+pub const ALGOS: &[&str] = &["ddpg", "qlearning", "random", "fixed", "webster"];
 
-fn make_algorithm(
+/// The algorithm `cfg.algo` names, fresh, for a scenario and its phase layout.
+pub fn make_algorithm(
     cfg: &LearnerConfig,
-    n_det: usize,
+    scenario: &Scenario,
     layout: &PhaseLayout,
 ) -> Result<Box<dyn Algorithm>> {
+    let n_det = scenario.detectors.len();
     match cfg.algo.as_str() {
         "ddpg" => Ok(Box::new(crate::ddpg::Ddpg::new(n_det, layout, &cfg.ddpg)?)),
+        "qlearning" => Ok(Box::new(QLearning::new(scenario, layout, &cfg.qlearning)?)),
+        "random" | "fixed" | "webster" => Ok(Box::new(Baseline::new(&cfg.algo, scenario, layout)?)),
         other => bail!(
             "--algo {other}: unknown algorithm, expected one of {}",
             ALGOS.join(", ")
@@ -143,7 +156,10 @@ pub async fn run(
         n_detectors: n_det,
         n_actions: n_act,
     })?;
-    let mut algo = make_algorithm(&cfg, n_det, &layout)?;
+    let mut algo = make_algorithm(&cfg, &scenario, &layout)?;
+    // Read back by `greenwave simulate --controller policy:DIR` and `greenwave export`,
+    // which rebuild the algorithm with the widths it was trained with.
+    store.save_learner_config(&cfg)?;
     let mut state = State::default();
     if let Some(ck) = store.load_checkpoint()? {
         algo.load_state(&ck.algo_state)
@@ -189,6 +205,7 @@ pub async fn run(
         stale_after_s: cfg.stale_after_s,
     };
     state.gamma = cfg.ddpg.gamma.gamma(state.episodes_completed);
+    algo.set_episodes_completed(state.episodes_completed);
     let first = Published {
         version: state.counters.policy_version,
         algo: algo.name().into(),
@@ -210,6 +227,7 @@ pub async fn run(
             max_message_bytes: cfg.max_message_bytes,
             files,
             replay_capacity: cfg.ddpg.replay_capacity,
+            observes: algo.observes(),
         },
         schedule,
         store,
@@ -219,6 +237,7 @@ pub async fn run(
         shutdown,
         started: Instant::now(),
         ingest: Mutex::new(()),
+        observed: Mutex::new(Vec::new()),
         unauthenticated: Default::default(),
     });
 
@@ -318,6 +337,18 @@ pub async fn run(
     Ok(())
 }
 
+/// Sends a new policy version to every worker.
+fn publish(shared: &Shared, algo: &dyn Algorithm, version: u64) -> Result<()> {
+    let bytes = algo.policy_bytes()?;
+    shared.store.note_policy_version(version)?;
+    shared.policy.send_replace(Arc::new(Published {
+        version,
+        algo: algo.name().into(),
+        bytes,
+    }));
+    Ok(())
+}
+
 fn checkpoint(shared: &Shared, algo: &dyn Algorithm) -> Result<()> {
     let counters = shared.lock().counters.clone();
     shared.store.save_checkpoint(&Checkpoint {
@@ -345,13 +376,35 @@ fn train_loop(shared: &Shared, mut algo: Box<dyn Algorithm>, cfg: &LearnerConfig
         };
         let gamma = cfg.ddpg.gamma.gamma(episodes);
         shared.lock().gamma = gamma;
+        if algo.observes() {
+            let fresh =
+                std::mem::take(&mut *shared.observed.lock().unwrap_or_else(|e| e.into_inner()));
+            if !fresh.is_empty() {
+                algo.set_episodes_completed(episodes);
+                let stats = algo.observe(&fresh, gamma)?;
+                dirty = true;
+                let version = {
+                    let mut st = shared.lock();
+                    st.counters.learner_steps += fresh.len() as u64;
+                    st.last_stats = stats;
+                    st.counters.policy_version += 1;
+                    st.counters.policy_version
+                };
+                publish(shared, algo.as_ref(), version)?;
+                continue;
+            }
+        }
         let replay_len = shared
             .replay
             .lock()
             .unwrap_or_else(|e| e.into_inner())
             .len();
         let allowed = (acked as f64 * cfg.max_updates_per_transition) as u64;
-        if !algo.learns() || replay_len < algo.warmup().max(algo.batch_size()) || steps >= allowed {
+        if !algo.learns()
+            || algo.observes()
+            || replay_len < algo.warmup().max(algo.batch_size())
+            || steps >= allowed
+        {
             if dirty && last_checkpoint.elapsed().as_secs_f64() >= cfg.checkpoint_every_s {
                 checkpoint(shared, algo.as_ref())?;
                 last_checkpoint = Instant::now();
@@ -371,7 +424,11 @@ fn train_loop(shared: &Shared, mut algo: Box<dyn Algorithm>, cfg: &LearnerConfig
             let mut st = shared.lock();
             st.counters.learner_steps += 1;
             st.last_stats = stats;
-            if st.counters.learner_steps % algo.updates_per_policy().max(1) == 0 {
+            if st
+                .counters
+                .learner_steps
+                .is_multiple_of(algo.updates_per_policy().max(1))
+            {
                 st.counters.policy_version += 1;
                 Some(st.counters.policy_version)
             } else {
@@ -379,13 +436,7 @@ fn train_loop(shared: &Shared, mut algo: Box<dyn Algorithm>, cfg: &LearnerConfig
             }
         };
         if let Some(version) = publish {
-            let bytes = algo.policy_bytes()?;
-            shared.store.note_policy_version(version)?;
-            shared.policy.send_replace(Arc::new(Published {
-                version,
-                algo: algo.name().into(),
-                bytes,
-            }));
+            self::publish(shared, algo.as_ref(), version)?;
         }
         if last_checkpoint.elapsed().as_secs_f64() >= cfg.checkpoint_every_s {
             checkpoint(shared, algo.as_ref())?;

@@ -73,7 +73,20 @@ impl LearnerService {
             }
         }
         let mut ts = Vec::with_capacity(batch.transitions.len());
+        let mut baselines = Vec::new();
         for (i, t) in batch.transitions.into_iter().enumerate() {
+            if s.run.observes {
+                if let Err(e) = validate_baseline(&t, n_det) {
+                    let mut st = s.lock();
+                    st.transitions_rejected += (i + 1) as u64;
+                    st.requests_rejected += 1;
+                    return Err(Status::invalid_argument(format!(
+                        "batch {} of worker {}: transition {i}: {e}; the whole batch was refused",
+                        batch.batch_seq, batch.worker_id
+                    )));
+                }
+                baselines.push((t.baseline_state.clone(), t.baseline_next_state.clone()));
+            }
             let t = Transition {
                 state: t.state,
                 action: t.action,
@@ -101,6 +114,16 @@ impl LearnerService {
             let mut replay = s.replay.lock().unwrap_or_else(|e| e.into_inner());
             for t in &ts {
                 replay.push(t).expect("validated above");
+            }
+        }
+        if s.run.observes {
+            let mut q = s.observed.lock().unwrap_or_else(|e| e.into_inner());
+            for (t, (b, bn)) in ts.iter().zip(baselines) {
+                q.push(crate::algo::Observation {
+                    transition: t.clone(),
+                    baseline_state: b,
+                    baseline_next_state: bn,
+                });
             }
         }
         let mut st = s.lock();
@@ -420,6 +443,28 @@ impl Learner for LearnerService {
         });
         Ok(Response::new(stream))
     }
+}
+
+/// The baseline scores an observing algorithm (Q-learning) needs: one
+/// finite value per detector at the step's start and end.
+fn validate_baseline(t: &proto::Transition, n_det: usize) -> Result<(), String> {
+    for (field, v) in [
+        ("baseline_state", &t.baseline_state),
+        ("baseline_next_state", &t.baseline_next_state),
+    ] {
+        if v.len() != n_det {
+            return Err(format!(
+                "transition field '{field}' has {} values, expected {n_det} (this algorithm learns from the difference to baseline)",
+                v.len()
+            ));
+        }
+        if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            return Err(format!(
+                "transition field '{field}' value {i} is {x}, expected a finite number"
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// A server stream fed by a task that owns a bounded sender.
