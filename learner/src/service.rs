@@ -105,10 +105,10 @@ impl LearnerService {
             }
             ts.push(t);
         }
-        let _order = s.ingest.lock().unwrap_or_else(|e| e.into_inner());
+        let order = s.ingest.lock().unwrap_or_else(|e| e.into_inner());
         let total = s
             .store
-            .append_transitions(&ts, s.run.replay_capacity)
+            .append_transitions_unflushed(&ts, s.run.replay_capacity)
             .map_err(|e| Status::unavailable(format!("storing transitions failed: {e:#}")))?;
         {
             let mut replay = s.replay.lock().unwrap_or_else(|e| e.into_inner());
@@ -126,8 +126,13 @@ impl LearnerService {
                 });
             }
         }
+        drop(order);
+        // One fsync covers this batch and every batch written before it.
+        s.store
+            .flush()
+            .map_err(|e| Status::unavailable(format!("flushing transitions failed: {e:#}")))?;
         let mut st = s.lock();
-        st.transitions_acknowledged = total;
+        st.transitions_acknowledged = st.transitions_acknowledged.max(total);
         if let Some(w) = st.workers.get_mut(&batch.worker_id) {
             w.transitions += ts.len() as u64;
             w.last_batch_seq = Some(batch.batch_seq);

@@ -232,6 +232,15 @@ impl Store {
     /// count, evicts the oldest beyond `capacity`, and flushes. Returns the
     /// new acknowledged total.
     pub fn append_transitions(&self, ts: &[Transition], capacity: usize) -> Result<u64> {
+        let total = self.append_transitions_unflushed(ts, capacity)?;
+        self.db.flush()?;
+        Ok(total)
+    }
+
+    /// As `append_transitions`, without the flush: callers that ingest
+    /// concurrently write under one lock and flush outside it, so that one
+    /// fsync covers every batch written before it (group commit).
+    pub fn append_transitions_unflushed(&self, ts: &[Transition], capacity: usize) -> Result<u64> {
         let first = self.transitions_acknowledged()?;
         let mut batch = sled::Batch::default();
         for (i, t) in ts.iter().enumerate() {
@@ -246,7 +255,6 @@ impl Store {
         }
         batch.insert(KEY_ACKED, &total.to_be_bytes());
         self.replay.apply_batch(batch)?;
-        self.db.flush()?;
         Ok(total)
     }
 

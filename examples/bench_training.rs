@@ -1,0 +1,221 @@
+//! Training benchmarks: learning on network-a, episodes per second with 1
+//! and 2 workers, and transitions ingested per second over gRPC from several
+//! concurrent streams. Prints figures; asserts nothing about time.
+//!
+//!   cargo build --release && cargo run --release --example bench_training [-- EPISODES | ingest]
+//!
+//! Uses the `greenwave` binary next to this program (target/release).
+
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use proto::learner_client::LearnerClient;
+use proto::{JoinRequest, Transition, TransitionBatch};
+use tokio_stream::StreamExt;
+
+fn greenwave() -> PathBuf {
+    let exe = std::env::current_exe().expect("own path");
+    let bin = exe
+        .parent()
+        .and_then(Path::parent)
+        .expect("target dir")
+        .join("greenwave");
+    assert!(
+        bin.exists(),
+        "{} missing: run `cargo build --release` first",
+        bin.display()
+    );
+    bin
+}
+
+fn train(scenario: &str, workers: usize, episodes: u64, dir: &Path) -> (f64, serde_json::Value) {
+    let start = Instant::now();
+    let out = Command::new(greenwave())
+        .args([
+            "train",
+            "--scenario",
+            scenario,
+            "--workers",
+            &workers.to_string(),
+        ])
+        .args(["--episodes", &episodes.to_string(), "--json", "--state-dir"])
+        .arg(dir)
+        .output()
+        .expect("run greenwave train");
+    assert!(
+        out.status.success(),
+        "train failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    (
+        start.elapsed().as_secs_f64(),
+        serde_json::from_slice(&out.stdout).expect("status JSON"),
+    )
+}
+
+fn learning(episodes: u64) {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("learning");
+    let (wall, status) = train("network-a", 2, episodes, &dir);
+    let history = learner::store::read_history(&dir).expect("history");
+    let evals: Vec<_> = history.iter().filter(|r| !r.explore).collect();
+    println!("learning: DDPG on network-a, {episodes} episodes, 2 workers: {wall:.1} s wall");
+    let first_good = evals
+        .iter()
+        .find(|r| r.avg_reward > 0.0 && r.delay_change_pct < 0.0);
+    match first_good {
+        Some(r) => println!(
+            "  first evaluation with positive reward and lower delay: episode {} after {:.1} s (reward {:+.5}, delay {:+.1} %)",
+            r.episode_id, r.completed_at_s, r.avg_reward, r.delay_change_pct
+        ),
+        None => println!("  no evaluation reached a positive reward with a lower delay"),
+    }
+    let last: Vec<_> = evals.iter().rev().take(10).collect();
+    let n = last.len().max(1) as f64;
+    let mean_d = last.iter().map(|r| r.delay_change_pct).sum::<f64>() / n;
+    let sd_d = (last
+        .iter()
+        .map(|r| (r.delay_change_pct - mean_d).powi(2))
+        .sum::<f64>()
+        / n)
+        .sqrt();
+    let mean_r = last.iter().map(|r| r.avg_reward).sum::<f64>() / n;
+    let agent = last.iter().map(|r| r.agent.mean_delay_s).sum::<f64>() / n;
+    let base = last.iter().map(|r| r.baseline.mean_delay_s).sum::<f64>() / n;
+    println!(
+        "  last {} evaluations: reward {mean_r:+.5}, mean delay {agent:.1} s vs baseline {base:.1} s, change {mean_d:+.1} % (sd {sd_d:.1})",
+        last.len()
+    );
+    println!(
+        "  learner updates {}, policy versions {}",
+        status["learner_steps"], status["policy_version"]
+    );
+}
+
+fn episode_rate(episodes: u64) {
+    for workers in [1, 2] {
+        let tmp = tempfile::tempdir().unwrap();
+        let (wall, _) = train("network-a", workers, episodes, &tmp.path().join("rate"));
+        println!(
+            "episodes/s on network-a with {workers} worker(s): {:.1} ({episodes} episodes in {wall:.1} s, learner start-up included)",
+            episodes as f64 / wall
+        );
+    }
+}
+
+fn ingest(streams: usize, seconds: f64) {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut learner = Command::new(greenwave())
+        .args([
+            "learner",
+            "--scenario",
+            "network-a",
+            "--listen",
+            "127.0.0.1:0",
+            "--state-dir",
+        ])
+        .arg(tmp.path().join("ingest"))
+        .env("RUST_LOG", "warn")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("start learner");
+    let mut reader = BufReader::new(learner.stdout.take().unwrap());
+    let mut line = String::new();
+    let addr = loop {
+        line.clear();
+        assert!(reader.read_line(&mut line).unwrap() > 0, "learner exited");
+        if let Some(a) = line.trim().strip_prefix("greenwave learner listening on ") {
+            break a.to_string();
+        }
+    };
+    let url = format!("http://{addr}");
+    let acked = Arc::new(AtomicU64::new(0));
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    let batch_size = 256;
+    let start = Instant::now();
+    rt.block_on(async {
+        let mut tasks = Vec::new();
+        for k in 0..streams {
+            let url = url.clone();
+            let acked = acked.clone();
+            tasks.push(tokio::spawn(async move {
+                let mut c = LearnerClient::connect(url).await.unwrap();
+                let id = c
+                    .join(JoinRequest {
+                        name: format!("load-{k}"),
+                        previous_id: 0,
+                    })
+                    .await
+                    .unwrap()
+                    .into_inner()
+                    .worker_id;
+                let t = Transition {
+                    state: vec![0.5; 8],
+                    action: vec![1.0; 2],
+                    reward: vec![0.01; 8],
+                    next_state: vec![0.5; 8],
+                    done: false,
+                    step: 0,
+                    baseline_state: vec![0.5; 8],
+                    baseline_next_state: vec![0.5; 8],
+                };
+                let deadline = Instant::now() + Duration::from_secs_f64(seconds);
+                let batches = async_stream_batches(id, t, batch_size, deadline);
+                let mut acks = c.push_transitions(batches).await.unwrap().into_inner();
+                while let Some(a) = acks.next().await {
+                    acked.fetch_add(u64::from(a.unwrap().stored), Ordering::Relaxed);
+                }
+            }));
+        }
+        for t in tasks {
+            t.await.unwrap();
+        }
+    });
+    let wall = start.elapsed().as_secs_f64();
+    let n = acked.load(Ordering::Relaxed);
+    println!(
+        "ingest: {streams} concurrent streams, batches of {batch_size}: {n} transitions acknowledged (stored and flushed) in {wall:.1} s = {:.0}/s",
+        n as f64 / wall
+    );
+    let _ = learner.kill();
+    let _ = learner.wait();
+}
+
+/// Batches until the deadline; HTTP/2 flow control bounds what is in flight.
+fn async_stream_batches(
+    worker_id: u64,
+    t: Transition,
+    n: usize,
+    deadline: Instant,
+) -> impl tokio_stream::Stream<Item = TransitionBatch> {
+    let mut seq = 0u64;
+    tokio_stream::iter(std::iter::from_fn(move || {
+        if Instant::now() >= deadline {
+            return None;
+        }
+        seq += 1;
+        Some(TransitionBatch {
+            worker_id,
+            episode_id: 0,
+            policy_version: 0,
+            batch_seq: seq,
+            transitions: vec![t.clone(); n],
+        })
+    }))
+}
+
+fn main() {
+    let arg = std::env::args().nth(1).unwrap_or_default();
+    if arg != "ingest" {
+        learning(arg.parse().unwrap_or(300));
+        episode_rate(100);
+    }
+    for streams in [1, 4, 8] {
+        ingest(streams, 5.0);
+    }
+}
