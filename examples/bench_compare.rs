@@ -22,10 +22,10 @@ use serde_json::Value;
 #[command(about = "Compare DDPG with Q-learning, random, fixed and Webster timings")]
 struct Args {
     /// Episodes per trial on network-a.
-    #[arg(long, default_value_t = 60)]
+    #[arg(long, default_value_t = 200)]
     episodes_a: u64,
     /// Episodes per trial on network-b.
-    #[arg(long, default_value_t = 40)]
+    #[arg(long, default_value_t = 60)]
     episodes_b: u64,
     /// Trials per algorithm and scenario.
     #[arg(long, default_value_t = 3)]
@@ -144,7 +144,7 @@ fn run_scenario(
         dir.join("report.html").display()
     );
     println!(
-        "  {:<10} {:>14} {:>22} {:>14} {:>22}",
+        "  {:<10} {:>14} {:>22} {:>14} {:>23}",
         "algorithm", "best trial", "delay change %", "reward std", "delay s agent/base"
     );
     for l in &lines {

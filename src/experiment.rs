@@ -143,12 +143,14 @@ pub fn run(args: Args) -> Result<()> {
         let started = Instant::now();
         match recorded(&t.dir)? {
             Some(n) if n as u64 == args.episodes => {
-                bar.println(format!(
-                    "{} repeat {}: reusing {} ({n} episodes already recorded)",
-                    t.algo,
-                    t.repeat,
-                    t.dir.display()
-                ));
+                bar.suspend(|| {
+                    eprintln!(
+                        "{} repeat {}: reusing {} ({n} episodes already recorded)",
+                        t.algo,
+                        t.repeat,
+                        t.dir.display()
+                    )
+                });
                 bar.inc(1);
                 continue;
             }
@@ -160,7 +162,7 @@ pub fn run(args: Args) -> Result<()> {
             _ => {}
         }
         let status = train(&exe, &args, t)?;
-        bar.println(format!(
+        bar.suspend(|| eprintln!(
             "{} repeat {} (seed {}): {} episodes in {:.1} s; last evaluations: reward {:+.5}, delay change {:+.1} %",
             t.algo,
             t.repeat,
@@ -249,4 +251,58 @@ fn train(exe: &Path, args: &Args, t: &Trial) -> Result<serde_json::Value> {
             t.algo, t.repeat, text
         )
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(algos: &[&str]) -> Args {
+        Args {
+            scenario: "network-a".into(),
+            algos: algos.iter().map(|s| s.to_string()).collect(),
+            episodes: 6,
+            repeats: 2,
+            workers: 1,
+            eval_every: None,
+            backend: None,
+            config: None,
+            last_fraction: 0.5,
+            out: PathBuf::from("unused"),
+        }
+    }
+
+    #[test]
+    fn rejects_what_would_fail_or_mislead_late() {
+        assert!(check(&args(&["ddpg"])).is_ok());
+        let e = check(&args(&["ddpg", "sarsa"])).unwrap_err().to_string();
+        assert!(e.contains("sarsa") && e.contains("ddpg"), "{e}");
+        let e = check(&args(&["ddpg", "ddpg"])).unwrap_err().to_string();
+        assert!(e.contains("twice"), "{e}");
+        assert!(check(&args(&[])).is_err());
+        for bad in [
+            Args {
+                episodes: 0,
+                ..args(&["ddpg"])
+            },
+            Args {
+                repeats: 0,
+                ..args(&["ddpg"])
+            },
+            Args {
+                workers: 0,
+                ..args(&["ddpg"])
+            },
+            Args {
+                last_fraction: 0.0,
+                ..args(&["ddpg"])
+            },
+            Args {
+                last_fraction: 1.5,
+                ..args(&["ddpg"])
+            },
+        ] {
+            assert!(check(&bad).is_err());
+        }
+    }
 }
