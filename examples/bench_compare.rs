@@ -22,10 +22,10 @@ use serde_json::Value;
 #[command(about = "Compare DDPG with Q-learning, random, fixed and Webster timings")]
 struct Args {
     /// Episodes per trial on network-a.
-    #[arg(long, default_value_t = 200)]
+    #[arg(long, default_value_t = 300)]
     episodes_a: u64,
     /// Episodes per trial on network-b.
-    #[arg(long, default_value_t = 60)]
+    #[arg(long, default_value_t = 120)]
     episodes_b: u64,
     /// Trials per algorithm and scenario.
     #[arg(long, default_value_t = 3)]
