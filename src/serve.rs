@@ -8,7 +8,6 @@ use anyhow::{Context, Result};
 use learner::run::LearnerConfig;
 use proto::learner_client::LearnerClient;
 use proto::StatusRequest;
-use serde_json::json;
 use tokio_stream::StreamExt;
 
 use crate::catalog;
@@ -91,6 +90,10 @@ pub struct LearnerArgs {
     /// Listen on a non-loopback address without a token.
     #[arg(long)]
     pub insecure: bool,
+    /// Address of the HTTP server with Prometheus metrics (/metrics) and the
+    /// live dashboard (/), e.g. 0.0.0.0:9090; served without a token.
+    #[arg(long)]
+    pub metrics_listen: Option<String>,
 }
 
 /// The token from `--token-file`, else `GREENWAVE_TOKEN`.
@@ -122,6 +125,9 @@ pub fn learner(args: LearnerArgs) -> Result<()> {
     cfg.listen = args.listen.clone();
     cfg.token = token(args.token_file.as_deref())?;
     cfg.insecure = args.insecure;
+    if args.metrics_listen.is_some() {
+        cfg.metrics_listen = args.metrics_listen.clone();
+    }
     let dir = catalog::resolve(&args.run.scenario)?;
     let (shutdown, _) = tokio::sync::watch::channel(false);
     runtime()?.block_on(learner::run::run(cfg, &dir, &args.state_dir, shutdown))
@@ -184,36 +190,7 @@ pub struct StatusArgs {
 }
 
 pub fn status_json(s: &proto::Status) -> serde_json::Value {
-    json!({
-        "algo": s.algo,
-        "scenario": s.scenario,
-        "episodes_completed": s.episodes_completed,
-        "episodes_target": s.episodes_target,
-        "evaluations_completed": s.evaluations_completed,
-        "unauthenticated": s.unauthenticated,
-        "learner_steps": s.learner_steps,
-        "transitions_received": s.transitions_received,
-        "transitions_rejected": s.transitions_rejected,
-        "requests_rejected": s.requests_rejected,
-        "replay_size": s.replay_size,
-        "policy_version": s.policy_version,
-        "gamma": s.gamma,
-        "recent_avg_reward": s.recent_avg_reward,
-        "recent_delay_change_pct": s.recent_delay_change_pct,
-        "actor_grad_norm": s.actor_grad_norm,
-        "critic_loss": s.critic_loss,
-        "uptime_s": s.uptime_s,
-        "finished": s.finished,
-        "workers": s.workers.iter().map(|w| json!({
-            "id": w.id,
-            "name": w.name,
-            "episodes": w.episodes,
-            "transitions": w.transitions,
-            "last_seen_s": w.last_seen_s,
-            "policy_lag": w.policy_lag,
-            "policy_version": w.policy_version,
-        })).collect::<Vec<_>>(),
-    })
+    learner::http::status_json(s)
 }
 
 pub fn status_text(s: &proto::Status) -> String {

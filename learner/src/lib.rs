@@ -7,6 +7,7 @@ pub mod config;
 pub mod core;
 pub mod ddpg;
 pub mod gamma;
+pub mod http;
 pub mod nets;
 pub mod qlearning;
 pub mod replay;

@@ -60,6 +60,10 @@ pub struct LearnerConfig {
     /// Allow listening on a non-loopback address without a token.
     #[serde(skip)]
     pub insecure: bool,
+    /// Address of the HTTP server with Prometheus metrics and the dashboard
+    /// (`--metrics-listen`); none when unset.
+    #[serde(default)]
+    pub metrics_listen: Option<String>,
     pub ddpg: DdpgConfig,
     /// Settings of `--algo qlearning` (its discount factor is `ddpg.gamma`'s schedule).
     pub qlearning: QLearningConfig,
@@ -82,6 +86,7 @@ impl Default for LearnerConfig {
             stale_after_s: 60.0,
             token: None,
             insecure: false,
+            metrics_listen: None,
             ddpg: DdpgConfig::default(),
             qlearning: QLearningConfig::default(),
         }
@@ -180,6 +185,10 @@ pub async fn run(
     for r in history.iter().filter(|r| !r.explore) {
         state.record_evaluation(r);
     }
+    let mut episode_log = crate::core::EpisodeLog::default();
+    for r in &history {
+        episode_log.push(r.clone());
+    }
     if let Some(last) = history.last() {
         state.last_stats.actor_grad_norm = last.actor_grad_norm;
         state.last_stats.critic_loss = last.critic_loss;
@@ -239,6 +248,7 @@ pub async fn run(
         ingest: Mutex::new(()),
         observed: Mutex::new(Vec::new()),
         unauthenticated: Default::default(),
+        episode_log: Mutex::new(episode_log),
     });
 
     let trainer = {
@@ -293,6 +303,18 @@ pub async fn run(
         .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
         .build_v1()
         .context("building the reflection service")?;
+    // Bound before the gRPC port, so that once a client sees "learner
+    // listening" the metrics address has been printed too.
+    let http = match &cfg.metrics_listen {
+        Some(a) => {
+            let l = crate::http::bind(a).await?;
+            let local = l.local_addr()?;
+            tracing::info!(%local, "metrics and dashboard listening");
+            println!("greenwave metrics listening on {local}");
+            Some(tokio::spawn(crate::http::serve(shared.clone(), l)))
+        }
+        None => None,
+    };
     let listener = tokio::net::TcpListener::bind(addr)
         .await
         .with_context(|| format!("listening on {addr}"))?;
@@ -333,6 +355,9 @@ pub async fn run(
         Err(_) => bail!("the training thread panicked"),
     }
     served.context("gRPC server")?;
+    if let Some(h) = http {
+        h.await.context("metrics HTTP server task")??;
+    }
     tracing::info!("learner stopped");
     Ok(())
 }

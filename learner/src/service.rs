@@ -145,7 +145,8 @@ impl LearnerService {
         })
     }
 
-    fn status(&self) -> proto::Status {
+    /// The learner's status as `GetStatus` answers it (also served over HTTP).
+    pub fn status(&self) -> proto::Status {
         let s = &self.shared;
         let version = s.policy.borrow().version;
         let replay_size = s.replay.lock().unwrap_or_else(|e| e.into_inner()).len() as u64;
@@ -391,6 +392,10 @@ impl Learner for LearnerService {
             .await
             .map_err(|e| Status::internal(format!("store task failed: {e}")))?
             .map_err(|e| Status::unavailable(format!("storing the episode failed: {e:#}")))?;
+        s.episode_log
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .push(record.clone());
         let mut st = s.lock();
         st.episodes_completed += 1;
         if !record.explore {
