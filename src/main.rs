@@ -2,6 +2,7 @@
 //! actor–learner service. One binary, one subcommand per job.
 
 mod catalog;
+mod compare;
 mod experiment;
 mod export;
 mod report;
@@ -36,6 +37,8 @@ enum Command {
     Status(serve::StatusArgs),
     /// Run one whole scenario and print its traffic measures.
     Simulate(simulate::Args),
+    /// Built-in engine against Eclipse SUMO: same scenario and seeds, measures side by side.
+    Compare(compare::Args),
     /// Compare algorithms: repeated trainings, results, summary and report.
     Experiment(experiment::Args),
     /// Figures, tables and report.html from finished runs' state directories.
@@ -59,6 +62,7 @@ fn main() {
         Command::Export(args) => export::run(args),
         Command::Experiment(args) => experiment::run(args),
         Command::Report(args) => report::run(args),
+        Command::Compare(args) => compare::run(args),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

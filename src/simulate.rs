@@ -81,8 +81,10 @@ struct DetectorTotal {
     mean_speed: f64,
 }
 
+/// What `simulate --json` prints for the fixed and random controllers;
+/// `greenwave compare` averages these over seeds.
 #[derive(Debug, Serialize)]
-struct Report {
+pub(crate) struct Report {
     scenario: String,
     backend: &'static str,
     controller: &'static str,
@@ -119,10 +121,32 @@ pub fn run(args: Args) -> Result<()> {
     if let Controller::Policy(state_dir) = &args.controller {
         return run_policy(&args, &scenario, state_dir);
     }
+    let report = run_once(&scenario, args.backend, &args.controller, args.seed)?;
+    if args.json {
+        use std::io::Write;
+        writeln!(
+            std::io::stdout().lock(),
+            "{}",
+            serde_json::to_string(&report)?
+        )?;
+    } else {
+        print_readable(&report)?;
+    }
+    Ok(())
+}
+
+/// Runs a loaded scenario once to its end under the fixed or random
+/// controller (a policy controller is handled by `run_policy`).
+pub(crate) fn run_once(
+    scenario: &Scenario,
+    backend: Backend,
+    controller: &Controller,
+    seed: u64,
+) -> Result<Report> {
     let started = Instant::now();
-    let mut sim = open_backend(args.backend, &scenario, args.seed)?;
-    let layout = PhaseLayout::from_scenario(&scenario);
-    let mut rng = ChaCha8Rng::seed_from_u64(args.seed ^ 0x5EED_C0A7_7011_E500);
+    let mut sim = open_backend(backend, scenario, seed)?;
+    let layout = PhaseLayout::from_scenario(scenario);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5EED_C0A7_7011_E500);
 
     let n_det = scenario.detectors.len();
     let mut counts = vec![0u64; n_det];
@@ -134,7 +158,7 @@ pub fn run(args: Args) -> Result<()> {
             counts[i] += iv.count as u64;
             speed_sums[i] += iv.mean_speed * iv.count as f64;
         }
-        if args.controller == Controller::Random && layout.n_actions() > 0 {
+        if *controller == Controller::Random && layout.n_actions() > 0 {
             let factors: Vec<f64> = (0..layout.n_actions()).map(|_| rng.gen::<f64>()).collect();
             for (tl, durations) in layout.tls.iter().zip(layout.adjust(&factors)) {
                 sim.set_phase_durations(tl.tl_index, &durations)?;
@@ -147,16 +171,16 @@ pub fn run(args: Args) -> Result<()> {
 
     let report = Report {
         scenario: scenario.config.name.clone(),
-        backend: match args.backend {
+        backend: match backend {
             Backend::Micro => "micro",
             Backend::Sumo => "sumo",
         },
-        controller: match args.controller {
+        controller: match controller {
             Controller::Fixed => "fixed",
             Controller::Random => "random",
             Controller::Policy(_) => "policy",
         },
-        seed: args.seed,
+        seed: seed,
         step_s: scenario.config.step_length,
         sim_seconds: summary.sim_seconds,
         wall_seconds: wall,
@@ -183,17 +207,7 @@ pub fn run(args: Args) -> Result<()> {
             })
             .collect(),
     };
-    if args.json {
-        use std::io::Write;
-        writeln!(
-            std::io::stdout().lock(),
-            "{}",
-            serde_json::to_string(&report)?
-        )?;
-    } else {
-        print_readable(&report)?;
-    }
-    Ok(())
+    Ok(report)
 }
 
 fn print_readable(r: &Report) -> std::io::Result<()> {

@@ -1,0 +1,312 @@
+//! `greenwave compare`: how closely the built-in engine reproduces Eclipse
+//! SUMO. Runs one scenario with the same seeds on both backends under the
+//! scenario's own signal programs, averages every `simulate --json` measure
+//! over the seeds and reports the relative difference (micro − sumo) / sumo
+//! of the three measures training depends on, each against its target.
+
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use serde_json::{json, Map, Value};
+
+use crate::simulate::{Backend, Controller};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Built-in name, cached name (resco/cologne8) or folder.
+    #[arg(long)]
+    pub scenario: String,
+    /// Number of seeds; runs seeds 1..=K on each backend.
+    #[arg(long, default_value_t = 5)]
+    pub seeds: u64,
+    /// Print one JSON object instead of the readable table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// One compared measure: the field of the simulate report it reads, the
+/// name it has in `rel_diff`, and the largest relative difference that
+/// still counts as agreement.
+struct Target {
+    field: &'static str,
+    name: &'static str,
+    /// Largest |(micro − sumo) / sumo| that counts as agreement. Travel
+    /// time and delay drive the rewards, so 15 % keeps learned policies
+    /// transferable; arrivals measure throughput and must agree closer.
+    tolerance: f64,
+}
+
+const TARGETS: [Target; 3] = [
+    Target {
+        field: "mean_travel_time_s",
+        name: "mean_travel_time",
+        tolerance: 0.15,
+    },
+    Target {
+        field: "mean_delay_s",
+        name: "mean_delay",
+        tolerance: 0.15,
+    },
+    Target {
+        field: "vehicles_arrived",
+        name: "vehicles_arrived",
+        tolerance: 0.05,
+    },
+];
+
+/// Scalar measures shown in the readable table, in this order.
+const TABLE_FIELDS: [&str; 9] = [
+    "vehicles_inserted",
+    "vehicles_arrived",
+    "vehicles_unfinished",
+    "vehicles_waiting",
+    "mean_travel_time_s",
+    "mean_delay_s",
+    "vehicle_steps",
+    "sim_seconds",
+    "wall_seconds",
+];
+
+pub fn run(args: Args) -> Result<()> {
+    if args.seeds == 0 {
+        bail!("--seeds 0: expected at least one seed");
+    }
+    // Fail before the micro runs rather than after them.
+    worker::sumo::find_sumo()
+        .map_err(|e| anyhow::anyhow!("{e}"))
+        .context("greenwave compare needs Eclipse SUMO; install it with scripts/setup-sumo")?;
+    let dir = crate::catalog::resolve(&args.scenario)?;
+    let scenario = common::scenario::load(&dir)
+        .with_context(|| format!("loading scenario '{}'", args.scenario))?;
+
+    let seeds: Vec<u64> = (1..=args.seeds).collect();
+    let mut per_seed: [Vec<Value>; 2] = [Vec::new(), Vec::new()];
+    for (i, &seed) in seeds.iter().enumerate() {
+        for (slot, backend, name) in [(0, Backend::Micro, "micro"), (1, Backend::Sumo, "sumo")] {
+            let started = Instant::now();
+            let report = crate::simulate::run_once(&scenario, backend, &Controller::Fixed, seed)
+                .with_context(|| format!("{}: seed {seed} on {name}", scenario.config.name))?;
+            let value = serde_json::to_value(&report)?;
+            eprintln!(
+                "compare {}: seed {seed} ({}/{}) on {name}: {} arrived, mean travel time {:.1} s, {:.2} s wall",
+                scenario.config.name,
+                i + 1,
+                seeds.len(),
+                value["vehicles_arrived"],
+                value["mean_travel_time_s"].as_f64().unwrap_or(f64::NAN),
+                started.elapsed().as_secs_f64()
+            );
+            per_seed[slot].push(value);
+        }
+    }
+    let [micro_runs, sumo_runs] = per_seed;
+    let result = summarize(&seeds, micro_runs, sumo_runs)?;
+
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if args.json {
+        writeln!(out, "{}", serde_json::to_string(&result)?)?;
+    } else {
+        print_readable(&mut out, &result)?;
+    }
+    Ok(())
+}
+
+/// Builds the compare report from each backend's per-seed simulate reports
+/// (same seeds, same order).
+pub(crate) fn summarize(
+    seeds: &[u64],
+    micro_runs: Vec<Value>,
+    sumo_runs: Vec<Value>,
+) -> Result<Value> {
+    let micro = mean_report(&micro_runs, seeds)?;
+    let sumo = mean_report(&sumo_runs, seeds)?;
+    let mut rel = Map::new();
+    let mut within = Map::new();
+    let mut tolerances = Map::new();
+    for t in &TARGETS {
+        let m = micro[t.field].as_f64();
+        let s = sumo[t.field].as_f64();
+        let (Some(m), Some(s)) = (m, s) else {
+            bail!("the mean reports lack the numeric measure '{}'", t.field);
+        };
+        let d = rel_diff(m, s);
+        rel.insert(t.name.into(), d.map_or(Value::Null, Value::from));
+        within.insert(
+            t.name.into(),
+            Value::Bool(d.is_some_and(|d| d.abs() <= t.tolerance)),
+        );
+        tolerances.insert(t.name.into(), Value::from(t.tolerance));
+    }
+    let all = within.values().all(|v| v == &Value::Bool(true));
+    Ok(json!({
+        "scenario": micro["scenario"],
+        "seeds": seeds,
+        "micro": micro,
+        "sumo": sumo,
+        "rel_diff": rel,
+        "tolerance": tolerances,
+        "within_target": within,
+        "all_within_target": all,
+        "per_seed": {"micro": micro_runs, "sumo": sumo_runs},
+    }))
+}
+
+/// (micro − sumo) / sumo; 0 when both are 0, none when only SUMO's is 0
+/// (no finite relative difference exists).
+pub(crate) fn rel_diff(micro: f64, sumo: f64) -> Option<f64> {
+    if sumo == 0.0 {
+        return (micro == 0.0).then_some(0.0);
+    }
+    Some((micro - sumo) / sumo)
+}
+
+/// Means over seeds of one backend's simulate reports: every numeric field
+/// is averaged, text fields are kept from the first run, `seed` becomes
+/// the list `seeds`. Detectors are matched by id; their counts are averaged
+/// and their mean speeds pooled (count-weighted), so a seed in which a
+/// detector saw nothing does not pull its speed towards 0.
+fn mean_report(runs: &[Value], seeds: &[u64]) -> Result<Value> {
+    let Some(first) = runs.first().and_then(Value::as_object) else {
+        bail!("no simulate report to average");
+    };
+    let n = runs.len() as f64;
+    let mut out = Map::new();
+    for (key, v) in first {
+        match (key.as_str(), v) {
+            ("seed", _) => {
+                out.insert("seeds".into(), json!(seeds));
+            }
+            ("detectors", _) => {
+                out.insert(key.clone(), mean_detectors(runs)?);
+            }
+            (_, Value::Number(_)) => {
+                let mut sum = 0.0;
+                for r in runs {
+                    sum += r[key].as_f64().with_context(|| {
+                        format!("simulate report field '{key}' is not a number in every run")
+                    })?;
+                }
+                out.insert(key.clone(), Value::from(sum / n));
+            }
+            _ => {
+                out.insert(key.clone(), v.clone());
+            }
+        }
+    }
+    Ok(Value::Object(out))
+}
+
+fn mean_detectors(runs: &[Value]) -> Result<Value> {
+    let empty = Vec::new();
+    let first = runs[0]["detectors"].as_array().unwrap_or(&empty);
+    let n = runs.len() as f64;
+    let mut out = Vec::with_capacity(first.len());
+    for d in first {
+        let id = d["id"].as_str().context("a detector total without an id")?;
+        let (mut count, mut speed_sum) = (0.0, 0.0);
+        for r in runs {
+            let found = r["detectors"]
+                .as_array()
+                .and_then(|ds| ds.iter().find(|x| x["id"] == id))
+                .with_context(|| format!("detector '{id}' is missing from one run's report"))?;
+            let c = found["count"].as_f64().unwrap_or(0.0);
+            count += c;
+            speed_sum += c * found["mean_speed"].as_f64().unwrap_or(0.0);
+        }
+        out.push(json!({
+            "id": id,
+            "lane": d["lane"],
+            "count": count / n,
+            "mean_speed": if count > 0.0 { speed_sum / count } else { 0.0 },
+        }));
+    }
+    Ok(Value::Array(out))
+}
+
+fn print_readable(out: &mut impl std::io::Write, r: &Value) -> std::io::Result<()> {
+    let seeds = r["seeds"].as_array().map_or(0, Vec::len);
+    writeln!(
+        out,
+        "{}: built-in engine (micro) vs Eclipse SUMO, own signal programs, means over {seeds} seeds",
+        r["scenario"].as_str().unwrap_or("?")
+    )?;
+    writeln!(
+        out,
+        "  {:<22} {:>12} {:>12} {:>9}  target",
+        "measure", "micro", "sumo", "rel diff"
+    )?;
+    for field in TABLE_FIELDS {
+        let m = r["micro"][field].as_f64().unwrap_or(f64::NAN);
+        let s = r["sumo"][field].as_f64().unwrap_or(f64::NAN);
+        let target = TARGETS.iter().find(|t| t.field == field);
+        let d = match target {
+            Some(t) => r["rel_diff"][t.name].as_f64(),
+            None => rel_diff(m, s),
+        };
+        let d_text = d.map_or("n/a".to_string(), |d| format!("{:+.1} %", d * 100.0));
+        let mark = match target {
+            Some(t) => format!(
+                "±{:.0} % {}",
+                t.tolerance * 100.0,
+                if r["within_target"][t.name] == Value::Bool(true) {
+                    "within"
+                } else {
+                    "OUTSIDE"
+                }
+            ),
+            None => String::new(),
+        };
+        writeln!(out, "  {field:<22} {m:>12.2} {s:>12.2} {d_text:>9}  {mark}")?;
+    }
+    writeln!(
+        out,
+        "  {}",
+        if r["all_within_target"] == Value::Bool(true) {
+            "all three measures within target"
+        } else {
+            "not all measures within target"
+        }
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run(seed: u64, arrived: u64, tt: f64, det_count: u64, det_speed: f64) -> Value {
+        json!({
+            "scenario": "x", "backend": "micro", "controller": "fixed", "seed": seed,
+            "step_s": 1.0, "vehicles_arrived": arrived, "mean_travel_time_s": tt,
+            "mean_delay_s": tt / 2.0,
+            "detectors": [{"id": "d", "lane": "l", "count": det_count, "mean_speed": det_speed}],
+        })
+    }
+
+    #[test]
+    fn means_relative_differences_and_targets() {
+        let micro = vec![run(1, 100, 60.0, 0, 0.0), run(2, 110, 80.0, 10, 8.0)];
+        let sumo = vec![run(1, 100, 50.0, 5, 10.0), run(2, 100, 50.0, 5, 6.0)];
+        let r = summarize(&[1, 2], micro, sumo).unwrap();
+        assert_eq!(r["micro"]["vehicles_arrived"], 105.0);
+        assert_eq!(r["micro"]["mean_travel_time_s"], 70.0);
+        assert_eq!(r["micro"]["seeds"], json!([1, 2]));
+        assert!(r["micro"].get("seed").is_none());
+        // Pooled: the seed with no count does not drag the speed to 4.
+        assert_eq!(r["micro"]["detectors"][0]["mean_speed"], 8.0);
+        assert_eq!(r["sumo"]["detectors"][0]["mean_speed"], 8.0);
+        assert_eq!(r["micro"]["detectors"][0]["count"], 5.0);
+        assert_eq!(r["rel_diff"]["mean_travel_time"], 0.4);
+        assert_eq!(r["rel_diff"]["vehicles_arrived"], 0.05);
+        assert_eq!(r["within_target"]["vehicles_arrived"], true);
+        assert_eq!(r["within_target"]["mean_travel_time"], false);
+        assert_eq!(r["all_within_target"], false);
+    }
+
+    #[test]
+    fn relative_difference_of_zero_reference() {
+        assert_eq!(rel_diff(0.0, 0.0), Some(0.0));
+        assert_eq!(rel_diff(3.0, 0.0), None);
+        assert_eq!(rel_diff(90.0, 100.0), Some(-0.1));
+    }
+}
