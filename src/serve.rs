@@ -90,6 +90,12 @@ pub struct LearnerArgs {
     /// Listen on a non-loopback address without a token.
     #[arg(long)]
     pub insecure: bool,
+    /// TLS certificate (PEM) for the gRPC server.
+    #[arg(long, requires = "tls_key")]
+    pub tls_cert: Option<PathBuf>,
+    /// TLS private key (PEM) for the gRPC server.
+    #[arg(long, requires = "tls_cert")]
+    pub tls_key: Option<PathBuf>,
     /// Address of the HTTP server with Prometheus metrics (/metrics) and the
     /// live dashboard (/), e.g. 0.0.0.0:9090; served without a token.
     #[arg(long)]
@@ -125,6 +131,8 @@ pub fn learner(args: LearnerArgs) -> Result<()> {
     cfg.listen = args.listen.clone();
     cfg.token = token(args.token_file.as_deref())?;
     cfg.insecure = args.insecure;
+    cfg.tls_cert = args.tls_cert.clone();
+    cfg.tls_key = args.tls_key.clone();
     if args.metrics_listen.is_some() {
         cfg.metrics_listen = args.metrics_listen.clone();
     }
@@ -147,6 +155,9 @@ pub struct WorkerArgs {
     /// File holding the learner's bearer token (else GREENWAVE_TOKEN).
     #[arg(long)]
     pub token_file: Option<PathBuf>,
+    /// CA certificate (PEM) of the learner's TLS certificate (with an https:// URL).
+    #[arg(long)]
+    pub tls_ca: Option<PathBuf>,
 }
 
 pub fn worker(args: WorkerArgs) -> Result<()> {
@@ -156,6 +167,7 @@ pub fn worker(args: WorkerArgs) -> Result<()> {
         opts.name = n;
     }
     opts.token = token(args.token_file.as_deref())?;
+    opts.tls_ca = args.tls_ca.clone();
     opts.give_up_after =
         (args.give_up_after_s > 0).then(|| Duration::from_secs(args.give_up_after_s));
     runtime()?.block_on(worker::client::run(opts))
@@ -187,6 +199,9 @@ pub struct StatusArgs {
     /// File holding the learner's bearer token (else GREENWAVE_TOKEN).
     #[arg(long)]
     pub token_file: Option<PathBuf>,
+    /// CA certificate (PEM) of the learner's TLS certificate (with an https:// URL).
+    #[arg(long)]
+    pub tls_ca: Option<PathBuf>,
 }
 
 pub fn status_json(s: &proto::Status) -> serde_json::Value {
@@ -224,11 +239,13 @@ pub fn status_text(s: &proto::Status) -> String {
 
 pub type Client = worker::client::Client;
 
-pub async fn connect(url: &str, token: Option<&str>) -> Result<Client> {
+pub async fn connect(
+    url: &str,
+    token: Option<&str>,
+    tls_ca: Option<&std::path::Path>,
+) -> Result<Client> {
     let url = normalise_url(url);
-    let ch = tonic::transport::Endpoint::from_shared(url.clone())
-        .with_context(|| format!("--learner {url}: expected a URL like http://host:50051"))?
-        .connect_timeout(Duration::from_secs(5))
+    let ch = worker::client::endpoint(&url, tls_ca)?
         .connect()
         .await
         .with_context(|| format!("connecting to the learner at {url}"))?;
@@ -240,8 +257,12 @@ pub async fn connect(url: &str, token: Option<&str>) -> Result<Client> {
 
 pub fn status(args: StatusArgs) -> Result<()> {
     runtime()?.block_on(async {
-        let mut client =
-            connect(&args.learner, token(args.token_file.as_deref())?.as_deref()).await?;
+        let mut client = connect(
+            &args.learner,
+            token(args.token_file.as_deref())?.as_deref(),
+            args.tls_ca.as_deref(),
+        )
+        .await?;
         let print = |s: &proto::Status| {
             if args.json {
                 println!("{}", status_json(s));

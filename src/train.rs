@@ -214,7 +214,7 @@ async fn follow(
     learner: &mut Owned,
     workers: &mut [Owned],
 ) -> Result<proto::Status> {
-    let mut client = connect(url, Some(token)).await?;
+    let mut client = connect(url, Some(token), None).await?;
     let bar = if quiet || episodes == 0 {
         indicatif::ProgressBar::hidden()
     } else {

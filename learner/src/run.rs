@@ -60,6 +60,11 @@ pub struct LearnerConfig {
     /// Allow listening on a non-loopback address without a token.
     #[serde(skip)]
     pub insecure: bool,
+    /// TLS certificate and key (PEM) of the gRPC server; plain HTTP/2 when unset.
+    #[serde(skip)]
+    pub tls_cert: Option<PathBuf>,
+    #[serde(skip)]
+    pub tls_key: Option<PathBuf>,
     /// Address of the HTTP server with Prometheus metrics and the dashboard
     /// (`--metrics-listen`); none when unset.
     #[serde(default)]
@@ -87,6 +92,8 @@ impl Default for LearnerConfig {
             token: None,
             insecure: false,
             metrics_listen: None,
+            tls_cert: None,
+            tls_key: None,
             ddpg: DdpgConfig::default(),
             qlearning: QLearningConfig::default(),
         }
@@ -334,7 +341,28 @@ pub async fn run(
         }
     };
     let shutdown_tx = shared.shutdown.clone();
-    let served = tonic::transport::Server::builder()
+    let mut builder = tonic::transport::Server::builder();
+    match (&cfg.tls_cert, &cfg.tls_key) {
+        (Some(cert), Some(key)) => {
+            let read = |p: &PathBuf, what: &str| {
+                std::fs::read(p).with_context(|| format!("--tls-{what} {}", p.display()))
+            };
+            let identity =
+                tonic::transport::Identity::from_pem(read(cert, "cert")?, read(key, "key")?);
+            builder = builder
+                .tls_config(tonic::transport::ServerTlsConfig::new().identity(identity))
+                .with_context(|| {
+                    format!(
+                        "--tls-cert {} / --tls-key {}: expected a PEM certificate and its private key",
+                        cert.display(),
+                        key.display()
+                    )
+                })?;
+        }
+        (None, None) => {}
+        _ => bail!("--tls-cert and --tls-key go together: give both or neither"),
+    }
+    let served = builder
         .add_service(health)
         .add_service(tonic::service::interceptor::InterceptedService::new(
             reflection, auth,

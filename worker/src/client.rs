@@ -50,6 +50,8 @@ pub struct WorkerOptions {
     pub scratch: Option<PathBuf>,
     /// Bearer token for the learner (`--token-file` or `GREENWAVE_TOKEN`).
     pub token: Option<String>,
+    /// CA certificate (PEM) that signed the learner's TLS certificate.
+    pub tls_ca: Option<PathBuf>,
 }
 
 impl WorkerOptions {
@@ -63,8 +65,34 @@ impl WorkerOptions {
             outbox_batches: 256,
             scratch: None,
             token: None,
+            tls_ca: None,
         }
     }
+}
+
+/// The learner's endpoint: `https://` URLs (or a given CA) use TLS with
+/// rustls, checking the learner's certificate against `tls_ca`.
+pub fn endpoint(url: &str, tls_ca: Option<&std::path::Path>) -> Result<Endpoint> {
+    let mut ep = Endpoint::from_shared(url.to_string())
+        .with_context(|| format!("--learner {url}: expected a URL like http://host:50051"))?
+        .connect_timeout(Duration::from_secs(5))
+        .tcp_nodelay(true);
+    if let Some(ca) = tls_ca {
+        if !url.starts_with("https://") {
+            bail!("--tls-ca given but --learner {url} is not an https:// URL");
+        }
+        let pem = std::fs::read(ca).with_context(|| format!("--tls-ca {}", ca.display()))?;
+        let tls = tonic::transport::ClientTlsConfig::new()
+            .ca_certificate(tonic::transport::Certificate::from_pem(pem));
+        ep = ep
+            .tls_config(tls)
+            .with_context(|| format!("--tls-ca {}: not a usable PEM certificate", ca.display()))?;
+    } else if url.starts_with("https://") {
+        ep = ep
+            .tls_config(tonic::transport::ClientTlsConfig::new().with_enabled_roots())
+            .context("TLS with the system's roots")?;
+    }
+    Ok(ep)
 }
 
 fn hostname() -> String {
@@ -201,16 +229,7 @@ async fn connect(
     previous_id: u64,
     scratch_keep: &mut Option<tempfile::TempDir>,
 ) -> Result<Session> {
-    let endpoint = Endpoint::from_shared(opts.learner.clone())
-        .with_context(|| {
-            format!(
-                "--learner {}: expected a URL like http://host:50051",
-                opts.learner
-            )
-        })?
-        .connect_timeout(Duration::from_secs(5))
-        .tcp_nodelay(true);
-    let channel = endpoint
+    let channel = endpoint(&opts.learner, opts.tls_ca.as_deref())?
         .connect()
         .await
         .with_context(|| format!("connecting to {}", opts.learner))?;
