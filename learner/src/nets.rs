@@ -229,10 +229,30 @@ impl ActorNet {
         }
         params.push(Param::filled(actor::BN_GAMMA.into(), vec![n_act], 1.0));
         params.push(Param::zeros(actor::BN_BETA.into(), vec![n_act]));
-        params.push(Param::he(actor::OUT_WEIGHT.into(), n_act, n_act, rng));
-        // A bias of 1 starts the factors around 1, inside the clip range,
-        // instead of half of them stuck (zero gradient) at the lower bound.
-        params.push(Param::filled(actor::OUT_BIAS.into(), vec![n_act], 1.0));
+        // The last layer starts small (as in DDPG's own set-up) and its bias at
+        // the factors that keep every phase at its own duration
+        // (a_p ∝ d_p, averaging 1 per junction, inside the clip range): a fresh
+        // actor drives the scenario's own timings, and learning moves away
+        // from them only where the critic finds something better. Starting at
+        // equal factors instead would mean equal splits, which wrecks
+        // carefully timed programs before anything is learned.
+        let mut out = Param::he(actor::OUT_WEIGHT.into(), n_act, n_act, rng);
+        out.data.iter_mut().for_each(|w| *w *= 0.1);
+        params.push(out);
+        let mut per_group = vec![0usize; adjustment.n_groups];
+        for &g in &adjustment.groups {
+            per_group[g] += 1;
+        }
+        let mut bias = Param::zeros(actor::OUT_BIAS.into(), vec![n_act]);
+        for (b, (&g, &gain)) in bias
+            .data
+            .iter_mut()
+            .zip(adjustment.groups.iter().zip(&adjustment.gain))
+        {
+            // gain_p = 0.8·C_g/d_p, so d_p·n_g/C_g = 0.8·n_g/gain_p.
+            *b = (0.8 * per_group[g] as f32 / gain).clamp(0.25, 2.9);
+        }
+        params.push(bias);
         ActorNet {
             params,
             running_mean: vec![0.0; n_act],
