@@ -180,7 +180,7 @@ pub(crate) fn run_once(
             Controller::Random => "random",
             Controller::Policy(_) => "policy",
         },
-        seed: seed,
+        seed,
         step_s: scenario.config.step_length,
         sim_seconds: summary.sim_seconds,
         wall_seconds: wall,
