@@ -228,6 +228,8 @@ pub async fn run(
         bytes: algo.policy_bytes()?,
     };
     store.note_policy_version(first.version)?;
+    // Workers see this version as soon as they join: on disk before that.
+    store.flush()?;
     let (policy_tx, _) = watch::channel(Arc::new(first));
 
     let shared = Arc::new(Shared {
@@ -390,10 +392,21 @@ pub async fn run(
     Ok(())
 }
 
-/// Sends a new policy version to every worker.
-fn publish(shared: &Shared, algo: &dyn Algorithm, version: u64) -> Result<()> {
+/// Policy versions reserved in the store at a time. A version is on disk
+/// before any worker sees it, so a learner killed before its next flush
+/// still never reuses one on restart; reserving a block costs one flush per
+/// block instead of one per publish.
+const POLICY_VERSION_BLOCK: u64 = 64;
+
+/// Sends a new policy version to every worker; `reserved` is the highest
+/// version recorded (and flushed) in the store so far.
+fn publish(shared: &Shared, algo: &dyn Algorithm, version: u64, reserved: &mut u64) -> Result<()> {
     let bytes = algo.policy_bytes()?;
-    shared.store.note_policy_version(version)?;
+    if version > *reserved {
+        *reserved = version + POLICY_VERSION_BLOCK;
+        shared.store.note_policy_version(*reserved)?;
+        shared.store.flush()?;
+    }
     shared.policy.send_replace(Arc::new(Published {
         version,
         algo: algo.name().into(),
@@ -417,6 +430,7 @@ fn train_loop(shared: &Shared, mut algo: Box<dyn Algorithm>, cfg: &LearnerConfig
     let shutdown = shared.shutdown.subscribe();
     let mut last_checkpoint = Instant::now();
     let mut dirty = false;
+    let mut reserved = 0;
     let idle = Duration::from_millis(5);
     while !*shutdown.borrow() {
         let (episodes, acked, steps) = {
@@ -443,7 +457,7 @@ fn train_loop(shared: &Shared, mut algo: Box<dyn Algorithm>, cfg: &LearnerConfig
                     st.counters.policy_version += 1;
                     st.counters.policy_version
                 };
-                publish(shared, algo.as_ref(), version)?;
+                publish(shared, algo.as_ref(), version, &mut reserved)?;
                 continue;
             }
         }
@@ -489,7 +503,7 @@ fn train_loop(shared: &Shared, mut algo: Box<dyn Algorithm>, cfg: &LearnerConfig
             }
         };
         if let Some(version) = publish {
-            self::publish(shared, algo.as_ref(), version)?;
+            self::publish(shared, algo.as_ref(), version, &mut reserved)?;
         }
         if last_checkpoint.elapsed().as_secs_f64() >= cfg.checkpoint_every_s {
             checkpoint(shared, algo.as_ref())?;
