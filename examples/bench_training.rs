@@ -74,6 +74,17 @@ fn learning(episodes: u64) {
         ),
         None => println!("  no evaluation reached a positive reward with a lower delay"),
     }
+    // A fresh actor drives the scenario's own timings (≈0 %), so the time to
+    // a real gain is what shows learning.
+    for target in [10.0, 15.0] {
+        match evals.iter().find(|r| r.avg_reward > 0.0 && r.delay_change_pct <= -target) {
+            Some(r) => println!(
+                "  first evaluation at ≥ {target} % lower delay: episode {} after {:.1} s (delay {:+.1} %)",
+                r.episode_id, r.completed_at_s, r.delay_change_pct
+            ),
+            None => println!("  no evaluation reached {target} % lower delay"),
+        }
+    }
     let last: Vec<_> = evals.iter().rev().take(10).collect();
     let n = last.len().max(1) as f64;
     let mean_d = last.iter().map(|r| r.delay_change_pct).sum::<f64>() / n;
