@@ -208,8 +208,9 @@ impl Store {
         }))
     }
 
-    /// Records the highest policy version ever published, so that a learner
-    /// restarted from an older checkpoint never reuses a version number.
+    /// Records the highest policy version ever reserved (the learner reserves
+    /// blocks before publishing from them), so that a learner restarted from
+    /// an older checkpoint never reuses a version number.
     pub fn note_policy_version(&self, v: u64) -> Result<()> {
         self.meta.insert(KEY_POLICY_HIGH, &v.to_be_bytes())?;
         Ok(())
