@@ -240,8 +240,11 @@ fn main() {
     let stored_total = store
         .transitions_acknowledged()
         .expect("acknowledged count");
-    let stored_records = store.load_transitions().expect("stored transitions").len() as u64;
     let capacity = learner::run::LearnerConfig::default().ddpg.replay_capacity as u64;
+    let stored_records = store
+        .load_transitions(capacity as usize)
+        .expect("stored transitions")
+        .len() as u64;
 
     let mut lat = latencies;
     lat.sort_by(f64::total_cmp);

@@ -5,6 +5,8 @@
 //!   cargo build --release && cargo run --release --example bench_training [-- EPISODES | ingest]
 //!
 //! Uses the `greenwave` binary next to this program (target/release).
+//! `GW_INGEST_CONFIG=FILE` passes a learner TOML to the ingest runs (e.g.
+//! `max_updates_per_transition = 0.0` to measure ingest without training).
 
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
@@ -130,6 +132,11 @@ fn ingest(streams: usize, seconds: f64) {
             "--state-dir",
         ])
         .arg(tmp.path().join("ingest"))
+        .args(
+            std::env::var("GW_INGEST_CONFIG")
+                .map(|c| vec!["--config".to_string(), c])
+                .unwrap_or_default(),
+        )
         .env("RUST_LOG", "warn")
         .stdout(Stdio::piped())
         .stderr(Stdio::null())

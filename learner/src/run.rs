@@ -207,7 +207,7 @@ pub async fn run(
         .max(store.policy_version_high()?)
         + 1;
     let mut replay = ReplayBuffer::new(n_det, n_act, cfg.ddpg.replay_capacity);
-    for t in store.load_transitions()? {
+    for t in store.load_transitions(cfg.ddpg.replay_capacity)? {
         replay
             .push(&t)
             .map_err(|e| anyhow::anyhow!("{}: stored transition: {e}", store.path().display()))?;

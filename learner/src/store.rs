@@ -243,16 +243,31 @@ impl Store {
     /// fsync covers every batch written before it (group commit).
     pub fn append_transitions_unflushed(&self, ts: &[Transition], capacity: usize) -> Result<u64> {
         let first = self.transitions_acknowledged()?;
-        let mut batch = sled::Batch::default();
-        for (i, t) in ts.iter().enumerate() {
-            batch.insert(&seq_key(first + i as u64), t.to_bytes());
-        }
         let total = first + ts.len() as u64;
-        // Evict what falls out of the window [total - capacity, total).
+        // One sled value per batch: [count u32][len u32, transition bytes]...,
+        // under the sequence number of its first transition.
+        let mut value =
+            Vec::with_capacity(4 + ts.iter().map(|t| 4 + t.to_bytes().len()).sum::<usize>());
+        value.extend_from_slice(&(ts.len() as u32).to_le_bytes());
+        for t in ts {
+            let b = t.to_bytes();
+            value.extend_from_slice(&(b.len() as u32).to_le_bytes());
+            value.extend_from_slice(&b);
+        }
+        let mut batch = sled::Batch::default();
+        if !ts.is_empty() {
+            batch.insert(&seq_key(first), value);
+        }
+        // Evict the batches that fall wholly out of the window
+        // [total - capacity, total); a batch that straddles its start stays
+        // and `load_transitions` skips its old part.
         let keep_from = total.saturating_sub(capacity as u64);
-        let evict_from = first.saturating_sub(capacity as u64);
-        for s in evict_from..keep_from {
-            batch.remove(&seq_key(s));
+        for kv in self.replay.range(seq_key(0)..seq_key(keep_from)) {
+            let (k, v) = kv?;
+            let start = key_seq(&k).unwrap_or(u64::MAX);
+            if start.saturating_add(u64::from(batch_count(&v))) <= keep_from {
+                batch.remove(k);
+            }
         }
         batch.insert(KEY_ACKED, &total.to_be_bytes());
         self.replay.apply_batch(batch)?;
@@ -260,16 +275,32 @@ impl Store {
     }
 
     /// The stored transitions, oldest first (at most the buffer's capacity).
-    pub fn load_transitions(&self) -> Result<Vec<Transition>> {
+    pub fn load_transitions(&self, capacity: usize) -> Result<Vec<Transition>> {
+        let keep_from = self
+            .transitions_acknowledged()?
+            .saturating_sub(capacity as u64);
+        let damaged = |what: &str| {
+            anyhow::anyhow!("{}: stored transition batch: {what}", self.path.display())
+        };
         let mut out = Vec::new();
         for kv in self.replay.range(seq_key(0)..seq_key(u64::MAX)) {
             let (k, v) = kv?;
-            if k.len() != 9 {
-                continue;
+            let Some(start) = key_seq(&k) else { continue };
+            let n = batch_count(&v) as usize;
+            let mut at = 4;
+            for i in 0..n {
+                let len = v
+                    .get(at..at + 4)
+                    .ok_or_else(|| damaged("truncated length"))?;
+                let len = u32::from_le_bytes(len.try_into().expect("4 bytes")) as usize;
+                let bytes = v
+                    .get(at + 4..at + 4 + len)
+                    .ok_or_else(|| damaged("truncated transition"))?;
+                at += 4 + len;
+                if start + i as u64 >= keep_from {
+                    out.push(Transition::from_bytes(bytes).map_err(|e| damaged(&e.to_string()))?);
+                }
             }
-            let t = Transition::from_bytes(&v)
-                .map_err(|e| anyhow::anyhow!("{}: stored transition: {e}", self.path.display()))?;
-            out.push(t);
         }
         Ok(out)
     }
@@ -308,6 +339,15 @@ fn seq_key(s: u64) -> [u8; 9] {
     k[0] = b't';
     k[1..].copy_from_slice(&s.to_be_bytes());
     k
+}
+
+fn key_seq(k: &[u8]) -> Option<u64> {
+    (k.len() == 9 && k[0] == b't').then(|| be_u64(&k[1..]))
+}
+
+fn batch_count(v: &[u8]) -> u32 {
+    v.get(..4)
+        .map_or(0, |b| u32::from_le_bytes(b.try_into().expect("4 bytes")))
 }
 
 fn be_u64(v: &[u8]) -> u64 {
@@ -352,12 +392,30 @@ mod tests {
         let s = Store::open(dir.path()).unwrap();
         assert_eq!(s.transitions_acknowledged().unwrap(), 5);
         let got: Vec<f32> = s
-            .load_transitions()
+            .load_transitions(4)
             .unwrap()
             .iter()
             .map(|t| t.state[0])
             .collect();
         assert_eq!(got, vec![2.0, 3.0, 4.0, 5.0]);
+        // Whole batches below the window go; the one straddling it stays.
+        s.append_transitions(&[t(6.0), t(7.0), t(8.0)], 4).unwrap();
+        let got: Vec<f32> = s
+            .load_transitions(4)
+            .unwrap()
+            .iter()
+            .map(|t| t.state[0])
+            .collect();
+        assert_eq!(got, vec![5.0, 6.0, 7.0, 8.0]);
+        let batches = s
+            .replay
+            .range(seq_key(0)..seq_key(u64::MAX))
+            .filter(|kv| key_seq(&kv.as_ref().unwrap().0).is_some())
+            .count();
+        assert_eq!(
+            batches, 2,
+            "the first batch was evicted, the straddling one kept"
+        );
     }
 
     #[test]
