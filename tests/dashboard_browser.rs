@@ -11,29 +11,15 @@ mod common;
 use std::collections::HashMap;
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use common::*;
 
 const T: Duration = Duration::from_secs(180);
 const CHARTS: [&str; 4] = ["reward", "delay_change", "gamma", "actor_grad_norm"];
 const TOKEN: &str = "dashboard-test-token-5f1e0c";
-
-fn chromium() -> Option<PathBuf> {
-    if let Some(p) = std::env::var_os("GREENWAVE_CHROMIUM") {
-        return Some(PathBuf::from(p));
-    }
-    let path = std::env::var_os("PATH")?;
-    std::env::split_paths(&path)
-        .flat_map(|d| [d.join("chromium"), d.join("chromium-browser")])
-        .find(|p| p.is_file())
-}
-
-fn in_ci() -> bool {
-    std::env::var("CI").is_ok_and(|v| v == "true")
-}
 
 /// Starts a learner with an HTTP server on a free port; returns it with the HTTP address.
 fn start_learner_with_metrics(state: &Path) -> (Learner, String) {
@@ -139,50 +125,6 @@ fn metric(m: &HashMap<String, f64>, name: &str) -> f64 {
     let key = format!("{name}{{algo=\"ddpg\",scenario=\"network-a\"}}");
     *m.get(&key)
         .unwrap_or_else(|| panic!("no sample {key} in /metrics: {m:?}"))
-}
-
-/// Loads `url` in headless Chromium, lets its script run for five virtual seconds, returns the DOM.
-fn dump_dom(chromium: &Path, url: &str, profile: &Path) -> String {
-    let mut child = Command::new(chromium)
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--disable-quic",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-            "--virtual-time-budget=5000",
-        ])
-        .arg(format!("--user-data-dir={}", profile.display()))
-        .arg("--dump-dom")
-        .arg(url)
-        .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("starting chromium");
-    let mut stdout = child.stdout.take().expect("piped");
-    let reader = std::thread::spawn(move || {
-        let mut text = String::new();
-        stdout.read_to_string(&mut text).map(|_| text)
-    });
-    // A browser that hangs must not hang the suite.
-    let deadline = Instant::now() + Duration::from_secs(120);
-    while child.try_wait().expect("waiting for chromium").is_none() {
-        if Instant::now() > deadline {
-            let _ = child.kill();
-            let _ = child.wait();
-            panic!("chromium did not finish loading {url} in 120 s");
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    let status = child.wait().expect("waiting for chromium");
-    assert!(status.success(), "chromium failed: {status}");
-    reader
-        .join()
-        .expect("reader thread")
-        .expect("reading chromium's output")
 }
 
 /// The element with `id="ID"`: its opening tag and everything up to its closing `</tag>`.
@@ -363,10 +305,12 @@ fn metrics_match_the_status_and_the_dashboard_draws_every_chart() {
         );
         return;
     };
+    // Five virtual seconds let the page's script poll and draw.
     let dom = dump_dom(
         &chromium,
         &format!("http://{http}/"),
         &dir.path().join("chromium-profile"),
+        Some(5000),
     );
     for chart in CHARTS {
         let svg = element(&dom, "svg", &format!("chart-{chart}"));

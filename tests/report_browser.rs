@@ -5,33 +5,16 @@
 //! Chromium comes from `scripts/setup-chromium`. Without it the browser part
 //! is skipped with a message, except under `CI=true`, where it fails.
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use std::path::Path;
 use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+
+use common::{chromium, dump_dom, in_ci};
 
 const FIGURES: [&str; 4] = ["reward", "delay_change", "gamma", "actor_grad_norm"];
 const EPISODES: usize = 6;
 const REPEATS: usize = 2;
-
-fn chromium() -> Option<PathBuf> {
-    if let Some(p) = std::env::var_os("GREENWAVE_CHROMIUM") {
-        return Some(PathBuf::from(p));
-    }
-    let path = std::env::var_os("PATH")?;
-    for dir in std::env::split_paths(&path) {
-        for name in ["chromium", "chromium-browser"] {
-            let p = dir.join(name);
-            if p.is_file() {
-                return Some(p);
-            }
-        }
-    }
-    None
-}
-
-fn in_ci() -> bool {
-    std::env::var("CI").is_ok_and(|v| v == "true")
-}
 
 /// Runs the experiment once for the whole file; its output is the subject of every check.
 fn experiment(out: &Path) {
@@ -46,57 +29,6 @@ fn experiment(out: &Path) {
         .status()
         .expect("starting greenwave experiment");
     assert!(status.success(), "greenwave experiment failed: {status}");
-}
-
-/// Loads `page` in headless Chromium and returns the DOM after the load event.
-fn dump_dom(chromium: &Path, page: &Path, profile: &Path) -> String {
-    let mut child = Command::new(chromium)
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--disable-quic",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-        ])
-        .arg(format!("--user-data-dir={}", profile.display()))
-        .arg("--dump-dom")
-        .arg(format!("file://{}", page.display()))
-        .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("starting chromium");
-    // The DOM holds the inlined figures, far more than a pipe buffers: read
-    // it while the browser writes, or both wait on each other.
-    let mut stdout = child.stdout.take().expect("piped");
-    let reader = std::thread::spawn(move || {
-        let mut text = String::new();
-        std::io::Read::read_to_string(&mut stdout, &mut text).map(|_| text)
-    });
-    // A browser that hangs must not hang the suite.
-    let deadline = Instant::now() + Duration::from_secs(120);
-    loop {
-        if child.try_wait().expect("waiting for chromium").is_some() {
-            break;
-        }
-        if Instant::now() > deadline {
-            let _ = child.kill();
-            let _ = child.wait();
-            panic!(
-                "chromium did not finish loading {} in 120 s",
-                page.display()
-            );
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    let status = child.wait().expect("waiting for chromium");
-    assert!(status.success(), "chromium failed: {status}");
-    reader
-        .join()
-        .expect("reader thread")
-        .expect("reading chromium's output")
 }
 
 /// After load, writes one line per figure into `#gw-check`: its id, whether
@@ -267,7 +199,12 @@ fn experiment_writes_every_file_and_every_figure_renders_in_chromium() {
     std::fs::write(&svg_check, svg_page).unwrap();
 
     let profile = tmp.path().join("chromium-profile");
-    let lines = check_lines(&dump_dom(&chromium, &page, &profile));
+    let lines = check_lines(&dump_dom(
+        &chromium,
+        &format!("file://{}", page.display()),
+        &profile,
+        None,
+    ));
     assert_eq!(lines.len(), FIGURES.len(), "figures in the page: {lines:?}");
     for (l, f) in lines.iter().zip(FIGURES) {
         assert_eq!(l[0], "img");
@@ -284,7 +221,12 @@ fn experiment_writes_every_file_and_every_figure_renders_in_chromium() {
         );
     }
 
-    let lines = check_lines(&dump_dom(&chromium, &svg_check, &profile));
+    let lines = check_lines(&dump_dom(
+        &chromium,
+        &format!("file://{}", svg_check.display()),
+        &profile,
+        None,
+    ));
     assert_eq!(lines.len(), FIGURES.len(), "SVG figures: {lines:?}");
     for (l, f) in lines.iter().zip(FIGURES) {
         assert_eq!(l[0], "svg");

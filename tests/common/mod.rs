@@ -155,3 +155,74 @@ pub fn u(v: &serde_json::Value, key: &str) -> u64 {
 pub fn worker_named<'a>(v: &'a serde_json::Value, name: &str) -> Option<&'a serde_json::Value> {
     v["workers"].as_array()?.iter().find(|w| w["name"] == name)
 }
+
+/// Debian's Chromium (or `$GREENWAVE_CHROMIUM`), for the browser tests.
+pub fn chromium() -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os("GREENWAVE_CHROMIUM") {
+        return Some(PathBuf::from(p));
+    }
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .flat_map(|d| [d.join("chromium"), d.join("chromium-browser")])
+        .find(|p| p.is_file())
+}
+
+/// Under CI a missing tool fails the test instead of skipping it.
+pub fn in_ci() -> bool {
+    std::env::var("CI").is_ok_and(|v| v == "true")
+}
+
+/// Loads `url` in headless Chromium and returns the DOM after the load event
+/// (and, with `virtual_time_ms`, after the page's scripts ran that long).
+pub fn dump_dom(
+    chromium: &Path,
+    url: &str,
+    profile: &Path,
+    virtual_time_ms: Option<u32>,
+) -> String {
+    let mut cmd = Command::new(chromium);
+    cmd.args([
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+    ]);
+    if let Some(ms) = virtual_time_ms {
+        cmd.arg(format!("--virtual-time-budget={ms}"));
+    }
+    let mut child = cmd
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .arg("--dump-dom")
+        .arg(url)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("starting chromium");
+    // The DOM can hold inlined figures, far more than a pipe buffers: read
+    // it while the browser writes, or both wait on each other.
+    let mut stdout = child.stdout.take().expect("piped");
+    let reader = std::thread::spawn(move || {
+        let mut text = String::new();
+        std::io::Read::read_to_string(&mut stdout, &mut text).map(|_| text)
+    });
+    // A browser that hangs must not hang the suite.
+    let deadline = Instant::now() + Duration::from_secs(120);
+    while child.try_wait().expect("waiting for chromium").is_none() {
+        if Instant::now() > deadline {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("chromium did not finish loading {url} in 120 s");
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let status = child.wait().expect("waiting for chromium");
+    assert!(status.success(), "chromium failed: {status}");
+    reader
+        .join()
+        .expect("reader thread")
+        .expect("reading chromium's output")
+}
