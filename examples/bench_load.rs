@@ -13,9 +13,6 @@
 //!
 //! Uses the `greenwave` binary next to this program (target/release).
 
-use std::io::{BufRead, BufReader};
-use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -25,51 +22,14 @@ use proto::{JoinRequest, StatusRequest, Transition, TransitionBatch};
 use rand::{Rng, SeedableRng};
 use tokio_stream::StreamExt;
 
+#[path = "support/mod.rs"]
+mod support;
+
+use support::start_learner;
+
 const WORKERS: usize = 16;
 const N_DETECTORS: usize = 8;
 const N_ACTIONS: usize = 2;
-
-fn greenwave() -> PathBuf {
-    let exe = std::env::current_exe().expect("own path");
-    let bin = exe
-        .parent()
-        .and_then(Path::parent)
-        .expect("target dir")
-        .join("greenwave");
-    assert!(
-        bin.exists(),
-        "{} missing: run `cargo build --release` first",
-        bin.display()
-    );
-    bin
-}
-
-/// Starts a learner on network-a and returns it with its gRPC URL.
-fn start_learner(state: &Path, listen: &str) -> (Child, String) {
-    let mut child = Command::new(greenwave())
-        .args(["learner", "--scenario", "network-a", "--listen", listen])
-        .arg("--state-dir")
-        .arg(state)
-        .env("RUST_LOG", "warn")
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .expect("start learner");
-    let mut reader = BufReader::new(child.stdout.take().unwrap());
-    let mut line = String::new();
-    let addr = loop {
-        line.clear();
-        assert!(
-            reader.read_line(&mut line).unwrap() > 0,
-            "learner exited before listening"
-        );
-        if let Some(a) = line.trim().strip_prefix("greenwave learner listening on ") {
-            break a.to_string();
-        }
-    };
-    std::thread::spawn(move || for _ in reader.lines() {});
-    (child, format!("http://{addr}"))
-}
 
 /// Resident memory of a process in KiB, from /proc/PID/status.
 fn rss_kib(pid: u32) -> Option<u64> {
@@ -163,7 +123,7 @@ fn main() {
         .unwrap_or(60.0);
     let tmp = tempfile::tempdir().unwrap();
     let state = tmp.path().join("load");
-    let (mut learner, url) = start_learner(&state, "127.0.0.1:0");
+    let (mut learner, url) = start_learner(&state, "127.0.0.1:0", &[]);
     let pid = learner.id();
     let rt = tokio::runtime::Runtime::new().unwrap();
 
@@ -226,7 +186,7 @@ fn main() {
     // SIGKILL: what was acknowledged must be on disk without a clean shutdown.
     learner.kill().expect("kill learner");
     learner.wait().expect("wait learner");
-    let (mut again, url2) = start_learner(&state, "127.0.0.1:0");
+    let (mut again, url2) = start_learner(&state, "127.0.0.1:0", &[]);
     let restarted = rt.block_on(async {
         let mut c = LearnerClient::connect(url2).await.expect("connect");
         c.get_status(StatusRequest::default())

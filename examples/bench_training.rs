@@ -8,9 +8,8 @@
 //! `GW_INGEST_CONFIG=FILE` passes a learner TOML to the ingest runs (e.g.
 //! `max_updates_per_transition = 0.0` to measure ingest without training).
 
-use std::io::{BufRead, BufReader};
-use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::path::Path;
+use std::process::Command;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -19,20 +18,10 @@ use proto::learner_client::LearnerClient;
 use proto::{JoinRequest, Transition, TransitionBatch};
 use tokio_stream::StreamExt;
 
-fn greenwave() -> PathBuf {
-    let exe = std::env::current_exe().expect("own path");
-    let bin = exe
-        .parent()
-        .and_then(Path::parent)
-        .expect("target dir")
-        .join("greenwave");
-    assert!(
-        bin.exists(),
-        "{} missing: run `cargo build --release` first",
-        bin.display()
-    );
-    bin
-}
+#[path = "support/mod.rs"]
+mod support;
+
+use support::{greenwave, start_learner};
 
 fn train(scenario: &str, workers: usize, episodes: u64, dir: &Path) -> (f64, serde_json::Value) {
     let start = Instant::now();
@@ -122,36 +111,10 @@ fn episode_rate(episodes: u64) {
 
 fn ingest(streams: usize, seconds: f64) {
     let tmp = tempfile::tempdir().unwrap();
-    let mut learner = Command::new(greenwave())
-        .args([
-            "learner",
-            "--scenario",
-            "network-a",
-            "--listen",
-            "127.0.0.1:0",
-            "--state-dir",
-        ])
-        .arg(tmp.path().join("ingest"))
-        .args(
-            std::env::var("GW_INGEST_CONFIG")
-                .map(|c| vec!["--config".to_string(), c])
-                .unwrap_or_default(),
-        )
-        .env("RUST_LOG", "warn")
-        .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("start learner");
-    let mut reader = BufReader::new(learner.stdout.take().unwrap());
-    let mut line = String::new();
-    let addr = loop {
-        line.clear();
-        assert!(reader.read_line(&mut line).unwrap() > 0, "learner exited");
-        if let Some(a) = line.trim().strip_prefix("greenwave learner listening on ") {
-            break a.to_string();
-        }
-    };
-    let url = format!("http://{addr}");
+    let config: Vec<String> = std::env::var("GW_INGEST_CONFIG")
+        .map(|c| vec!["--config".to_string(), c])
+        .unwrap_or_default();
+    let (mut learner, url) = start_learner(&tmp.path().join("ingest"), "127.0.0.1:0", &config);
     let acked = Arc::new(AtomicU64::new(0));
     let rt = tokio::runtime::Runtime::new().unwrap();
     let batch_size = 256;
