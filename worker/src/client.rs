@@ -27,6 +27,9 @@ use tokio_stream::StreamExt;
 use tonic::service::interceptor::InterceptedService;
 use tonic::transport::{Channel, Endpoint};
 
+/// Tries of one episode before the worker gives it back to the learner.
+const EPISODE_ATTEMPTS: u32 = 3;
+
 /// A learner client that sends the run's bearer token with every call.
 pub type Client = LearnerClient<InterceptedService<Channel, proto::auth::SendToken>>;
 
@@ -373,65 +376,83 @@ async fn episodes(
         )
         .await;
         let started = Instant::now();
-        let scenario = session.scenario.clone();
-        let layout = session.layout.clone();
-        let backend = session.config.backend.clone();
-        let worker_id = session.worker_id;
-        let batch_n = session.config.batch_transitions.max(1) as usize;
-        let ob = outbox.clone();
-        let mut controller = PolicyController::new(layout.clone(), policy_rx.clone(), noise);
         let (seed, explore, episode_id) = (a.seed, a.explore, a.episode_id);
-        let (outcome, last_seq, version) = tokio::task::spawn_blocking(move || -> Result<_> {
-            let mut agent = open_backend(&backend, &scenario, seed)?;
-            let mut baseline = open_backend(&backend, &scenario, seed)?;
-            let mut pending: Vec<Transition> = Vec::with_capacity(batch_n);
-            let mut pending_version = 0u64;
-            let mut last_seq = 0u64;
-            let mut newest_version = 0u64;
-            let flush = |pending: &mut Vec<Transition>, version: u64, last_seq: &mut u64| {
-                if !pending.is_empty() {
-                    *last_seq = ob.push_blocking(TransitionBatch {
-                        worker_id,
-                        episode_id,
-                        policy_version: version,
-                        batch_seq: 0,
-                        transitions: std::mem::take(pending),
-                    });
+        // A failed simulation (a SUMO that died or hung) is run again from
+        // its start with the same seed; the worker itself carries on.
+        let mut attempt = 0u32;
+        let (outcome, last_seq, version) = loop {
+            attempt += 1;
+            let scenario = session.scenario.clone();
+            let layout = session.layout.clone();
+            let backend = session.config.backend.clone();
+            let worker_id = session.worker_id;
+            let batch_n = session.config.batch_transitions.max(1) as usize;
+            let ob = outbox.clone();
+            let mut controller = PolicyController::new(layout.clone(), policy_rx.clone(), noise);
+            let attempt_result = tokio::task::spawn_blocking(move || -> Result<_> {
+                let mut agent = open_backend(&backend, &scenario, seed)?;
+                let mut baseline = open_backend(&backend, &scenario, seed)?;
+                let mut pending: Vec<Transition> = Vec::with_capacity(batch_n);
+                let mut pending_version = 0u64;
+                let mut last_seq = 0u64;
+                let mut newest_version = 0u64;
+                let flush = |pending: &mut Vec<Transition>, version: u64, last_seq: &mut u64| {
+                    if !pending.is_empty() {
+                        *last_seq = ob.push_blocking(TransitionBatch {
+                            worker_id,
+                            episode_id,
+                            policy_version: version,
+                            batch_seq: 0,
+                            transitions: std::mem::take(pending),
+                        });
+                    }
+                };
+                let outcome = run_paired(
+                    &scenario,
+                    &layout,
+                    agent.as_mut(),
+                    baseline.as_mut(),
+                    &mut controller,
+                    seed,
+                    explore,
+                    &mut |s: Step| {
+                        if s.policy_version != pending_version {
+                            flush(&mut pending, pending_version, &mut last_seq);
+                            pending_version = s.policy_version;
+                        }
+                        newest_version = newest_version.max(s.policy_version);
+                        pending.push(Transition {
+                            state: s.state,
+                            action: s.action,
+                            reward: s.reward,
+                            next_state: s.next_state,
+                            done: s.done,
+                            step: s.index,
+                            baseline_state: s.baseline_state,
+                            baseline_next_state: s.baseline_next_state,
+                        });
+                        if pending.len() >= batch_n || s.done {
+                            flush(&mut pending, pending_version, &mut last_seq);
+                        }
+                    },
+                )?;
+                flush(&mut pending, pending_version, &mut last_seq);
+                Ok((outcome, last_seq, newest_version))
+            })
+            .await?;
+            match attempt_result {
+                Ok(done) => break done,
+                Err(e) if attempt < EPISODE_ATTEMPTS => tracing::warn!(
+                    episode = episode_id,
+                    attempt,
+                    error = %format!("{e:#}"),
+                    "episode failed; running it again"
+                ),
+                Err(e) => {
+                    return Err(e.context(format!("episode {episode_id} failed {attempt} times")))
                 }
-            };
-            let outcome = run_paired(
-                &scenario,
-                &layout,
-                agent.as_mut(),
-                baseline.as_mut(),
-                &mut controller,
-                seed,
-                explore,
-                &mut |s: Step| {
-                    if s.policy_version != pending_version {
-                        flush(&mut pending, pending_version, &mut last_seq);
-                        pending_version = s.policy_version;
-                    }
-                    newest_version = newest_version.max(s.policy_version);
-                    pending.push(Transition {
-                        state: s.state,
-                        action: s.action,
-                        reward: s.reward,
-                        next_state: s.next_state,
-                        done: s.done,
-                        step: s.index,
-                        baseline_state: s.baseline_state,
-                        baseline_next_state: s.baseline_next_state,
-                    });
-                    if pending.len() >= batch_n || s.done {
-                        flush(&mut pending, pending_version, &mut last_seq);
-                    }
-                },
-            )?;
-            flush(&mut pending, pending_version, &mut last_seq);
-            Ok((outcome, last_seq, newest_version))
-        })
-        .await??;
+            }
+        };
         // Report only once the episode's transitions are stored.
         while !outbox.all_acked_through(last_seq) {
             tokio::time::sleep(Duration::from_millis(5)).await;
