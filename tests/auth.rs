@@ -127,37 +127,19 @@ fn wrong_or_missing_tokens_are_refused_and_nothing_is_stored() {
     );
 
     // A worker with the token trains.
-    let _w = Proc {
-        child: Command::new(exe())
-            .args([
-                "worker",
-                "--learner",
-                &url,
-                "--name",
-                "trusted",
-                "--token-file",
-                tf,
-            ])
-            .stderr(std::fs::File::create(dir.path().join("w.log")).unwrap())
-            .spawn()
-            .unwrap(),
-    };
-    let start = std::time::Instant::now();
-    loop {
-        let out = Command::new(exe())
-            .args(["status", "--learner", &url, "--json", "--token-file", tf])
-            .output()
-            .unwrap();
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap_or_default();
-        if worker_named(&v, "trusted").is_some_and(|w| w["episodes"].as_u64() >= Some(1)) {
-            break;
-        }
-        assert!(
-            start.elapsed() < Duration::from_secs(120),
-            "the trusted worker never completed an episode: {v}"
-        );
-        std::thread::sleep(Duration::from_millis(100));
-    }
+    let _w = start_worker_with(
+        &url,
+        "trusted",
+        dir.path().join("w.log"),
+        &["--token-file", tf],
+    );
+    wait_for_with(
+        &url,
+        &["--token-file", tf],
+        Duration::from_secs(120),
+        "the trusted worker to complete an episode",
+        |v| worker_named(v, "trusted").is_some_and(|w| w["episodes"].as_u64() >= Some(1)),
+    );
 }
 
 #[test]

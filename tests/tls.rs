@@ -5,7 +5,7 @@ mod common;
 
 use std::path::Path;
 use std::process::Command;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use common::*;
 
@@ -83,17 +83,6 @@ fn make_certs(dir: &Path) {
     );
 }
 
-fn status_tls(url: &str, ca: &Path) -> Option<serde_json::Value> {
-    let out = Command::new(exe())
-        .args(["status", "--learner", url, "--json", "--tls-ca"])
-        .arg(ca)
-        .output()
-        .unwrap();
-    out.status
-        .success()
-        .then(|| serde_json::from_slice(&out.stdout).unwrap())
-}
-
 #[test]
 fn workers_and_status_reach_a_tls_learner() {
     let dir = tempfile::tempdir().unwrap();
@@ -115,8 +104,9 @@ fn workers_and_status_reach_a_tls_learner() {
     );
     let port = learner.addr.rsplit(':').next().unwrap().to_string();
     let url = format!("https://localhost:{port}");
+    let ca_arg = ca.to_str().unwrap();
 
-    let s = status_tls(&url, &ca).expect("status over TLS");
+    let s = status_with(&url, &["--tls-ca", ca_arg]).expect("status over TLS");
     assert_eq!(s["scenario"], "network-a");
     // Plain HTTP/2 against a TLS server fails.
     assert!(
@@ -124,34 +114,18 @@ fn workers_and_status_reach_a_tls_learner() {
         "plain text must not work against TLS"
     );
 
-    let _w = Proc {
-        child: Command::new(exe())
-            .args([
-                "worker",
-                "--learner",
-                &url,
-                "--name",
-                "tls-worker",
-                "--tls-ca",
-            ])
-            .arg(&ca)
-            .stderr(std::fs::File::create(dir.path().join("w.log")).unwrap())
-            .spawn()
-            .unwrap(),
-    };
-    let start = Instant::now();
-    loop {
-        if let Some(s) = status_tls(&url, &ca) {
-            if worker_named(&s, "tls-worker").is_some_and(|w| w["episodes"].as_u64() >= Some(1)) {
-                assert!(u(&s, "transitions_received") >= 30);
-                break;
-            }
-        }
-        assert!(
-            start.elapsed() < Duration::from_secs(120),
-            "the TLS worker never completed an episode; see {}",
-            dir.path().join("w.log").display()
-        );
-        std::thread::sleep(Duration::from_millis(100));
-    }
+    let _w = start_worker_with(
+        &url,
+        "tls-worker",
+        dir.path().join("w.log"),
+        &["--tls-ca", ca_arg],
+    );
+    let s = wait_for_with(
+        &url,
+        &["--tls-ca", ca_arg],
+        Duration::from_secs(120),
+        "the TLS worker to complete an episode",
+        |s| worker_named(s, "tls-worker").is_some_and(|w| w["episodes"].as_u64() >= Some(1)),
+    );
+    assert!(u(&s, "transitions_received") >= 30);
 }

@@ -101,10 +101,16 @@ pub fn start_learner(state_dir: &Path, listen: &str, extra: &[&str]) -> Learner 
 }
 
 pub fn start_worker(url: &str, name: &str, log: PathBuf) -> Proc {
+    start_worker_with(url, name, log, &[])
+}
+
+/// `start_worker` with extra flags (`--token-file F`, `--tls-ca F`, ...).
+pub fn start_worker_with(url: &str, name: &str, log: PathBuf, extra: &[&str]) -> Proc {
     let log = std::fs::File::create(log).unwrap();
     Proc {
         child: Command::new(exe())
             .args(["worker", "--learner", url, "--name", name])
+            .args(extra)
             .env("RUST_LOG", "info")
             .stdout(Stdio::null())
             .stderr(log)
@@ -115,8 +121,14 @@ pub fn start_worker(url: &str, name: &str, log: PathBuf) -> Proc {
 
 /// `greenwave status --json`, or None while the learner does not answer.
 pub fn status(url: &str) -> Option<serde_json::Value> {
+    status_with(url, &[])
+}
+
+/// `status` with extra flags (`--token-file F`, `--tls-ca F`, ...).
+pub fn status_with(url: &str, extra: &[&str]) -> Option<serde_json::Value> {
     let out = Command::new(exe())
         .args(["status", "--learner", url, "--json"])
+        .args(extra)
         .output()
         .ok()?;
     if !out.status.success() {
@@ -132,10 +144,21 @@ pub fn wait_for(
     what: &str,
     pred: impl Fn(&serde_json::Value) -> bool,
 ) -> serde_json::Value {
+    wait_for_with(url, &[], timeout, what, pred)
+}
+
+/// `wait_for` with extra flags for `status`.
+pub fn wait_for_with(
+    url: &str,
+    extra: &[&str],
+    timeout: Duration,
+    what: &str,
+    pred: impl Fn(&serde_json::Value) -> bool,
+) -> serde_json::Value {
     let start = Instant::now();
     let mut last = None;
     while start.elapsed() < timeout {
-        if let Some(s) = status(url) {
+        if let Some(s) = status_with(url, extra) {
             if pred(&s) {
                 return s;
             }
