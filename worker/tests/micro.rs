@@ -361,6 +361,81 @@ fn red_light_holds_traffic() {
     );
 }
 
+#[test]
+fn stop_then_go_link_passes_after_a_stop() {
+    // The right turn shows SUMO's `s` (turn on red after stopping) all the
+    // time, the main road red: turning vehicles pass, each after a stop.
+    let (mut sc, deps) = t_junction((0.0, 300.0, 0.0), 4);
+    for vt in &mut sc.demand.vtypes {
+        vt.sigma = 0.0;
+        vt.speed_dev = 0.0;
+    }
+    sc.net.tl_logics[0].phases = vec![Phase {
+        duration: 60.0,
+        state: "rrsG".into(),
+    }];
+    let mut sim = MicroSim::with_departures(&sc, 2, deps.clone()).unwrap();
+    let (summary, _) = run(&mut sim, &sc, |_, _| {}, true);
+    let s: common::measures::TripSummary = serde_json::from_str(&summary).unwrap();
+    let c = sim.crossings();
+    assert_eq!(c.red, 0, "{c:?}");
+    assert!(c.after_stop > 50, "turners passed after a stop: {c:?}");
+    assert_eq!(c.after_stop, c.green + c.yellow + c.after_stop);
+    assert!(s.vehicles_arrived > 50, "{s:?}");
+    // The same turn at `G`: no stop, so a shorter drive (a stop from the
+    // turn's 6.5 m/s and the start again cost about two seconds).
+    sc.net.tl_logics[0].phases[0].state = "rrGG".into();
+    let mut free = MicroSim::with_departures(&sc, 2, deps.clone()).unwrap();
+    let (free_summary, _) = run(&mut free, &sc, |_, _| {}, false);
+    let f: common::measures::TripSummary = serde_json::from_str(&free_summary).unwrap();
+    assert!(
+        s.mean_travel_time_s > f.mean_travel_time_s + 1.5,
+        "travel time {} after a stop against {} without",
+        s.mean_travel_time_s,
+        f.mean_travel_time_s
+    );
+
+    // The same link at `r` holds them all.
+    sc.net.tl_logics[0].phases[0].state = "rrrG".into();
+    let mut held = MicroSim::with_departures(&sc, 2, deps).unwrap();
+    let (summary, _) = run(&mut held, &sc, |_, _| {}, false);
+    let s: common::measures::TripSummary = serde_json::from_str(&summary).unwrap();
+    assert_eq!(s.vehicles_arrived, 0);
+}
+
+#[test]
+fn vehicles_change_lanes_to_pass_a_lane_held_at_red() {
+    // Lane 1 of `in` never gets green, lane 0 always does; both lead to
+    // `out`. Vehicles that entered on lane 1 move over and pass.
+    let (mut sc, deps) = t_junction((500.0, 0.0, 0.0), 6);
+    sc.net.tl_logics[0].phases = vec![Phase {
+        duration: 60.0,
+        state: "GrGr".into(),
+    }];
+    let lane1 = sc.net.lane("in_1").unwrap();
+    let mut sim = MicroSim::with_departures(&sc, 3, deps).unwrap();
+    let mut on_lane1_max = 0;
+    let mut k = 0;
+    while !sim.finished() {
+        sim.step();
+        k += 1;
+        if k % 40 == 0 {
+            on_lane1_max = on_lane1_max.max(sim.vehicles_on_lane(lane1).len());
+            sim.check_invariants().unwrap();
+        }
+    }
+    let s = sim.summary().unwrap();
+    assert_eq!(sim.crossings().red, 0);
+    assert!(
+        s.vehicles_arrived + 10 >= s.vehicles_inserted,
+        "nearly all pass: {s:?}"
+    );
+    assert!(
+        on_lane1_max <= 6,
+        "no queue builds up on the held lane: at most {on_lane1_max} vehicles"
+    );
+}
+
 fn own_durations_every_step_change_nothing(sc: &Scenario, make: &dyn Fn() -> MicroSim) {
     let mut plain = make();
     let base = run(&mut plain, sc, |_, _| {}, false);

@@ -3,8 +3,11 @@
 //! Vehicles follow SUMO's default Krauss car-following model with SUMO's
 //! semi-implicit Euler update, drive along lanes and junction-internal lanes
 //! through the network's connections, stop at red (and at yellow when they
-//! can stop comfortably), pick lanes that lead to their next route edge, and
-//! wait in a per-edge queue when their entry lane is full.
+//! can stop comfortably; at SUMO's `s` they stop, then go), pick lanes that
+//! lead to their next route edge, change to a neighbouring lane when it is
+//! faster (SUMO's speed-gain motive: this is how vehicles get past a lane
+//! held by a vehicle waiting for another movement's green), and wait in a
+//! per-edge queue when their entry lane is full.
 //!
 //! Invariants: the engine does no I/O and reads no clock; the same scenario
 //! and seed give bit-identical results; the step loop allocates nothing in
@@ -35,6 +38,10 @@ const EMERGENCY_DECEL: f64 = 9.0;
 /// a vehicle does not enter a junction it could not leave.
 const JAM_SPEED: f64 = 1.0;
 
+/// A vehicle whose front is this close to the stop line (m) has stopped
+/// there: at an `s` link it may now go.
+const STOP_LINE_REACHED: f64 = 1.0;
+
 /// Vehicles further than this from their lane's end (beyond their braking
 /// distance) ignore the junction ahead; it saves work on long lanes.
 const LOOKAHEAD_SLACK: f64 = 20.0;
@@ -43,6 +50,19 @@ const LOOKAHEAD_SLACK: f64 = 20.0;
 /// behind it on the target lane to leave a gap (SUMO's cooperative lane
 /// changing, simplified).
 const COURTESY_DISTANCE: f64 = 60.0;
+
+/// Speed-gain lane changing (after SUMO's LC2013): a vehicle accumulates
+/// the relative speed it would gain on a neighbouring lane, `dt · gain`, and
+/// changes once the sum passes this threshold (in seconds of full gain); the
+/// sum halves every second without a gain. It lets vehicles pass a lane
+/// blocked by a vehicle waiting for another movement's green.
+const SPEED_GAIN_THRESHOLD: f64 = 0.2;
+const SPEED_GAIN_DECAY_PER_S: f64 = 0.5;
+/// Relative gains below this are noise, not a reason to change.
+const SPEED_GAIN_MIN: f64 = 0.05;
+/// Gains are relative to the faster lane's speed but never to less than
+/// this (m/s), so creeping queues do not swap lanes over centimetres.
+const SPEED_GAIN_NORM_MIN: f64 = 10.0;
 
 /// Speed-factor bounds relative to the type's mean, as SUMO's default
 /// `normc(mean, dev, 0.2, 2)` distribution clips them.
@@ -87,6 +107,9 @@ struct Vehicle {
     depart: f64,
     /// SUMO's `timeLoss`: time lost driving below the vehicle's ideal speed.
     time_loss: f64,
+    /// Accumulated wish to change lanes for speed: positive toward the
+    /// left neighbour, negative toward the right (see `SPEED_GAIN_THRESHOLD`).
+    speed_gain: f64,
 }
 
 impl Vehicle {
@@ -103,7 +126,9 @@ pub struct Crossings {
     pub green: u64,
     /// `y`, `Y`: vehicles that could not stop comfortably.
     pub yellow: u64,
-    /// `r`, `u`, `s`: must never happen.
+    /// `s` (SUMO's right turn on red): after a stop at the line.
+    pub after_stop: u64,
+    /// `r`, `u`: must never happen.
     pub red: u64,
     /// Links without a traffic light.
     pub uncontrolled: u64,
@@ -130,7 +155,9 @@ struct DetectorAcc {
     occupied: f64,
 }
 
-/// The built-in engine: one scenario, one seed.
+/// The built-in engine: one scenario, one seed. Cloning forks a run: the
+/// copy goes on from the same state (for look-ahead experiments).
+#[derive(Clone)]
 pub struct MicroSim {
     net: Network,
     tls: Vec<TlState>,
@@ -169,6 +196,8 @@ pub struct MicroSim {
     queued_edges: Vec<u32>,
     /// Scratch list of vehicles needing a lane change (reused every step).
     scratch: Vec<u32>,
+    /// Scratch list of vehicles that may change lanes for speed.
+    scratch_gain: Vec<u32>,
     detectors: Vec<DetectorAcc>,
     det_interval_start: f64,
     seed: u64,
@@ -365,6 +394,7 @@ impl MicroSim {
             insert_queue: vec![VecDeque::new(); n_edges],
             queued_edges: Vec::new(),
             scratch: Vec::new(),
+            scratch_gain: Vec::new(),
             detectors: vec![DetectorAcc::default(); scenario.detectors.len()],
             det_interval_start: cfg.begin,
             seed,
@@ -589,15 +619,23 @@ impl MicroSim {
             .for_each(|y| *y = f64::NEG_INFINITY);
         let mut todo = std::mem::take(&mut self.scratch);
         todo.clear();
+        let mut gain = std::mem::take(&mut self.scratch_gain);
+        gain.clear();
         self.collect_active();
         for &lane in &self.active {
+            if self.net.lanes[lane as usize].internal {
+                continue;
+            }
+            let multi = self.net.edge_lanes[self.net.lanes[lane as usize].edge as usize].len() > 1;
             for &v in &self.lane_veh[lane as usize] {
                 let veh = self.vehicles[v as usize].as_ref().expect("live");
-                if veh.link == NONE
-                    && !self.net.lanes[veh.lane as usize].internal
-                    && veh.route_idx + 1 < veh.route_len
-                {
+                if veh.route_idx + 1 >= veh.route_len {
+                    continue;
+                }
+                if veh.link == NONE {
                     todo.push(v);
+                } else if multi {
+                    gain.push(v);
                 }
             }
         }
@@ -642,6 +680,117 @@ impl MicroSim {
             }
         }
         self.scratch = todo;
+        for &v in &gain {
+            self.speed_gain_change(v);
+        }
+        self.scratch_gain = gain;
+    }
+
+    /// The speed vehicle `veh` could drive next on `lane` at its position:
+    /// the lane's limit, its leader there, and a stop at the lane's end if
+    /// the link it would take from there shows red (or leads into a jam).
+    fn anticipated_speed(&self, veh: &Vehicle, lane: u32, link: u32) -> f64 {
+        let dt = self.dt;
+        let info = &self.net.lanes[lane as usize];
+        let lane_max = self.lane_max(veh, lane);
+        let mut v = veh.cf.max_next_speed(veh.speed, lane_max, dt);
+        let list = &self.lane_veh[lane as usize];
+        let at = list.partition_point(|&x| {
+            let x = self.vehicles[x as usize].as_ref().expect("live");
+            x.pos <= veh.pos
+        });
+        // On its own lane the vehicle itself is at `at - 1`; its leader is next.
+        let leader = list[at..]
+            .iter()
+            .map(|&x| self.vehicles[x as usize].as_ref().expect("live"))
+            .find(|x| x.pos > veh.pos);
+        match leader {
+            Some(leader) => {
+                let gap = leader.pos - leader.length - veh.pos - veh.min_gap;
+                if gap < 0.0 {
+                    return 0.0;
+                }
+                v = v.min(veh.cf.follow_speed(
+                    veh.speed,
+                    gap,
+                    leader.speed,
+                    leader.cf.decel,
+                    lane_max,
+                    dt,
+                ));
+            }
+            None => {
+                let dist = info.length - veh.pos;
+                if link == NONE || self.must_stop_at(veh, link, dist) {
+                    v = v.min(veh.cf.stop_speed(veh.speed, dist, lane_max, dt));
+                }
+            }
+        }
+        v
+    }
+
+    /// Speed-gain lane changing for vehicle `v` (on a normal lane that has a
+    /// link to its next edge): only onto neighbours that also have one.
+    fn speed_gain_change(&mut self, v: u32) {
+        let veh = self.vehicles[v as usize].as_ref().expect("live");
+        let Some(next) = self.route_edge(veh, veh.route_idx + 1) else {
+            return;
+        };
+        let info = &self.net.lanes[veh.lane as usize];
+        let edge_lanes = &self.net.edge_lanes[info.edge as usize];
+        let here = self.anticipated_speed(veh, veh.lane, veh.link);
+        let after = self.route_edge(veh, veh.route_idx + 2);
+        // Whether the lane a link arrives on goes on toward the edge after next.
+        let continues = |link: u32| {
+            let to = self.net.links[link as usize].to_lane;
+            after.is_none_or(|a| self.net.leads_to(to, a))
+        };
+        let here_continues = continues(veh.link);
+        let side_gain = |index: Option<u32>| -> Option<(u32, f64)> {
+            let &l = edge_lanes.get(index? as usize)?;
+            let li = &self.net.lanes[l as usize];
+            if !li.allows || veh.pos > li.length || !self.net.leads_to(l, next) {
+                return None;
+            }
+            let link = self.choose_link(veh, l);
+            // Never onto a lane that would need a change back later.
+            if link == NONE || (here_continues && !continues(link)) {
+                return None;
+            }
+            let there = self.anticipated_speed(veh, l, link);
+            Some((l, (there - here) / there.max(here).max(SPEED_GAIN_NORM_MIN)))
+        };
+        let left = side_gain(Some(info.index + 1));
+        let right = side_gain(info.index.checked_sub(1));
+        let dt = self.dt;
+        let mut sg = veh.speed_gain;
+        let best = match (left, right) {
+            (Some(l), Some(r)) => Some(if l.1 >= r.1 { (l, 1.0) } else { (r, -1.0) }),
+            (Some(l), None) => Some((l, 1.0)),
+            (None, Some(r)) => Some((r, -1.0)),
+            (None, None) => None,
+        };
+        let mut target = None;
+        match best {
+            Some(((lane, g), sign)) if g > SPEED_GAIN_MIN => {
+                // A wish toward the other side is dropped first.
+                if sg * sign < 0.0 {
+                    sg = 0.0;
+                }
+                sg += sign * g * dt;
+                if sg * sign > SPEED_GAIN_THRESHOLD {
+                    target = Some(lane);
+                }
+            }
+            _ => sg *= SPEED_GAIN_DECAY_PER_S.powf(dt),
+        }
+        if let Some(t) = target {
+            if self.gap_allows(veh, t) {
+                self.move_to_lane(v, t);
+                sg = 0.0;
+            }
+        }
+        self.vehicles[v as usize].as_mut().expect("live").speed_gain = sg;
     }
 
     /// The adjacent lane a vehicle on a lane without a link to its next edge
@@ -826,9 +975,17 @@ impl MicroSim {
             // No way on from this lane (wrong lane), unless this is the last edge.
             return veh.route_idx + 1 < veh.route_len;
         }
-        let link = &self.net.links[veh.link as usize];
+        self.must_stop_at(veh, veh.link, dist)
+    }
+
+    /// Whether a vehicle taking `link` must stop at its stop line, `dist` away.
+    #[inline]
+    fn must_stop_at(&self, veh: &Vehicle, link: u32, dist: f64) -> bool {
+        let link = &self.net.links[link as usize];
         match self.signal(link) {
-            b'r' | b'u' | b's' => return true,
+            b'r' | b'u' => return true,
+            // Stop at the line first, then go (SUMO's `s`: right turn on red).
+            b's' if dist >= STOP_LINE_REACHED => return true,
             b'y' | b'Y' if Krauss::brake_gap(veh.speed, veh.cf.decel, self.dt) <= dist => {
                 return true
             }
@@ -1123,7 +1280,8 @@ impl MicroSim {
                 (link.lane_at(c), c as u8)
             } else {
                 match self.signal(&link) {
-                    b'r' | b'u' | b's' => self.crossings.red += 1,
+                    b'r' | b'u' => self.crossings.red += 1,
+                    b's' => self.crossings.after_stop += 1,
                     b'y' | b'Y' => self.crossings.yellow += 1,
                     _ if link.tl == NONE => self.crossings.uncontrolled += 1,
                     _ => self.crossings.green += 1,
@@ -1310,6 +1468,7 @@ impl MicroSim {
             departure: d,
             depart: now,
             time_loss: 0.0,
+            speed_gain: 0.0,
         };
         veh.link = self.choose_link(&veh, lane);
         let brutto = veh.brutto();
