@@ -15,7 +15,12 @@ routes, as greenwave's SumoSim and a standalone SUMO do) and ends when the
 environment reports the episode done; the constructor's extra network-only
 SUMO start (sumo-rl reads the traffic-light ids with it) is left out.
 
-usage: sumo_rl_reference.py OUT.json NET ROUTES BEGIN END STEP_LENGTH DELTA_TIME RUNS
+sumo-rl counts time in simulation steps and acts when the simulation time
+equals its next action time exactly, so DELTA_TIME (whole seconds) must be a
+whole number of steps; `auto` takes the smallest such one from sumo-rl's
+default, 5 s, up (6 s for 0.75 s steps).
+
+usage: sumo_rl_reference.py OUT.json NET ROUTES BEGIN END STEP_LENGTH DELTA_TIME|auto RUNS
 """
 
 import json
@@ -79,6 +84,15 @@ def main():
         sys.exit(__doc__.strip().splitlines()[-1])
     out, net, routes, begin, end, step_length, delta_time, runs = sys.argv[1:]
     runs = int(runs)
+    step = float(step_length)
+    whole_steps = lambda d: abs(d / step - round(d / step)) < 1e-9
+    if delta_time == "auto":
+        delta_time = str(next(d for d in range(5, 1000) if whole_steps(d)))
+    elif not whole_steps(int(delta_time)):
+        sys.exit(
+            f"delta time {delta_time} s is not a whole number of {step_length} s steps: "
+            "sumo-rl would never reach its next action time"
+        )
     modes = {}
     for mode, extra in (("traci", {}), ("libsumo", {"LIBSUMO_AS_TRACI": "1"})):
         env = {k: v for k, v in os.environ.items() if k != "LIBSUMO_AS_TRACI"}
