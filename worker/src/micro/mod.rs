@@ -64,6 +64,15 @@ const SPEED_GAIN_MIN: f64 = 0.05;
 /// this (m/s), so creeping queues do not swap lanes over centimetres.
 const SPEED_GAIN_NORM_MIN: f64 = 10.0;
 
+/// How far beyond a lane's end lane choice looks along the route: lanes
+/// from which a vehicle can drive at least this far past their end on its
+/// route without changing lanes are equally good (SUMO's "best lanes",
+/// shortened).
+const ROUTE_LOOKAHEAD: f64 = 300.0;
+/// A vehicle whose lane sequence ends within this distance (m) ahead moves
+/// toward a lane that goes on further, before it has to stop at the end.
+const STRATEGIC_DISTANCE: f64 = 150.0;
+
 /// Speed-factor bounds relative to the type's mean, as SUMO's default
 /// `normc(mean, dev, 0.2, 2)` distribution clips them.
 const SPEED_FACTOR_MIN: f64 = 0.2;
@@ -583,32 +592,81 @@ impl MicroSim {
     }
 
     /// The link a vehicle on normal lane `lane` takes toward its next route
-    /// edge: preferring links whose arrival lane continues toward the edge
-    /// after that, then the least occupied arrival lane.
+    /// edge: preferring links whose arrival lane lets it drive furthest along
+    /// its route without a lane change (up to `ROUTE_LOOKAHEAD`), then the
+    /// least occupied arrival lane.
     fn choose_link(&self, v: &Vehicle, lane: u32) -> u32 {
         let Some(next) = self.route_edge(v, v.route_idx + 1) else {
             return NONE;
         };
-        let after = self.route_edge(v, v.route_idx + 2);
         let mut best = NONE;
-        let mut best_key = (false, f64::INFINITY);
+        let mut best_key = (f64::NEG_INFINITY, f64::INFINITY);
         for k in self.net.links_of(lane) {
             let link = &self.net.links[k];
             if link.to_edge != next {
                 continue;
             }
             let to = link.to_lane;
-            let good = self.net.lanes[to as usize].allows
-                && after.is_none_or(|a| self.net.leads_to(to, a));
+            let reach = if self.net.lanes[to as usize].allows {
+                self.route_reach(v, to, v.route_idx + 1)
+            } else {
+                -1.0
+            };
             let occ = self.lane_brutto[to as usize] + self.incoming_brutto[to as usize];
-            let key = (good, occ);
-            if best == NONE || (key.0 && !best_key.0) || (key.0 == best_key.0 && key.1 < best_key.1)
-            {
+            if best == NONE || reach > best_key.0 || (reach == best_key.0 && occ < best_key.1) {
                 best = k as u32;
-                best_key = key;
+                best_key = (reach, occ);
             }
         }
         best
+    }
+
+    /// `route_reach` for a vehicle about to be inserted on `lane`, the first
+    /// edge of the route `routes[route_start..route_start + route_len]`.
+    fn reach_from_start(&self, route_start: u32, route_len: u32, lane: u32) -> f64 {
+        let budget = self.net.lanes[lane as usize].length + ROUTE_LOOKAHEAD;
+        self.reach_on_route(route_start, route_len, lane, 0, budget)
+    }
+
+    /// How far (m from `lane`'s start, at most `ROUTE_LOOKAHEAD` past its end)
+    /// vehicle `v`, with route edge `idx` being `lane`'s edge, can drive
+    /// along its route from `lane` without changing lanes.
+    fn route_reach(&self, v: &Vehicle, lane: u32, idx: u32) -> f64 {
+        let budget = self.net.lanes[lane as usize].length + ROUTE_LOOKAHEAD;
+        self.reach_on_route(v.route_start, v.route_len, lane, idx, budget)
+    }
+
+    /// How far (m from `lane`'s start, at most `budget`) a vehicle whose
+    /// route edge `idx` is `lane`'s edge can drive along its route from
+    /// `lane` without changing lanes. The last route edge goes on forever.
+    fn reach_on_route(&self, start: u32, len: u32, lane: u32, idx: u32, budget: f64) -> f64 {
+        let info = &self.net.lanes[lane as usize];
+        if info.length >= budget {
+            return budget;
+        }
+        if idx + 1 >= len {
+            return budget;
+        }
+        let next = self.routes[(start + idx + 1) as usize];
+        let mut best = 0.0f64;
+        for k in self.net.links_of(lane) {
+            let link = &self.net.links[k];
+            if link.to_edge != next || !self.net.lanes[link.to_lane as usize].allows {
+                continue;
+            }
+            let via: f64 = link.via[..link.n_via as usize]
+                .iter()
+                .map(|&l| self.net.lanes[l as usize].length)
+                .sum();
+            let rest = budget - info.length - via;
+            let on = if rest <= 0.0 {
+                via + rest.max(0.0)
+            } else {
+                via + self.reach_on_route(start, len, link.to_lane, idx + 1, rest)
+            };
+            best = best.max(on);
+        }
+        (info.length + best).min(budget)
     }
 
     /// Vehicles on a lane without a link to their next edge move one lane
@@ -635,6 +693,8 @@ impl MicroSim {
                 if veh.link == NONE {
                     todo.push(v);
                 } else if multi {
+                    // `speed_gain_change` hands over to a strategic change
+                    // when the lane ends for the vehicle soon.
                     gain.push(v);
                 }
             }
@@ -672,18 +732,25 @@ impl MicroSim {
                     }
                 }
             }
-            // Ask the target lane's vehicles behind to leave a gap.
-            if length - veh.pos < COURTESY_DISTANCE {
-                let back = veh.pos - veh.length;
-                let y = &mut self.yield_to[target as usize];
-                *y = y.max(back);
-            }
+            self.ask_for_gap(v, target);
         }
         self.scratch = todo;
         for &v in &gain {
             self.speed_gain_change(v);
         }
         self.scratch_gain = gain;
+    }
+
+    /// Near its lane's end, a vehicle that must change onto `target` asks the
+    /// vehicles behind it there to leave a gap.
+    fn ask_for_gap(&mut self, v: u32, target: u32) {
+        let veh = self.vehicles[v as usize].as_ref().expect("live");
+        let length = self.net.lanes[veh.lane as usize].length;
+        if length - veh.pos < COURTESY_DISTANCE {
+            let back = veh.pos - veh.length;
+            let y = &mut self.yield_to[target as usize];
+            *y = y.max(back);
+        }
     }
 
     /// The speed vehicle `veh` could drive next on `lane` at its position:
@@ -738,6 +805,18 @@ impl MicroSim {
         };
         let info = &self.net.lanes[veh.lane as usize];
         let edge_lanes = &self.net.edge_lanes[info.edge as usize];
+        if std::env::var("NO_STRAT").is_err() {
+            if let Some(target) = self.wanted_lane(veh) {
+                // The route needs another lane soon: that comes first.
+                if self.gap_allows(veh, target) {
+                    self.move_to_lane(v, target);
+                    self.vehicles[v as usize].as_mut().expect("live").speed_gain = 0.0;
+                } else {
+                    self.ask_for_gap(v, target);
+                }
+                return;
+            }
+        }
         let here = self.anticipated_speed(veh, veh.lane, veh.link);
         let after = self.route_edge(veh, veh.route_idx + 2);
         // Whether the lane a link arrives on goes on toward the edge after next.
@@ -753,7 +832,8 @@ impl MicroSim {
                 return None;
             }
             let link = self.choose_link(veh, l);
-            // Never onto a lane that would need a change back later.
+            // Never onto a lane whose arrival lane loses the route: changing
+            // back on a busy edge often fails and then blocks a lane.
             if link == NONE || (here_continues && !continues(link)) {
                 return None;
             }
@@ -793,23 +873,45 @@ impl MicroSim {
         self.vehicles[v as usize].as_mut().expect("live").speed_gain = sg;
     }
 
-    /// The adjacent lane a vehicle on a lane without a link to its next edge
-    /// moves to: one step toward the nearest lane that has such a link.
+    /// The adjacent lane a vehicle changes to for its route: one step toward
+    /// the nearest lane of its edge from which it can drive further along
+    /// its route (`route_reach`). Only when its own lane ends for it within
+    /// `STRATEGIC_DISTANCE`, or has no link to its next edge at all.
     fn wanted_lane(&self, veh: &Vehicle) -> Option<u32> {
         let info = &self.net.lanes[veh.lane as usize];
-        let next = self.route_edge(veh, veh.route_idx + 1)?;
         let edge_lanes = &self.net.edge_lanes[info.edge as usize];
-        let mut target_idx: Option<u32> = None;
+        let here = if veh.link == NONE {
+            info.length
+        } else {
+            self.route_reach(veh, veh.lane, veh.route_idx)
+        };
+        if veh.link != NONE && here - veh.pos >= STRATEGIC_DISTANCE {
+            return None;
+        }
+        let mut target: Option<(u32, f64)> = None;
         for &l in edge_lanes {
             let li = &self.net.lanes[l as usize];
-            if li.allows && self.net.leads_to(l, next) {
-                let d = li.index.abs_diff(info.index);
-                if target_idx.is_none_or(|t| d < t.abs_diff(info.index)) {
-                    target_idx = Some(li.index);
+            if !li.allows || l == veh.lane || li.length < veh.pos {
+                continue;
+            }
+            let reach = self.route_reach(veh, l, veh.route_idx);
+            // Worth a change: it goes on clearly further than this lane.
+            if reach < here + 1.0 {
+                continue;
+            }
+            let d = li.index.abs_diff(info.index);
+            let better = match target {
+                None => true,
+                Some((t, r)) => {
+                    let td = t.abs_diff(info.index);
+                    d < td || (d == td && reach > r)
                 }
+            };
+            if better {
+                target = Some((li.index, reach));
             }
         }
-        let t = target_idx?;
+        let (t, _) = target?;
         let step_to = if t > info.index {
             info.index + 1
         } else {
@@ -1366,7 +1468,6 @@ impl MicroSim {
         let (cf, length, min_gap, type_max, sf_mean, sf_dev) = self.item_type[item];
         let (depart_lane, depart_speed, depart_pos) = self.items[item];
         let edge = self.routes[route_start as usize];
-        let next_edge = (route_len > 1).then(|| self.routes[route_start as usize + 1]);
 
         let mut rng = self.seed ^ (d as u64).wrapping_mul(0xD1B5_4A32_D192_ED03);
         splitmix(&mut rng);
@@ -1394,16 +1495,16 @@ impl MicroSim {
                     }
                 };
                 let mut best = NONE;
-                let mut best_key = (false, f64::NEG_INFINITY);
+                let mut best_key = (f64::NEG_INFINITY, f64::NEG_INFINITY);
                 for &l in lanes {
                     let li = &self.net.lanes[l as usize];
                     if !li.allows {
                         continue;
                     }
-                    let good = next_edge.is_none_or(|n| self.net.leads_to(l, n));
-                    let key = (good, room(l));
+                    let reach = self.reach_from_start(route_start, route_len, l);
+                    let key = (reach, room(l));
                     if best == NONE
-                        || (key.0 && !best_key.0)
+                        || key.0 > best_key.0
                         || (key.0 == best_key.0 && key.1 > best_key.1)
                     {
                         best = l;
