@@ -8,11 +8,11 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
-use common::measures::{detector_reward, speed_score, DetectorInterval};
+use common::measures::{detector_reward, speed_score, DetectorInterval, TripSummary};
 use common::model::Scenario;
 use common::phase::PhaseLayout;
 use worker::backend::{BackendError, Simulation};
-use worker::sumo::backend::{sumo_home_for, unwrap_python_launcher};
+use worker::sumo::backend::{sumo_home_for, unwrap_python_launcher, StepMode};
 use worker::sumo::{find_sumo, read_tripinfo, SumoOptions, SumoSim};
 
 fn scenario_dir(name: &str) -> PathBuf {
@@ -57,24 +57,55 @@ fn run_episode(
     out
 }
 
+fn options(mode: StepMode) -> SumoOptions {
+    SumoOptions {
+        mode,
+        ..SumoOptions::default()
+    }
+}
+
 #[test]
-fn traci_run_matches_standalone_sumo() {
-    let Some(binary) = sumo_or_skip("traci_run_matches_standalone_sumo") else {
+fn interval_mode_is_the_default() {
+    assert_eq!(SumoOptions::default().mode, StepMode::Interval);
+}
+
+#[test]
+fn per_step_run_matches_standalone_sumo() {
+    let Some(binary) = sumo_or_skip("per_step_run_matches_standalone_sumo") else {
         return;
     };
+    let steps = (3600.0 / 0.75) as u64;
+    // Two set-up round trips, one per simulation step, one to close.
+    matches_standalone_sumo(&binary, StepMode::PerStep, 2 + steps + 1);
+}
+
+#[test]
+fn interval_run_matches_standalone_sumo() {
+    let Some(binary) = sumo_or_skip("interval_run_matches_standalone_sumo") else {
+        return;
+    };
+    // Handshake, subscriptions, programs; one per episode step; close.
+    matches_standalone_sumo(&binary, StepMode::Interval, 3 + 30 + 1);
+}
+
+/// An uncontrolled episode in `mode` gives standalone SUMO's trip measures
+/// and SUMO's own E1 counts and occupancies, in `round_trips` round trips.
+fn matches_standalone_sumo(binary: &Path, mode: StepMode, round_trips: u64) {
+    // Interval mode's detector figures are compared with per-step mode's
+    // in `interval_detectors_are_close_to_per_step`.
+    let exact_e1 = mode == StepMode::PerStep;
     let scenario = network_a();
     let seed = 7;
-    let mut sim = SumoSim::new(&scenario, seed, SumoOptions::default()).expect("start SUMO");
+    let mut sim = SumoSim::new(&scenario, seed, options(mode)).expect("start SUMO");
     let intervals = run_episode(&mut sim, &scenario, |_| {});
     assert_eq!(intervals.len(), 30, "one hour is 30 episode steps");
     let steps = (3600.0 / 0.75) as u64;
-    // Two set-up round trips, one per simulation step, one to close.
-    assert_eq!(sim.round_trips(), 2 + steps + 1);
+    assert_eq!(sim.round_trips(), round_trips, "{mode:?}");
     let ours = sim.summary().expect("summary");
 
     let dir = tempfile::tempdir().unwrap();
     let tripinfo = dir.path().join("standalone.tripinfo.xml");
-    let real = unwrap_python_launcher(&binary);
+    let real = unwrap_python_launcher(binary);
     let mut cmd = Command::new(&real);
     if let Some(home) = sumo_home_for(&real) {
         cmd.env("SUMO_HOME", home);
@@ -111,8 +142,8 @@ fn traci_run_matches_standalone_sumo() {
 
     // The detectors count what SUMO's own E1 output counts: vehicles whose
     // front entered the loop during the interval.
-    let e1 = e1_intervals(&binary, &scenario, seed, dir.path());
-    for (step, ours) in intervals.iter().enumerate() {
+    let e1 = e1_intervals(binary, &scenario, seed, dir.path());
+    for (step, ours) in intervals.iter().enumerate().filter(|_| exact_e1) {
         for (det, got) in ours.iter().enumerate() {
             let id = &scenario.detectors[det].id;
             let (entered, occupancy_pct, speed) = e1[&(id.clone(), step)];
@@ -124,10 +155,10 @@ fn traci_run_matches_standalone_sumo() {
                     got.occupancy * 100.0
                 );
             }
-            assert_eq!(got.count, entered, "step {step} detector {id}");
+            assert_eq!(got.count, entered, "{mode:?} step {step} detector {id}");
             assert!(
                 (got.occupancy * 100.0 - occupancy_pct).abs() < 0.01,
-                "step {step} detector {id}: occupancy {} vs SUMO's {occupancy_pct} %",
+                "{mode:?} step {step} detector {id}: occupancy {} vs SUMO's {occupancy_pct} %",
                 got.occupancy
             );
         }
@@ -191,16 +222,86 @@ fn e1_intervals(
 }
 
 #[test]
+fn interval_detectors_are_close_to_per_step() {
+    if sumo_or_skip("interval_detectors_are_close_to_per_step").is_none() {
+        return;
+    }
+    let scenario = network_a();
+    let seed = 7;
+    let mut per_step = SumoSim::new(&scenario, seed, options(StepMode::PerStep)).unwrap();
+    let mut interval = SumoSim::new(&scenario, seed, options(StepMode::Interval)).unwrap();
+    let reference = run_episode(&mut per_step, &scenario, |_| {});
+    let got = run_episode(&mut interval, &scenario, |_| {});
+    assert_eq!(reference.len(), got.len());
+    // SUMO's interval count leaves out vehicles that leave the loop by a
+    // lane change (per-step mode sees them enter), and a vehicle on the loop
+    // at a boundary can land in the neighbouring interval: per (interval,
+    // detector), interval mode counts at most 1 more and 2 fewer, most
+    // counts are equal, and no detector loses more than 5 % over the hour.
+    let mut equal = 0;
+    let n_detectors = scenario.detectors.len();
+    let mut totals = vec![(0u32, 0u32); n_detectors];
+    for (step, (r, g)) in reference.iter().zip(&got).enumerate() {
+        for (det, (r, g)) in r.iter().zip(g).enumerate() {
+            let id = &scenario.detectors[det].id;
+            let at = format!("step {step} detector {id}: per-step {r:?}, interval {g:?}");
+            assert!(g.count <= r.count + 1 && r.count <= g.count + 2, "{at}");
+            equal += usize::from(r.count == g.count);
+            totals[det].0 += r.count;
+            totals[det].1 += g.count;
+            // Occupancy within one percentage point: both add the time of
+            // the vehicles still on the loop to the completed passages.
+            assert!((r.occupancy - g.occupancy).abs() < 0.01, "{at}");
+            let max = scenario.net.lanes[scenario.detectors[det].lane_index].speed;
+            assert!(
+                (0.0..=max * 1.2).contains(&g.mean_speed),
+                "{at}: SUMO's interval speed"
+            );
+            assert_eq!(g.count == 0, g.mean_speed == 0.0, "{at}");
+        }
+    }
+    let pairs = reference.len() * n_detectors;
+    assert!(equal * 100 >= pairs * 85, "{equal} of {pairs} counts equal");
+    for (det, (r, g)) in totals.iter().enumerate() {
+        assert!(
+            *g <= *r + 1 && (*r - (*g).min(*r)) * 20 <= *r,
+            "detector {}: {r} vehicles per step, {g} per interval",
+            scenario.detectors[det].id
+        );
+    }
+}
+
+#[test]
 fn identity_action_gives_zero_rewards() {
     if sumo_or_skip("identity_action_gives_zero_rewards").is_none() {
         return;
     }
+    let per_step = identity_gives_zero_rewards(StepMode::PerStep);
+    let interval = identity_gives_zero_rewards(StepMode::Interval);
+    // Both modes change durations at the boundaries; per-step mode does so
+    // by setting each phase's remaining time as SUMO starts it, interval
+    // mode by giving SUMO the new program, so the trips under the same
+    // skewed split agree closely but not exactly.
+    assert_eq!(per_step.vehicles_inserted, interval.vehicles_inserted);
+    let close = |a: f64, b: f64| (a - b).abs() <= 0.03 * a.abs().max(b.abs());
+    assert!(
+        close(per_step.mean_travel_time_s, interval.mean_travel_time_s)
+            && close(per_step.mean_delay_s, interval.mean_delay_s)
+            && per_step
+                .vehicles_arrived
+                .abs_diff(interval.vehicles_arrived)
+                <= 12,
+        "per-step {per_step:?}\ninterval {interval:?}"
+    );
+}
+
+fn identity_gives_zero_rewards(mode: StepMode) -> TripSummary {
     let scenario = network_a();
     let layout = PhaseLayout::from_scenario(&scenario);
     let identity = layout.adjust(&layout.identity_factors());
     let seed = 11;
-    let mut baseline = SumoSim::new(&scenario, seed, SumoOptions::default()).unwrap();
-    let mut agent = SumoSim::new(&scenario, seed, SumoOptions::default()).unwrap();
+    let mut baseline = SumoSim::new(&scenario, seed, options(mode)).unwrap();
+    let mut agent = SumoSim::new(&scenario, seed, options(mode)).unwrap();
     let base = run_episode(&mut baseline, &scenario, |_| {});
     let ours = run_episode(&mut agent, &scenario, |sim| {
         for (tl, d) in layout.tls.iter().zip(&identity) {
@@ -226,13 +327,23 @@ fn identity_action_gives_zero_rewards() {
         .flat_map(|t| (0..t.n_controlled()).map(|k| if k == 0 { 3.0 } else { 0.2 }))
         .collect();
     let durations = layout.adjust(&skewed);
-    let mut changed = SumoSim::new(&scenario, seed, SumoOptions::default()).unwrap();
+    let mut changed = SumoSim::new(&scenario, seed, options(mode)).unwrap();
     let other = run_episode(&mut changed, &scenario, |sim| {
         for (tl, d) in layout.tls.iter().zip(&durations) {
             sim.set_phase_durations(tl.tl_index, d).unwrap();
         }
     });
-    assert_ne!(base, other, "a skewed split must change the traffic");
+    assert_ne!(
+        base, other,
+        "{mode:?}: a skewed split must change the traffic"
+    );
+    if mode == StepMode::Interval {
+        // The identity sends no program; a real action one per boundary.
+        assert_eq!(agent.round_trips(), baseline.round_trips());
+        assert_eq!(baseline.round_trips(), 3 + 30 + 1);
+        assert!(changed.round_trips() <= 3 + 2 * 30 + 1);
+    }
+    changed.summary().unwrap()
 }
 
 #[test]

@@ -1,9 +1,17 @@
-//! `SumoSim`: Eclipse SUMO behind the [`Simulation`] trait.
+//! `SumoSim`: Eclipse SUMO behind the [`Simulation`] trait, in one of two
+//! [`StepMode`]s.
 //!
-//! Every simulation step is one TraCI round trip: the request carries any
-//! pending traffic-light commands and `simulationStep`; the answer carries,
-//! through variable subscriptions, the simulation time and vehicle counters,
-//! every detector's last-step data and every watched traffic light's phase.
+//! - [`StepMode::Interval`] (the default): one TraCI round trip per
+//!   `advance_to`, i.e. per episode step. The request carries any new
+//!   traffic-light programs and one `simulationStep` with the target time;
+//!   SUMO runs the whole episode step on its own and answers, through
+//!   variable subscriptions, with the time, every detector's aggregates of
+//!   the interval that just ended (SUMO's own E1 aggregation, `period` =
+//!   episode step) and every watched traffic light's phase.
+//! - [`StepMode::PerStep`]: one round trip per simulation step; the client
+//!   aggregates every detector's last-step vehicle data itself and sets
+//!   each phase's duration as the phase starts. It reproduces SUMO's E1
+//!   file output exactly but costs SUMO far more time serving TraCI.
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -40,6 +48,39 @@ pub struct SumoOptions {
     /// Keep the work folder (SUMO's log, tripinfo, generated detectors) when
     /// the simulation is dropped, for inspection.
     pub keep_files: bool,
+    /// How often greenwave talks to SUMO; interval mode unless a test or a
+    /// benchmark asks for the per-step reference.
+    pub mode: StepMode,
+}
+
+/// How [`SumoSim`] drives SUMO between episode-step boundaries.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum StepMode {
+    /// One `simulationStep` to the target time per `advance_to`; detector
+    /// intervals from SUMO's E1 aggregation; phase durations through a
+    /// new program at the boundary. What training and `simulate` use.
+    ///
+    /// Differences from [`StepMode::PerStep`] in the detector intervals
+    /// (both count a vehicle in the interval its front entered the loop, so
+    /// counts are equal):
+    /// - `mean_speed` is SUMO's interval speed: the mean, over vehicles
+    ///   that *left* the loop in the interval, of their speed while on it
+    ///   (per-step mode takes the loop's mean speed in the step a vehicle
+    ///   entered). A vehicle that entered but had not left by the boundary
+    ///   contributes the loop's last-step mean speed only when no vehicle
+    ///   left at all.
+    /// - `occupancy` is SUMO's occupancy of completed passages within the
+    ///   interval plus, for vehicles still on the loop at the boundary, the
+    ///   time since they (or the interval) began, as SUMO's E1 file output
+    ///   computes it; per-step mode sums the same from every step's data.
+    /// - `vehicle_steps` of the trip summary comes from tripinfo (Σ trip
+    ///   duration / step length) instead of counting running vehicles
+    ///   after every step.
+    #[default]
+    Interval,
+    /// One round trip per simulation step, aggregated by greenwave: the
+    /// reference interval mode is checked against.
+    PerStep,
 }
 
 impl Default for SumoOptions {
@@ -52,6 +93,7 @@ impl Default for SumoOptions {
             io_timeout: Duration::from_secs(60),
             extra_args: Vec::new(),
             keep_files: false,
+            mode: StepMode::Interval,
         }
     }
 }
@@ -72,6 +114,14 @@ struct DetectorState {
     /// from its own interval output).
     occupancy_sum: f64,
     steps: u32,
+    /// Interval mode: vehicles still on the loop at the last boundary, with
+    /// their entry times (SUMO counts a vehicle in the interval it leaves
+    /// the loop; greenwave in the interval it enters).
+    on_loop: Vec<(String, f64)>,
+    /// Interval mode: Σ over completed intervals of occupancy × length (s).
+    occupied_seconds: f64,
+    /// Interval mode: Σ length of the completed intervals folded in (s).
+    seconds: f64,
 }
 
 /// A traffic light whose phases greenwave watches.
@@ -84,6 +134,11 @@ struct TlState {
     desired: Option<Vec<f64>>,
     /// Phase index seen after the previous step.
     phase: i32,
+    /// Interval mode: SUMO's running program (a TraCI logic compound, as
+    /// `TL_COMPLETE_DEFINITION_RYG` gives it), resent with new durations.
+    program: Option<Value>,
+    /// Interval mode: the durations of the program SUMO runs now.
+    running: Vec<f64>,
 }
 
 /// Duration differences below SUMO's 1 ms clock resolution are no change;
@@ -98,9 +153,17 @@ pub struct SumoSim {
     work: Option<tempfile::TempDir>,
     tripinfo: Option<PathBuf>,
     scenario_name: String,
+    mode: StepMode,
     time: f64,
     step_length: f64,
+    /// The scenario's begin: detector intervals start at begin + k·period.
+    begin: f64,
     end: f64,
+    /// The detectors' `period` (the episode step): interval mode stops at
+    /// every begin + k·period to read SUMO's completed intervals.
+    period: f64,
+    /// Interval mode: the boundary the detectors' state was last read at.
+    interval_begin: f64,
     detectors: Vec<DetectorState>,
     detector_index: HashMap<String, usize>,
     /// Watched traffic lights, by index into `Net::tl_logics`.
@@ -160,9 +223,13 @@ impl SumoSim {
             } else {
                 cfg.name.clone()
             },
+            mode: opts.mode,
             time: cfg.begin,
             step_length: cfg.step_length,
+            begin: cfg.begin,
             end: cfg.end,
+            period: cfg.episode_step.max(1.0),
+            interval_begin: cfg.begin,
             detectors: scenario
                 .detectors
                 .iter()
@@ -217,6 +284,9 @@ impl SumoSim {
             BackendError::Sumo(format!("cannot create a work folder for SUMO: {e}"))
         })?;
         let files = scenario_files(scenario, work.path())?;
+        if opts.mode == StepMode::Interval {
+            check_detector_periods(scenario, &files)?;
+        }
         let tripinfo = work.path().join("tripinfo.xml");
         let log = work.path().join("sumo.log");
         let mut last = None;
@@ -301,27 +371,29 @@ impl SumoSim {
 
         let mut req = Request::new();
         let end = self.end + 1.0;
-        req.subscribe(
-            id::CMD_SUBSCRIBE_SIM_VARIABLE,
-            0.0,
-            end,
-            "",
-            &[
+        // The vehicle counters are last-step figures: in interval mode they
+        // would miss every step but the last, so tripinfo gives them there.
+        let sim_vars: &[u8] = match self.mode {
+            StepMode::PerStep => &[
                 id::VAR_TIME,
                 id::VAR_DEPARTED_VEHICLES_NUMBER,
                 id::VAR_ARRIVED_VEHICLES_NUMBER,
                 id::VAR_LOADED_VEHICLES_NUMBER,
             ],
-        );
+            StepMode::Interval => &[id::VAR_TIME],
+        };
+        req.subscribe(id::CMD_SUBSCRIBE_SIM_VARIABLE, 0.0, end, "", sim_vars);
+        let detector_vars = self.detector_vars();
         for d in &self.detectors {
             req.subscribe(
                 id::CMD_SUBSCRIBE_INDUCTIONLOOP_VARIABLE,
                 0.0,
                 end,
                 &d.id,
-                &DETECTOR_VARS,
+                detector_vars,
             );
         }
+        let tl_vars = self.tl_vars();
         for &tl in &scenario.controlled_tls {
             let logic = scenario.net.tl_logics.get(tl).ok_or_else(|| {
                 BackendError::Invalid(format!(
@@ -329,14 +401,17 @@ impl SumoSim {
                     scenario.net.tl_logics.len()
                 ))
             })?;
-            req.subscribe(id::CMD_SUBSCRIBE_TL_VARIABLE, 0.0, end, &logic.id, &TL_VARS);
+            req.subscribe(id::CMD_SUBSCRIBE_TL_VARIABLE, 0.0, end, &logic.id, tl_vars);
+            let own: Vec<f64> = logic.phases.iter().map(|p| p.duration).collect();
             self.tls.insert(
                 tl,
                 TlState {
                     id: logic.id.clone(),
-                    own: logic.phases.iter().map(|p| p.duration).collect(),
+                    running: own.clone(),
+                    own,
                     desired: None,
                     phase: -1,
+                    program: None,
                 },
             );
             self.tl_by_id.insert(logic.id.clone(), tl);
@@ -353,6 +428,80 @@ impl SumoSim {
             if let Answer::Subscribed(Some(sub)) = a {
                 self.absorb(&sub, true)?;
             }
+        }
+        if self.mode == StepMode::Interval {
+            let mut tls: Vec<usize> = self.tls.keys().copied().collect();
+            tls.sort_unstable();
+            self.fetch_programs(&tls)?;
+        }
+        Ok(())
+    }
+
+    fn detector_vars(&self) -> &'static [u8] {
+        match self.mode {
+            StepMode::PerStep => &DETECTOR_VARS,
+            StepMode::Interval => &DETECTOR_INTERVAL_VARS,
+        }
+    }
+
+    fn tl_vars(&self) -> &'static [u8] {
+        match self.mode {
+            StepMode::PerStep => &TL_VARS,
+            StepMode::Interval => &[id::TL_CURRENT_PHASE],
+        }
+    }
+
+    /// Interval mode: reads the program each traffic light runs, in one
+    /// round trip, and checks it is the scenario's. Interval mode changes
+    /// durations by resending this program, so it must be SUMO's own.
+    fn fetch_programs(&mut self, tls: &[usize]) -> Result<(), BackendError> {
+        if tls.is_empty() {
+            return Ok(());
+        }
+        let mut req = Request::new();
+        for tl in tls {
+            let id = &self.tls[tl].id;
+            req.get_var(id::CMD_GET_TL_VARIABLE, id::TL_CURRENT_PROGRAM, id);
+            req.get_var(id::CMD_GET_TL_VARIABLE, id::TL_COMPLETE_DEFINITION_RYG, id);
+        }
+        let answers = self.exchange(&req, "reading the traffic lights' programs")?;
+        if answers.len() != 2 * tls.len() {
+            let e = TraciError::Framing {
+                during: "reading the traffic lights' programs".into(),
+                message: format!("{} answers to {} questions", answers.len(), 2 * tls.len()),
+            };
+            return Err(self.fail(e));
+        }
+        let name = self.scenario_name.clone();
+        for (tl, pair) in tls.iter().zip(answers.chunks_exact(2)) {
+            let t = self.tls.get_mut(tl).expect("tls lists watched lights");
+            let (Answer::Value(Value::String(program_id)), Answer::Value(all)) =
+                (&pair[0], &pair[1])
+            else {
+                return Err(BackendError::Sumo(format!(
+                    "traffic light {}: SUMO's answer {pair:?} is not a program id and its programs",
+                    t.id
+                )));
+            };
+            let program = find_program(all, program_id).map_err(|m| {
+                BackendError::Sumo(format!("traffic light {} program {program_id}: {m}", t.id))
+            })?;
+            let durations = program_durations(&program).map_err(|m| {
+                BackendError::Sumo(format!("traffic light {} program {program_id}: {m}", t.id))
+            })?;
+            let same = durations.len() == t.own.len()
+                && durations
+                    .iter()
+                    .zip(&t.own)
+                    .all(|(a, b)| (a - b).abs() <= 1e-3);
+            if !same {
+                return Err(BackendError::Sumo(format!(
+                    "SUMO runs program {program_id} of traffic light {} with durations {durations:?}, but scenario {name} says {:?} (is another program active?)",
+                    t.id, t.own
+                )));
+            }
+            t.running = durations;
+            t.program = Some(program);
         }
         Ok(())
     }
@@ -440,6 +589,91 @@ impl SumoSim {
         Ok(())
     }
 
+    /// Interval mode: one `simulationStep` to `target`, after any changed
+    /// traffic-light programs (they take effect at this boundary, as
+    /// per-step mode's durations do: the running phase keeps its end,
+    /// phases that start later get the new durations).
+    fn step_to(&mut self, target: f64) -> Result<(), BackendError> {
+        let mut programs = Request::new();
+        let mut ids: Vec<usize> = self.tls.keys().copied().collect();
+        ids.sort_unstable();
+        for tl in ids {
+            let t = self.tls.get_mut(&tl).expect("key of tls");
+            let Some(want) = t.desired.as_ref() else {
+                continue;
+            };
+            let changed = want
+                .iter()
+                .zip(&t.running)
+                .any(|(a, b)| (a - b).abs() > SAME_DURATION);
+            if !changed {
+                continue;
+            }
+            let Some(program) = t.program.as_ref() else {
+                continue;
+            };
+            let update = with_durations(program, want, t.phase)
+                .map_err(|m| BackendError::Sumo(format!("traffic light {}: {m}", t.id)))?;
+            programs.set_var(
+                id::CMD_SET_TL_VARIABLE,
+                id::TL_COMPLETE_PROGRAM_RYG,
+                &t.id,
+                &update,
+            );
+            t.running = want.clone();
+            t.program = Some(update);
+        }
+        if !programs.is_empty() {
+            // A round trip of their own: SUMO drops the answers to commands
+            // in front of a simulationStep that runs more than one step.
+            let during = format!("setting traffic-light programs at t={}", self.time);
+            self.exchange(&programs, &during)?;
+        }
+        let mut req = Request::new();
+        // SUMO's clock counts milliseconds: ask for the millisecond it
+        // reaches, not a float residue just below it.
+        let target = (target * 1000.0).round() / 1000.0;
+        req.simulation_step(target);
+        let during = format!("stepping from t={} to t={target}", self.time);
+        let answers = self.exchange(&req, &during)?;
+        let Some(Answer::Step(subs)) = answers.into_iter().last() else {
+            let e = TraciError::Framing {
+                during,
+                message: "the last answer is not a simulation step".into(),
+            };
+            return Err(self.fail(e));
+        };
+        let (sim_vars, others): (Vec<_>, Vec<_>) = subs
+            .iter()
+            .partition(|s| s.response == id::RESPONSE_SUBSCRIBE_SIM_VARIABLE);
+        for sub in sim_vars.into_iter().chain(others) {
+            self.absorb(sub, false)?;
+        }
+        if self.time < target - 5e-4 {
+            let e = TraciError::Framing {
+                during,
+                message: format!("SUMO stopped at t={} before the target", self.time),
+            };
+            return Err(self.fail(e));
+        }
+        if self.on_boundary(self.time) {
+            self.interval_begin = self.time;
+        }
+        Ok(())
+    }
+
+    /// Whether `t` is a detector-interval boundary (SUMO's clock resolution).
+    fn on_boundary(&self, t: f64) -> bool {
+        let k = ((t - self.begin) / self.period).round();
+        (self.begin + k * self.period - t).abs() < 5e-4
+    }
+
+    /// The next detector-interval boundary after `t`: begin + k·period.
+    fn next_boundary(&self, t: f64) -> f64 {
+        let k = ((t - self.begin) / self.period + 1e-6).floor() + 1.0;
+        self.begin + k * self.period
+    }
+
     /// Folds one subscription result into the state. `initial` is the answer
     /// to the subscription itself (before any step): it sets the traffic
     /// lights' phases but counts nothing.
@@ -455,6 +689,64 @@ impl SumoSim {
                     self.arrived += n(id::VAR_ARRIVED_VEHICLES_NUMBER);
                     self.loaded += n(id::VAR_LOADED_VEHICLES_NUMBER);
                 }
+            }
+            id::RESPONSE_SUBSCRIBE_INDUCTIONLOOP_VARIABLE if self.mode == StepMode::Interval => {
+                let Some(&i) = self.detector_index.get(&sub.object_id) else {
+                    return Ok(());
+                };
+                let read = read_detector_interval(sub).map_err(|m| {
+                    self.fail(TraciError::Framing {
+                        during: format!("reading detector {}", sub.object_id),
+                        message: m,
+                    })
+                })?;
+                let (t0, t1) = (self.interval_begin, self.time);
+                if !self.on_boundary(t1) {
+                    // SUMO's last interval is still the one folded in at
+                    // the previous boundary.
+                    return Ok(());
+                }
+                let d = &mut self.detectors[i];
+                let still_on: Vec<(String, f64)> = read
+                    .last_step
+                    .vehicles
+                    .iter()
+                    .filter(|v| v.leave < 0.0)
+                    .map(|v| (v.id.clone(), v.entry))
+                    .collect();
+                if !initial && t1 > t0 {
+                    // SUMO counts a vehicle when it leaves the loop;
+                    // greenwave when it enters: move the vehicles on the
+                    // loop at either boundary to the interval they entered.
+                    let left_from_before = d
+                        .on_loop
+                        .iter()
+                        .filter(|(id, _)| !still_on.iter().any(|(s, _)| s == id))
+                        .count() as i64;
+                    let entered_still_on = still_on
+                        .iter()
+                        .filter(|(id, _)| !d.on_loop.iter().any(|(p, _)| p == id))
+                        .count() as i64;
+                    let count = (read.passed as i64 - left_from_before + entered_still_on).max(0);
+                    let speed = if read.passed > 0 && read.speed >= 0.0 {
+                        read.speed
+                    } else if count > 0 {
+                        read.last_step.mean_speed.max(0.0)
+                    } else {
+                        0.0
+                    };
+                    // SUMO's last-interval occupancy holds completed
+                    // passages only; its E1 file output also counts the
+                    // time of the vehicles still on the loop.
+                    let on_now: f64 = still_on.iter().map(|(_, entry)| t1 - entry.max(t0)).sum();
+                    let occupied =
+                        (read.occupancy_pct / 100.0 * (t1 - t0) + on_now).clamp(0.0, t1 - t0);
+                    d.count += count as u32;
+                    d.speed_sum += speed * count as f64;
+                    d.occupied_seconds += occupied;
+                    d.seconds += t1 - t0;
+                }
+                d.on_loop = still_on;
             }
             id::RESPONSE_SUBSCRIBE_INDUCTIONLOOP_VARIABLE => {
                 let Some(&i) = self.detector_index.get(&sub.object_id) else {
@@ -495,6 +787,29 @@ impl SumoSim {
                     d.steps += 1;
                 }
                 d.prev_vehicles = step.vehicles.into_iter().map(|v| v.id).collect();
+            }
+            id::RESPONSE_SUBSCRIBE_TL_VARIABLE if self.mode == StepMode::Interval => {
+                let Some(&tl) = self.tl_by_id.get(&sub.object_id) else {
+                    return Ok(());
+                };
+                let Some(phase) = sub.var(id::TL_CURRENT_PHASE).and_then(Value::as_i32) else {
+                    let e = TraciError::Framing {
+                        during: format!("reading traffic light {}", sub.object_id),
+                        message: format!("phase missing in {sub:?}"),
+                    };
+                    return Err(self.fail(e));
+                };
+                let t = self.tls.get_mut(&tl).expect("tl_by_id indexes tls");
+                if usize::try_from(phase).map_or(true, |p| p >= t.own.len()) {
+                    let m = format!(
+                        "SUMO runs traffic light {} in phase {phase}, but scenario {} gives it {} phases",
+                        t.id,
+                        self.scenario_name,
+                        t.own.len()
+                    );
+                    return Err(BackendError::Sumo(m));
+                }
+                t.phase = phase;
             }
             id::RESPONSE_SUBSCRIBE_TL_VARIABLE => {
                 let Some(&tl) = self.tl_by_id.get(&sub.object_id) else {
@@ -557,15 +872,17 @@ impl SumoSim {
             0.0,
             self.end + 1.0,
             &id,
-            &TL_VARS,
+            self.tl_vars(),
         );
         self.tls.insert(
             tl,
             TlState {
                 id: id.clone(),
+                running: own.clone(),
                 own,
                 desired: None,
                 phase: -1,
+                program: None,
             },
         );
         self.tl_by_id.insert(id.clone(), tl);
@@ -574,6 +891,9 @@ impl SumoSim {
             if let Answer::Subscribed(Some(sub)) = a {
                 self.absorb(&sub, true)?;
             }
+        }
+        if self.mode == StepMode::Interval {
+            self.fetch_programs(&[tl])?;
         }
         Ok(())
     }
@@ -597,6 +917,9 @@ impl SumoSim {
         if let Some(path) = &self.tripinfo {
             let trips = read_tripinfo(path).map_err(BackendError::Sumo)?;
             trips.fill(&mut s);
+            if self.mode == StepMode::Interval {
+                s.vehicle_steps = (trips.driven_seconds / self.step_length).round() as u64;
+            }
         }
         self.final_summary = Some(s);
         Ok(())
@@ -617,6 +940,17 @@ impl SumoSim {
 }
 
 const DETECTOR_VARS: [u8; 2] = [id::LAST_STEP_VEHICLE_DATA, id::LAST_STEP_MEAN_SPEED];
+
+/// Interval mode: SUMO's aggregates of the interval that just ended, and
+/// the last step's vehicles to move those on the loop at the boundary into
+/// the interval they entered.
+const DETECTOR_INTERVAL_VARS: [u8; 5] = [
+    id::VAR_LAST_INTERVAL_NUMBER,
+    id::VAR_LAST_INTERVAL_SPEED,
+    id::VAR_LAST_INTERVAL_OCCUPANCY,
+    id::LAST_STEP_VEHICLE_DATA,
+    id::LAST_STEP_MEAN_SPEED,
+];
 
 const TL_VARS: [u8; 3] = [
     id::TL_CURRENT_PHASE,
@@ -642,8 +976,20 @@ impl Simulation for SumoSim {
         let target = until.min(self.end);
         // SUMO's clock counts milliseconds; half a millisecond absorbs
         // the float residue of summed step lengths.
-        while self.time < target - 5e-4 {
-            self.step()?;
+        match self.mode {
+            StepMode::PerStep => {
+                while self.time < target - 5e-4 {
+                    self.step()?;
+                }
+            }
+            StepMode::Interval => {
+                // Stopping at every boundary on the way keeps each of
+                // SUMO's intervals; the worker's episode step is one.
+                while self.time < target - 5e-4 {
+                    let next = self.next_boundary(self.time).min(target);
+                    self.step_to(next)?;
+                }
+            }
         }
         if self.finished() && self.final_summary.is_none() && self.conn.is_some() {
             self.finish()?;
@@ -663,6 +1009,13 @@ impl Simulation for SumoSim {
             .detectors
             .iter_mut()
             .map(|d| {
+                let occupancy = if d.steps > 0 {
+                    d.occupancy_sum / d.steps as f64
+                } else if d.seconds > 0.0 {
+                    d.occupied_seconds / d.seconds
+                } else {
+                    0.0
+                };
                 let i = DetectorInterval {
                     count: d.count,
                     mean_speed: if d.count > 0 {
@@ -670,16 +1023,14 @@ impl Simulation for SumoSim {
                     } else {
                         0.0
                     },
-                    occupancy: if d.steps > 0 {
-                        (d.occupancy_sum / d.steps as f64).clamp(0.0, 1.0)
-                    } else {
-                        0.0
-                    },
+                    occupancy: occupancy.clamp(0.0, 1.0),
                 };
                 d.count = 0;
                 d.speed_sum = 0.0;
                 d.occupancy_sum = 0.0;
                 d.steps = 0;
+                d.occupied_seconds = 0.0;
+                d.seconds = 0.0;
                 i
             })
             .collect())
@@ -716,16 +1067,30 @@ impl Simulation for SumoSim {
         }
         let mut req = Request::new();
         req.get_var(id::CMD_GET_SIM_VARIABLE, id::VAR_PENDING_VEHICLES, "");
+        if self.mode == StepMode::Interval {
+            // Interval mode has no per-step counters to sum.
+            req.get_var(id::CMD_GET_VEHICLE_VARIABLE, id::ID_COUNT, "");
+        }
         let answers = self.exchange(&req, "asking for the vehicles waiting to depart")?;
         let waiting = match answers.first() {
             Some(Answer::Value(Value::StringList(l))) => l.len() as u64,
             _ => 0,
         };
+        let running = match (self.mode, answers.get(1)) {
+            (StepMode::Interval, Some(Answer::Value(Value::Int(n)))) => Some((*n).max(0) as u64),
+            _ => None,
+        };
         let mut s = self.counter_summary(waiting);
         if let Some(path) = &self.tripinfo {
-            // Only the vehicles that arrived so far are in the file.
+            // Only the vehicles that arrived so far are in the file (as far
+            // as SUMO has flushed it).
             if let Ok(trips) = read_tripinfo(path) {
                 trips.fill_means(&mut s);
+                if let Some(running) = running {
+                    s.vehicles_arrived = trips.arrived;
+                    s.vehicles_unfinished = running;
+                    s.vehicles_inserted = trips.arrived + running;
+                }
             }
         }
         Ok(s)
@@ -828,6 +1193,166 @@ fn read_detector_step(sub: &SubscriptionResult) -> Result<DetectorStep, String> 
     })
 }
 
+/// What interval mode reads from one detector at a boundary.
+#[derive(Debug, Clone, PartialEq)]
+struct DetectorIntervalRead {
+    /// Vehicles that left the loop in the interval (SUMO's `nVehContrib`).
+    passed: u32,
+    /// Their mean speed in m/s, -1 when none.
+    speed: f64,
+    /// Occupancy by completed passages, in percent.
+    occupancy_pct: f64,
+    /// The boundary step's vehicles, for those still on the loop.
+    last_step: DetectorStep,
+}
+
+fn read_detector_interval(sub: &SubscriptionResult) -> Result<DetectorIntervalRead, String> {
+    let passed = sub
+        .var(id::VAR_LAST_INTERVAL_NUMBER)
+        .and_then(Value::as_i32)
+        .ok_or("no last-interval vehicle number")?;
+    let speed = sub
+        .var(id::VAR_LAST_INTERVAL_SPEED)
+        .and_then(Value::as_f64)
+        .ok_or("no last-interval speed")?;
+    let occupancy_pct = sub
+        .var(id::VAR_LAST_INTERVAL_OCCUPANCY)
+        .and_then(Value::as_f64)
+        .ok_or("no last-interval occupancy")?;
+    Ok(DetectorIntervalRead {
+        passed: passed.max(0) as u32,
+        speed,
+        occupancy_pct,
+        last_step: read_detector_step(sub)?,
+    })
+}
+
+/// The logic compound of `program_id` among a traffic light's programs
+/// (`TL_COMPLETE_DEFINITION_RYG`: a compound of logics, each a compound of
+/// program id, type, phase index, phases and parameters).
+fn find_program(all: &Value, program_id: &str) -> Result<Value, String> {
+    let Value::Compound(logics) = all else {
+        return Err(format!(
+            "the programs are a {}, expected a compound",
+            all.type_name()
+        ));
+    };
+    logics
+        .iter()
+        .find(|l| matches!(l, Value::Compound(items) if items.first().and_then(Value::as_str) == Some(program_id)))
+        .cloned()
+        .ok_or_else(|| format!("not among SUMO's {} programs", logics.len()))
+}
+
+/// The phases of a logic compound: each a compound of duration, state,
+/// minDur, maxDur, next phases and name.
+fn program_phases(logic: &Value) -> Result<&[Value], String> {
+    match logic {
+        Value::Compound(items) if items.len() == 5 => match &items[3] {
+            Value::Compound(phases) => Ok(phases),
+            other => Err(format!(
+                "phases are a {}, expected a compound",
+                other.type_name()
+            )),
+        },
+        other => Err(format!("the logic {other:?} is not a compound of 5 items")),
+    }
+}
+
+fn program_durations(logic: &Value) -> Result<Vec<f64>, String> {
+    program_phases(logic)?
+        .iter()
+        .map(|p| match p {
+            Value::Compound(f) if f.len() == 6 => f[0]
+                .as_f64()
+                .ok_or_else(|| format!("phase duration {:?} is not a number", f[0])),
+            other => Err(format!("phase {other:?} is not a compound of 6 items")),
+        })
+        .collect()
+}
+
+/// `logic` with new phase durations and `phase` as the current phase, as
+/// `TL_COMPLETE_PROGRAM_RYG` takes it. SUMO keeps the running phase's
+/// scheduled end when the program it replaces has the same id.
+fn with_durations(logic: &Value, durations: &[f64], phase: i32) -> Result<Value, String> {
+    let n = program_phases(logic)?.len();
+    if durations.len() != n {
+        return Err(format!(
+            "{} durations for a program of {n} phases",
+            durations.len()
+        ));
+    }
+    let Value::Compound(items) = logic else {
+        unreachable!("program_phases checked the compound");
+    };
+    let mut items = items.clone();
+    items[2] = Value::Int(phase.max(0));
+    if let Value::Compound(phases) = &mut items[3] {
+        for (p, d) in phases.iter_mut().zip(durations) {
+            if let Value::Compound(f) = p {
+                f[0] = Value::Double(*d);
+            }
+        }
+    }
+    Ok(Value::Compound(items))
+}
+
+/// Interval mode reads SUMO's own E1 aggregation, so every scenario loop
+/// must aggregate over exactly the episode step (intervals then end at
+/// begin + k·episode_step, SUMO's default detector begin being the
+/// simulation's). `files` are the SUMO options [`scenario_files`] made.
+pub fn check_detector_periods(scenario: &Scenario, files: &[String]) -> Result<(), BackendError> {
+    let want = scenario.config.episode_step.max(1.0);
+    let additionals = files
+        .iter()
+        .position(|a| a == "-a")
+        .and_then(|i| files.get(i + 1))
+        .map(|a| a.split(',').map(PathBuf::from).collect::<Vec<_>>())
+        .unwrap_or_default();
+    for path in additionals {
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            BackendError::Invalid(format!(
+                "cannot read additional file {}: {e}",
+                path.display()
+            ))
+        })?;
+        if !text.contains("<inductionLoop") && !text.contains("<e1Detector") {
+            continue;
+        }
+        let doc = roxmltree::Document::parse(&text)
+            .map_err(|e| BackendError::Invalid(format!("{}: {e}", path.display())))?;
+        for e in doc
+            .descendants()
+            .filter(|n| n.has_tag_name("inductionLoop") || n.has_tag_name("e1Detector"))
+        {
+            let id = e.attribute("id").unwrap_or("?");
+            if !scenario.detectors.iter().any(|d| d.id == id) {
+                continue;
+            }
+            let line = doc.text_pos_at(e.range().start).row;
+            let period = e.attribute("period").or_else(|| e.attribute("freq"));
+            let ok = period
+                .and_then(|p| p.parse::<f64>().ok())
+                .is_some_and(|p| (p - want).abs() < 1e-6);
+            if !ok {
+                return Err(BackendError::Invalid(format!(
+                    "{}:{line}: <inductionLoop id=\"{id}\">: period=\"{}\", expected period=\"{}\" (the scenario's episode_step: SumoSim's interval mode reads SUMO's own aggregation over it)",
+                    path.display(),
+                    period.unwrap_or("(none)"),
+                    fmt_num(want)
+                )));
+            }
+            if let Some(begin) = e.attribute("begin") {
+                return Err(BackendError::Invalid(format!(
+                    "{}:{line}: <inductionLoop id=\"{id}\">: begin=\"{begin}\" moves its intervals off the episode steps; remove it",
+                    path.display()
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Trip measures from a SUMO tripinfo file.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct TripInfos {
@@ -844,6 +1369,10 @@ pub struct TripInfos {
     pub delay_sum: f64,
     /// Vehicles in the file.
     pub vehicles: u64,
+    /// Σ duration of departed vehicles, arrived or not: the time vehicles
+    /// spent in the network, for `vehicle_steps` when greenwave does not
+    /// watch every step.
+    pub driven_seconds: f64,
 }
 
 impl TripInfos {
@@ -918,6 +1447,7 @@ pub fn read_tripinfo(path: &Path) -> Result<TripInfos, String> {
             t.undeparted += 1;
         } else {
             t.departed += 1;
+            t.driven_seconds += num("duration")?.max(0.0);
             if arrival < 0.0 {
                 t.unfinished += 1;
             } else {
@@ -1195,6 +1725,75 @@ mod tests {
         );
         assert_eq!(t.mean_travel_time(), 10.0);
         assert_eq!(t.mean_delay(), (3.0 + 3.0 + 6.0) / 3.0);
+    }
+
+    fn logic(id: &str, durations: &[f64]) -> Value {
+        let phase = |d: f64| {
+            Value::Compound(vec![
+                Value::Double(d),
+                Value::String("Gr".into()),
+                Value::Double(d),
+                Value::Double(d),
+                Value::Compound(vec![]),
+                Value::String(String::new()),
+            ])
+        };
+        Value::Compound(vec![
+            Value::String(id.into()),
+            Value::Int(0),
+            Value::Int(0),
+            Value::Compound(durations.iter().map(|d| phase(*d)).collect()),
+            Value::Compound(vec![]),
+        ])
+    }
+
+    #[test]
+    fn programs_are_found_and_given_new_durations() {
+        let all = Value::Compound(vec![logic("off", &[1.0]), logic("0", &[30.0, 3.0])]);
+        let p = find_program(&all, "0").unwrap();
+        assert_eq!(program_durations(&p).unwrap(), vec![30.0, 3.0]);
+        assert!(find_program(&all, "missing").is_err());
+
+        let q = with_durations(&p, &[20.0, 3.0], 1).unwrap();
+        assert_eq!(program_durations(&q).unwrap(), vec![20.0, 3.0]);
+        let Value::Compound(items) = &q else {
+            unreachable!()
+        };
+        assert_eq!(items[2], Value::Int(1), "the running phase is kept");
+        assert_eq!(items[0], Value::String("0".into()), "the same program id");
+        assert!(with_durations(&p, &[20.0], 0).is_err());
+    }
+
+    #[test]
+    fn detector_periods_must_be_the_episode_step() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut scenario = common::scenario::load(
+            &Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/network-a"),
+        )
+        .unwrap();
+        scenario.config.episode_step = 120.0;
+        scenario.detectors.truncate(1);
+        scenario.detectors[0].id = "d1".into();
+        let add = dir.path().join("x.add.xml");
+        let files = vec!["-a".to_string(), add.display().to_string()];
+        std::fs::write(
+            &add,
+            r#"<additional><inductionLoop id="d1" lane="e_0" pos="10" period="120" file="NUL"/></additional>"#,
+        )
+        .unwrap();
+        check_detector_periods(&scenario, &files).unwrap();
+        std::fs::write(
+            &add,
+            "<additional>\n<inductionLoop id=\"d1\" lane=\"e_0\" pos=\"10\" period=\"60\" file=\"NUL\"/></additional>",
+        )
+        .unwrap();
+        let e = check_detector_periods(&scenario, &files)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("x.add.xml:2") && e.contains("period=\"60\"") && e.contains("120"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -653,19 +653,29 @@ pub mod id {
     pub const CMD_SET_TL_VARIABLE: u8 = 0xc2;
     pub const CMD_SUBSCRIBE_TL_VARIABLE: u8 = 0xd2;
     pub const RESPONSE_SUBSCRIBE_TL_VARIABLE: u8 = 0xe2;
+    pub const CMD_GET_VEHICLE_VARIABLE: u8 = 0xa4;
     pub const CMD_GET_SIM_VARIABLE: u8 = 0xab;
     pub const CMD_SUBSCRIBE_SIM_VARIABLE: u8 = 0xdb;
     pub const RESPONSE_SUBSCRIBE_SIM_VARIABLE: u8 = 0xeb;
 
     pub const ID_LIST: u8 = 0x00;
+    pub const ID_COUNT: u8 = 0x01;
     pub const LAST_STEP_VEHICLE_NUMBER: u8 = 0x10;
     pub const LAST_STEP_MEAN_SPEED: u8 = 0x11;
     pub const LAST_STEP_OCCUPANCY: u8 = 0x13;
     pub const LAST_STEP_VEHICLE_DATA: u8 = 0x17;
+    /// E1 aggregates of the last completed detector interval (`period`).
+    pub const VAR_LAST_INTERVAL_OCCUPANCY: u8 = 0x27;
+    pub const VAR_LAST_INTERVAL_SPEED: u8 = 0x28;
+    pub const VAR_LAST_INTERVAL_NUMBER: u8 = 0x29;
 
     pub const TL_PHASE_DURATION: u8 = 0x24;
     pub const TL_CURRENT_PHASE: u8 = 0x28;
     pub const TL_CURRENT_PROGRAM: u8 = 0x29;
+    /// Get: every program of a traffic light (compound of logics).
+    pub const TL_COMPLETE_DEFINITION_RYG: u8 = 0x2b;
+    /// Set: one program (a logic compound), replacing the one of that id.
+    pub const TL_COMPLETE_PROGRAM_RYG: u8 = 0x2c;
     pub const TL_NEXT_SWITCH: u8 = 0x2d;
 
     pub const VAR_TIME: u8 = 0x66;

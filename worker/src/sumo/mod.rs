@@ -5,10 +5,11 @@
 //! - [`client`]: starting SUMO, the TCP connection, time-outs, and keeping
 //!   the SUMO process from outliving its owner.
 //! - [`backend`]: [`SumoSim`], the [`crate::backend::Simulation`] over SUMO,
-//!   with one TraCI round trip per simulation step.
+//!   with one TraCI round trip per episode step (interval mode, the
+//!   default) or per simulation step (the per-step reference).
 
 pub mod backend;
 pub mod client;
 pub mod codec;
 
-pub use backend::{find_sumo, read_tripinfo, SumoOptions, SumoSim, TripInfos};
+pub use backend::{find_sumo, read_tripinfo, StepMode, SumoOptions, SumoSim, TripInfos};
