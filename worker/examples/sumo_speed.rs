@@ -3,11 +3,15 @@
 //! own begin, end and step length:
 //!
 //! 1. SUMO standalone on the same files and seed (no TraCI): the ceiling;
-//! 2. greenwave's `SumoSim`: detectors read every simulation step (one
-//!    TraCI round trip per step, through subscriptions) and new phase
-//!    durations, through the phase adjustment, for every controlled traffic
-//!    light every episode step;
-//! 3. and 4. the sumo-rl package's environment with random actions, over
+//! 2. greenwave's `SumoSim` in interval mode, what training and `simulate`
+//!    use: one TraCI round trip per episode step (SUMO's own detector
+//!    aggregation), plus one for the new programs;
+//! 3. `SumoSim` in per-step mode: detectors read every simulation step (one
+//!    round trip per step, through subscriptions);
+//!
+//!    both with new phase durations, through the phase adjustment, for
+//!    every controlled traffic light every episode step;
+//! 4. and 5. the sumo-rl package's environment with random actions, over
 //!    TraCI and with `LIBSUMO_AS_TRACI=1`, as measured by
 //!    `scripts/bench/run-sumo-rl-reference` (read from
 //!    `.cache/bench/sumo_rl.json`; left out when that file is missing or was
@@ -32,7 +36,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use worker::backend::Simulation;
 use worker::sumo::backend::{scenario_files, sumo_home_for, unwrap_python_launcher};
-use worker::sumo::{find_sumo, SumoOptions, SumoSim};
+use worker::sumo::{find_sumo, StepMode, SumoOptions, SumoSim};
 
 type Error = Box<dyn std::error::Error>;
 
@@ -60,23 +64,27 @@ fn main() -> Result<(), Error> {
     let steps = (sim_seconds / cfg.step_length).round();
 
     let mut standalone = Vec::new();
-    let mut greenwave = Vec::new();
-    let mut episodes = Vec::new();
+    let mut interval = Vec::new();
+    let mut per_step = Vec::new();
+    // Interleaved, so that load from other work hits every kind alike.
     for seed in 0..runs as u64 {
         standalone.push(run_standalone(&scenario, seed)?);
-        let e = run_sumo_sim(&scenario, seed)?;
-        greenwave.push(e.wall);
-        episodes.push(e);
+        interval.push(run_sumo_sim(&scenario, seed, StepMode::Interval)?);
+        per_step.push(run_sumo_sim(&scenario, seed, StepMode::PerStep)?);
     }
-    // The median episode's costs, for the breakdown line.
-    episodes.sort_by(|a, b| a.wall.total_cmp(&b.wall));
-    let median_episode = &episodes[episodes.len() / 2];
     let rate = |v: &mut Vec<f64>| {
         v.sort_by(f64::total_cmp);
         sim_seconds / v[v.len() / 2]
     };
+    // The median episode, for its rate and its breakdown.
+    let median = |v: &mut Vec<Episode>| {
+        v.sort_by(|a, b| a.wall.total_cmp(&b.wall));
+        let e = v.swap_remove(v.len() / 2);
+        (sim_seconds / e.wall, e)
+    };
     let standalone = rate(&mut standalone);
-    let greenwave_rate = rate(&mut greenwave);
+    let (greenwave_rate, interval_episode) = median(&mut interval);
+    let (per_step_rate, per_step_episode) = median(&mut per_step);
 
     println!(
         "scenario {} ({}): {sim_seconds} simulated s from {} s, step {} s ({steps} steps), \
@@ -89,29 +97,40 @@ fn main() -> Result<(), Error> {
         scenario.controlled_tls.len(),
         cfg.episode_step,
     );
-    println!("                                   sim-s/s   greenwave ×");
+    println!("                                   sim-s/s   interval ×");
     println!(
         "  1. SUMO standalone            {standalone:10.0}   {:8.2}",
         greenwave_rate / standalone
     );
+    let breakdown = |e: &Episode| {
+        format!(
+            "({} round trips, {:.0} µs per step; CPU: greenwave {:.2} s, SUMO {:.2} s)",
+            e.round_trips,
+            e.wall / steps * 1e6,
+            e.client_cpu,
+            e.sumo_cpu
+        )
+    };
     println!(
-        "  2. greenwave SumoSim (TraCI)  {greenwave_rate:10.0}   {:8.2}   ({} round trips, {:.0} µs per step; CPU: greenwave {:.2} s, SUMO {:.2} s)",
+        "  2. SumoSim, interval mode     {greenwave_rate:10.0}   {:8.2}   {}",
         1.0,
-        median_episode.round_trips,
-        median_episode.wall / steps * 1e6,
-        median_episode.client_cpu,
-        median_episode.sumo_cpu,
+        breakdown(&interval_episode)
+    );
+    println!(
+        "  3. SumoSim, per-step mode     {per_step_rate:10.0}   {:8.2}   {}",
+        greenwave_rate / per_step_rate,
+        breakdown(&per_step_episode)
     );
     let reference = sumo_rl_reference(&scenario, &dir);
     match &reference {
         Ok(r) => {
             println!(
-                "  3. sumo-rl over TraCI         {:10.1}   {:8.2}",
+                "  4. sumo-rl over TraCI         {:10.1}   {:8.2}",
                 r.traci,
                 greenwave_rate / r.traci
             );
             println!(
-                "  4. sumo-rl with libsumo       {:10.0}   {:8.2}",
+                "  5. sumo-rl with libsumo       {:10.0}   {:8.2}",
                 r.libsumo,
                 greenwave_rate / r.libsumo
             );
@@ -122,23 +141,19 @@ fn main() -> Result<(), Error> {
         }
         Err(why) => println!("  (no sumo-rl reference: {why})"),
     }
-    println!("aims for greenwave's SumoSim:");
-    let aim = |name: &str, got: f64, want: f64| {
+    println!("aims for greenwave's SumoSim (interval mode; per-step mode in brackets):");
+    let aim = |name: &str, other: f64, want: f64| {
+        let got = greenwave_rate / other;
         let verdict = if got >= want { "met" } else { "MISSED" };
-        println!("  ≥ {want:5.2} × {name:24} {got:8.2}  {verdict}");
-    };
-    aim(
-        "SUMO standalone",
-        greenwave_rate / standalone,
-        AIM_VS_STANDALONE,
-    );
-    if let Ok(r) = &reference {
-        aim("sumo-rl over TraCI", greenwave_rate / r.traci, AIM_VS_TRACI);
-        aim(
-            "sumo-rl with libsumo",
-            greenwave_rate / r.libsumo,
-            AIM_VS_LIBSUMO,
+        println!(
+            "  ≥ {want:5.2} × {name:24} {got:8.2}  {verdict:6}  ({:.2})",
+            per_step_rate / other
         );
+    };
+    aim("SUMO standalone", standalone, AIM_VS_STANDALONE);
+    if let Ok(r) = &reference {
+        aim("sumo-rl over TraCI", r.traci, AIM_VS_TRACI);
+        aim("sumo-rl with libsumo", r.libsumo, AIM_VS_LIBSUMO);
     }
     Ok(())
 }
@@ -209,10 +224,10 @@ fn run_standalone(scenario: &Scenario, seed: u64) -> Result<f64, Error> {
     Ok(wall)
 }
 
-/// Wall seconds and round trips of one episode through SumoSim: detector
-/// intervals taken and random phase durations set every episode step, as
-/// a training worker's episode does.
-fn run_sumo_sim(scenario: &Scenario, seed: u64) -> Result<Episode, Error> {
+/// Wall seconds and round trips of one episode through SumoSim in `mode`:
+/// detector intervals taken and random phase durations set every episode
+/// step, as a training worker's episode does.
+fn run_sumo_sim(scenario: &Scenario, seed: u64, mode: StepMode) -> Result<Episode, Error> {
     let cfg = &scenario.config;
     let layout = PhaseLayout::from_scenario(scenario);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -221,7 +236,11 @@ fn run_sumo_sim(scenario: &Scenario, seed: u64) -> Result<Episode, Error> {
         cpu_seconds(libc::RUSAGE_SELF),
         cpu_seconds(libc::RUSAGE_CHILDREN),
     );
-    let mut sim = SumoSim::new(scenario, seed, SumoOptions::default())?;
+    let opts = SumoOptions {
+        mode,
+        ..SumoOptions::default()
+    };
+    let mut sim = SumoSim::new(scenario, seed, opts)?;
     let mut until = cfg.begin;
     while !sim.finished() {
         let factors: Vec<f64> = (0..layout.n_actions())

@@ -84,8 +84,9 @@ fn interval_run_matches_standalone_sumo() {
     let Some(binary) = sumo_or_skip("interval_run_matches_standalone_sumo") else {
         return;
     };
-    // Handshake, subscriptions, programs; one per episode step; close.
-    matches_standalone_sumo(&binary, StepMode::Interval, 3 + 30 + 1);
+    // Handshake, first reads, programs; per episode step one simulationStep
+    // to its end and one message of reads; close.
+    matches_standalone_sumo(&binary, StepMode::Interval, 3 + 2 * 30 + 1);
 }
 
 /// An uncontrolled episode in `mode` gives standalone SUMO's trip measures
@@ -338,10 +339,11 @@ fn identity_gives_zero_rewards(mode: StepMode) -> TripSummary {
         "{mode:?}: a skewed split must change the traffic"
     );
     if mode == StepMode::Interval {
-        // The identity sends no program; a real action one per boundary.
+        // The identity sends no program; a real action one message of
+        // programs per boundary at most.
         assert_eq!(agent.round_trips(), baseline.round_trips());
-        assert_eq!(baseline.round_trips(), 3 + 30 + 1);
-        assert!(changed.round_trips() <= 3 + 2 * 30 + 1);
+        assert_eq!(baseline.round_trips(), 3 + 2 * 30 + 1);
+        assert!(changed.round_trips() <= 3 + 3 * 30 + 1);
     }
     changed.summary().unwrap()
 }

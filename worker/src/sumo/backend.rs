@@ -369,31 +369,6 @@ impl SumoSim {
         self.round_trips += 1;
         let (_api, _name) = result.map_err(|e| self.fail(e))?;
 
-        let mut req = Request::new();
-        let end = self.end + 1.0;
-        // The vehicle counters are last-step figures: in interval mode they
-        // would miss every step but the last, so tripinfo gives them there.
-        let sim_vars: &[u8] = match self.mode {
-            StepMode::PerStep => &[
-                id::VAR_TIME,
-                id::VAR_DEPARTED_VEHICLES_NUMBER,
-                id::VAR_ARRIVED_VEHICLES_NUMBER,
-                id::VAR_LOADED_VEHICLES_NUMBER,
-            ],
-            StepMode::Interval => &[id::VAR_TIME],
-        };
-        req.subscribe(id::CMD_SUBSCRIBE_SIM_VARIABLE, 0.0, end, "", sim_vars);
-        let detector_vars = self.detector_vars();
-        for d in &self.detectors {
-            req.subscribe(
-                id::CMD_SUBSCRIBE_INDUCTIONLOOP_VARIABLE,
-                0.0,
-                end,
-                &d.id,
-                detector_vars,
-            );
-        }
-        let tl_vars = self.tl_vars();
         for &tl in &scenario.controlled_tls {
             let logic = scenario.net.tl_logics.get(tl).ok_or_else(|| {
                 BackendError::Invalid(format!(
@@ -401,7 +376,6 @@ impl SumoSim {
                     scenario.net.tl_logics.len()
                 ))
             })?;
-            req.subscribe(id::CMD_SUBSCRIBE_TL_VARIABLE, 0.0, end, &logic.id, tl_vars);
             let own: Vec<f64> = logic.phases.iter().map(|p| p.duration).collect();
             self.tls.insert(
                 tl,
@@ -416,39 +390,155 @@ impl SumoSim {
             );
             self.tl_by_id.insert(logic.id.clone(), tl);
         }
+        let mut req = Request::new();
+        let end = self.end + 1.0;
+        match self.mode {
+            StepMode::PerStep => {
+                req.subscribe(
+                    id::CMD_SUBSCRIBE_SIM_VARIABLE,
+                    0.0,
+                    end,
+                    "",
+                    &[
+                        id::VAR_TIME,
+                        id::VAR_DEPARTED_VEHICLES_NUMBER,
+                        id::VAR_ARRIVED_VEHICLES_NUMBER,
+                        id::VAR_LOADED_VEHICLES_NUMBER,
+                    ],
+                );
+                for d in &self.detectors {
+                    req.subscribe(
+                        id::CMD_SUBSCRIBE_INDUCTIONLOOP_VARIABLE,
+                        0.0,
+                        end,
+                        &d.id,
+                        &DETECTOR_VARS,
+                    );
+                }
+                for t in self.sorted_tls() {
+                    req.subscribe(
+                        id::CMD_SUBSCRIBE_TL_VARIABLE,
+                        0.0,
+                        end,
+                        &self.tls[&t].id,
+                        &TL_VARS,
+                    );
+                }
+            }
+            // SUMO evaluates subscriptions after every step, even inside a
+            // simulationStep to a later time; plain reads after the step
+            // cost it once per episode step.
+            StepMode::Interval => self.push_reads(&mut req),
+        }
         let answers = self
-            .exchange(&req, &format!("subscribing the detectors of {context}"))
+            .exchange(&req, &format!("reading the detectors of {context}"))
             .map_err(|e| match e {
                 BackendError::Sumo(m) => BackendError::Sumo(format!(
                     "{m} (does SUMO load the detectors and traffic lights of {context}?)"
                 )),
                 other => other,
             })?;
-        for a in answers {
-            if let Answer::Subscribed(Some(sub)) = a {
-                self.absorb(&sub, true)?;
+        match self.mode {
+            StepMode::PerStep => {
+                for a in answers {
+                    if let Answer::Subscribed(Some(sub)) = a {
+                        self.absorb(&sub, true)?;
+                    }
+                }
             }
-        }
-        if self.mode == StepMode::Interval {
-            let mut tls: Vec<usize> = self.tls.keys().copied().collect();
-            tls.sort_unstable();
-            self.fetch_programs(&tls)?;
+            StepMode::Interval => {
+                self.absorb_reads(&answers, true)?;
+                let tls = self.sorted_tls();
+                self.fetch_programs(&tls)?;
+            }
         }
         Ok(())
     }
 
-    fn detector_vars(&self) -> &'static [u8] {
-        match self.mode {
-            StepMode::PerStep => &DETECTOR_VARS,
-            StepMode::Interval => &DETECTOR_INTERVAL_VARS,
+    fn sorted_tls(&self) -> Vec<usize> {
+        let mut tls: Vec<usize> = self.tls.keys().copied().collect();
+        tls.sort_unstable();
+        tls
+    }
+
+    /// Interval mode: the reads that follow every simulationStep, in the
+    /// order [`SumoSim::absorb_reads`] takes them.
+    fn push_reads(&self, req: &mut Request) {
+        req.get_var(id::CMD_GET_SIM_VARIABLE, id::VAR_TIME, "");
+        for d in &self.detectors {
+            for var in DETECTOR_INTERVAL_VARS {
+                req.get_var(id::CMD_GET_INDUCTIONLOOP_VARIABLE, var, &d.id);
+            }
+        }
+        for t in self.sorted_tls() {
+            req.get_var(
+                id::CMD_GET_TL_VARIABLE,
+                id::TL_CURRENT_PHASE,
+                &self.tls[&t].id,
+            );
         }
     }
 
-    fn tl_vars(&self) -> &'static [u8] {
-        match self.mode {
-            StepMode::PerStep => &TL_VARS,
-            StepMode::Interval => &[id::TL_CURRENT_PHASE],
+    /// Folds the answers to [`SumoSim::push_reads`] into the state, as the
+    /// subscription results they stand for.
+    fn absorb_reads(&mut self, answers: &[Answer], initial: bool) -> Result<(), BackendError> {
+        let tls = self.sorted_tls();
+        let want = 1 + DETECTOR_INTERVAL_VARS.len() * self.detectors.len() + tls.len();
+        let values: Vec<&Value> = answers
+            .iter()
+            .filter_map(|a| match a {
+                Answer::Value(v) => Some(v),
+                _ => None,
+            })
+            .collect();
+        if values.len() != want {
+            let e = TraciError::Framing {
+                during: format!("reading detectors and traffic lights at t={}", self.time),
+                message: format!("{} values for {want} reads", values.len()),
+            };
+            return Err(self.fail(e));
         }
+        let result =
+            |response: u8, object_id: &str, vars: &[u8], values: &[&Value]| SubscriptionResult {
+                response,
+                object_id: object_id.to_string(),
+                vars: vars
+                    .iter()
+                    .zip(values)
+                    .map(|(var, v)| (*var, Ok((*v).clone())))
+                    .collect(),
+            };
+        let mut at = 0;
+        let mut subs = vec![result(
+            id::RESPONSE_SUBSCRIBE_SIM_VARIABLE,
+            "",
+            &[id::VAR_TIME],
+            &values[..1],
+        )];
+        at += 1;
+        let n = DETECTOR_INTERVAL_VARS.len();
+        for d in &self.detectors {
+            subs.push(result(
+                id::RESPONSE_SUBSCRIBE_INDUCTIONLOOP_VARIABLE,
+                &d.id,
+                &DETECTOR_INTERVAL_VARS,
+                &values[at..at + n],
+            ));
+            at += n;
+        }
+        for t in tls {
+            subs.push(result(
+                id::RESPONSE_SUBSCRIBE_TL_VARIABLE,
+                &self.tls[&t].id,
+                &[id::TL_CURRENT_PHASE],
+                &values[at..at + 1],
+            ));
+            at += 1;
+        }
+        for sub in &subs {
+            self.absorb(sub, initial)?;
+        }
+        Ok(())
     }
 
     /// Interval mode: reads the program each traffic light runs, in one
@@ -499,6 +589,13 @@ impl SumoSim {
                     "SUMO runs program {program_id} of traffic light {} with durations {durations:?}, but scenario {name} says {:?} (is another program active?)",
                     t.id, t.own
                 )));
+            }
+            if t.phase < 0 {
+                // Not read yet (a light watched later): the running
+                // program's own record of its phase.
+                if let Value::Compound(items) = &program {
+                    t.phase = items.get(2).and_then(Value::as_i32).unwrap_or(0);
+                }
             }
             t.running = durations;
             t.program = Some(program);
@@ -625,7 +722,8 @@ impl SumoSim {
         }
         if !programs.is_empty() {
             // A round trip of their own: SUMO drops the answers to commands
-            // in front of a simulationStep that runs more than one step.
+            // in front of a simulationStep that runs more than one step
+            // (it resets its output after every step but the last).
             let during = format!("setting traffic-light programs at t={}", self.time);
             self.exchange(&programs, &during)?;
         }
@@ -636,19 +734,19 @@ impl SumoSim {
         req.simulation_step(target);
         let during = format!("stepping from t={} to t={target}", self.time);
         let answers = self.exchange(&req, &during)?;
-        let Some(Answer::Step(subs)) = answers.into_iter().last() else {
+        if !matches!(answers.first(), Some(Answer::Step(_))) {
             let e = TraciError::Framing {
                 during,
-                message: "the last answer is not a simulation step".into(),
+                message: "the answer is not a simulation step".into(),
             };
             return Err(self.fail(e));
-        };
-        let (sim_vars, others): (Vec<_>, Vec<_>) = subs
-            .iter()
-            .partition(|s| s.response == id::RESPONSE_SUBSCRIBE_SIM_VARIABLE);
-        for sub in sim_vars.into_iter().chain(others) {
-            self.absorb(sub, false)?;
         }
+        // SUMO discards the commands behind a simulationStep that runs more
+        // than one step, so the reads are a message of their own.
+        let mut reads = Request::new();
+        self.push_reads(&mut reads);
+        let answers = self.exchange(&reads, &format!("reading the detectors at t={target}"))?;
+        self.absorb_reads(&answers, false)?;
         if self.time < target - 5e-4 {
             let e = TraciError::Framing {
                 during,
@@ -866,14 +964,6 @@ impl SumoSim {
 
     /// Watches a traffic light that is not among the scenario's controlled ones.
     fn watch(&mut self, tl: usize, id: String, own: Vec<f64>) -> Result<(), BackendError> {
-        let mut req = Request::new();
-        req.subscribe(
-            id::CMD_SUBSCRIBE_TL_VARIABLE,
-            0.0,
-            self.end + 1.0,
-            &id,
-            self.tl_vars(),
-        );
         self.tls.insert(
             tl,
             TlState {
@@ -886,14 +976,24 @@ impl SumoSim {
             },
         );
         self.tl_by_id.insert(id.clone(), tl);
+        if self.mode == StepMode::Interval {
+            // Its phase comes with the reads after every step; the program
+            // read also gives the phase it runs now.
+            return self.fetch_programs(&[tl]);
+        }
+        let mut req = Request::new();
+        req.subscribe(
+            id::CMD_SUBSCRIBE_TL_VARIABLE,
+            0.0,
+            self.end + 1.0,
+            &id,
+            &TL_VARS,
+        );
         let answers = self.exchange(&req, &format!("subscribing traffic light {id}"))?;
         for a in answers {
             if let Answer::Subscribed(Some(sub)) = a {
                 self.absorb(&sub, true)?;
             }
-        }
-        if self.mode == StepMode::Interval {
-            self.fetch_programs(&[tl])?;
         }
         Ok(())
     }
