@@ -1,13 +1,16 @@
 //! `SumoSim`: Eclipse SUMO behind the [`Simulation`] trait, in one of two
 //! [`StepMode`]s.
 //!
-//! - [`StepMode::Interval`] (the default): one TraCI round trip per
-//!   `advance_to`, i.e. per episode step. The request carries any new
-//!   traffic-light programs and one `simulationStep` with the target time;
-//!   SUMO runs the whole episode step on its own and answers, through
-//!   variable subscriptions, with the time, every detector's aggregates of
-//!   the interval that just ended (SUMO's own E1 aggregation, `period` =
-//!   episode step) and every watched traffic light's phase.
+//! - [`StepMode::Interval`] (the default): per episode step, one
+//!   `simulationStep` with the target time, so SUMO runs the whole episode
+//!   step on its own, then one message of plain reads: the time, every
+//!   detector's aggregates of the interval that just ended (SUMO's own E1
+//!   aggregation, `period` = episode step) and every watched traffic
+//!   light's phase; plus, when an action changed durations, one message of
+//!   new programs before the step. Two or three round trips per episode
+//!   step: SUMO discards commands behind a multi-step `simulationStep`
+//!   and the answers to those in front of it, and it evaluates
+//!   subscriptions after every step, which is what per-step mode pays for.
 //! - [`StepMode::PerStep`]: one round trip per simulation step; the client
 //!   aggregates every detector's last-step vehicle data itself and sets
 //!   each phase's duration as the phase starts. It reproduces SUMO's E1
@@ -60,9 +63,14 @@ pub enum StepMode {
     /// intervals from SUMO's E1 aggregation; phase durations through a
     /// new program at the boundary. What training and `simulate` use.
     ///
-    /// Differences from [`StepMode::PerStep`] in the detector intervals
-    /// (both count a vehicle in the interval its front entered the loop, so
-    /// counts are equal):
+    /// Differences from [`StepMode::PerStep`] in the detector intervals:
+    /// - `count` is SUMO's interval vehicle number (`nVehContrib`: vehicles
+    ///   that left the loop over its end in the interval), with vehicles on
+    ///   the loop at a boundary moved to the interval they entered, as
+    ///   per-step mode counts them. A vehicle that leaves the loop by a lane
+    ///   change is not in SUMO's number, so counts can be lower (network-a:
+    ///   216 of 240 counts equal, the rest 1 lower or, at boundaries, 1
+    ///   higher; over the hour 0–4 % fewer per detector).
     /// - `mean_speed` is SUMO's interval speed: the mean, over vehicles
     ///   that *left* the loop in the interval, of their speed while on it
     ///   (per-step mode takes the loop's mean speed in the step a vehicle
@@ -72,7 +80,17 @@ pub enum StepMode {
     /// - `occupancy` is SUMO's occupancy of completed passages within the
     ///   interval plus, for vehicles still on the loop at the boundary, the
     ///   time since they (or the interval) began, as SUMO's E1 file output
-    ///   computes it; per-step mode sums the same from every step's data.
+    ///   computes it; per-step mode sums the same from every step's data
+    ///   (network-a: within 0.7 percentage points; lane changers' time is
+    ///   missing from SUMO's figure).
+    /// - Durations change through a new program at the boundary, not by
+    ///   setting each phase's remaining time as it starts; under the same
+    ///   actions trips agree closely, not exactly (network-a, one skewed
+    ///   split: mean travel time within 1 %).
+    /// - `take_detector_intervals` reports intervals SUMO completed; an
+    ///   `advance_to` that stops between boundaries leaves the partial
+    ///   interval for the next take, and a scenario end off the boundaries
+    ///   loses its last partial interval.
     /// - `vehicle_steps` of the trip summary comes from tripinfo (Σ trip
     ///   duration / step length) instead of counting running vehicles
     ///   after every step.
