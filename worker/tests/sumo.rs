@@ -223,6 +223,26 @@ fn e1_intervals(
 }
 
 #[test]
+fn interval_summary_mid_episode_counts_running_vehicles() {
+    if sumo_or_skip("interval_summary_mid_episode_counts_running_vehicles").is_none() {
+        return;
+    }
+    let scenario = network_a();
+    let mut per_step = SumoSim::new(&scenario, 5, options(StepMode::PerStep)).unwrap();
+    let mut interval = SumoSim::new(&scenario, 5, options(StepMode::Interval)).unwrap();
+    per_step.advance_to(1200.0).unwrap();
+    interval.advance_to(1200.0).unwrap();
+    let (p, i) = (per_step.summary().unwrap(), interval.summary().unwrap());
+    // Interval mode has no per-step counters: SUMO's vehicle count gives the
+    // running ones, its tripinfo (as far as flushed) the arrived ones.
+    assert!(p.vehicles_unfinished > 0, "{p:?}");
+    assert_eq!(i.vehicles_unfinished, p.vehicles_unfinished);
+    assert_eq!(i.vehicles_waiting, p.vehicles_waiting);
+    assert!(i.vehicles_inserted <= p.vehicles_inserted && i.vehicles_arrived <= p.vehicles_arrived);
+    assert_eq!(i.sim_seconds, 1200.0);
+}
+
+#[test]
 fn interval_detectors_are_close_to_per_step() {
     if sumo_or_skip("interval_detectors_are_close_to_per_step").is_none() {
         return;
