@@ -218,8 +218,11 @@ pub enum DepartLane {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum DepartSpeed {
     Value(f64),
-    /// `max`, `desired`, `speedLimit`, `avg`, `last`.
+    /// `max`, `desired`, `speedLimit`, `last`.
     Max,
+    /// `avg` (SUMO's default): the mean speed of the vehicles on the depart
+    /// lane, or the lane's limit when it is empty; never above what is safe.
+    Avg,
     /// Default: 0.
     Zero,
 }

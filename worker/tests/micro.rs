@@ -436,6 +436,64 @@ fn vehicles_change_lanes_to_pass_a_lane_held_at_red() {
     );
 }
 
+#[test]
+fn minor_link_yields_to_its_foes() {
+    // The side road `north` joins `out` on a permissive green (`g`); its
+    // junction's request says it yields to both lanes of the main road
+    // (links 0 and 1). Dense main traffic then holds the side road back;
+    // without the request it would merge freely.
+    let (mut sc, deps) = t_junction((1400.0, 0.0, 300.0), 9);
+    sc.net.tl_logics[0].phases = vec![Phase {
+        duration: 60.0,
+        state: "GGGg".into(),
+    }];
+    let side = sc.net.lane("north_0").unwrap();
+    let queue_at_end = |sc: &Scenario| {
+        let mut sim = MicroSim::with_departures(sc, 4, deps.clone()).unwrap();
+        let mut k = 0;
+        while !sim.finished() {
+            sim.step();
+            k += 1;
+            if k % 80 == 0 {
+                sim.check_invariants().unwrap();
+            }
+        }
+        assert_eq!(sim.crossings().red, 0);
+        sim.vehicles_on_lane(side).len()
+    };
+    let free = queue_at_end(&sc);
+
+    // Links 0..3 use the internal lanes :C_0_0, :C_2_0, :C_4_0, :C_6_0.
+    let bits = |on: &[usize]| (0..4).map(|k| on.contains(&k)).collect::<Vec<bool>>();
+    let request = |index: u32, response: Vec<bool>| Request {
+        index,
+        foes: response.clone(),
+        response,
+        cont: false,
+    };
+    sc.net.junctions.push(Junction {
+        id: "C".into(),
+        kind: "traffic_light".into(),
+        x: 0.0,
+        y: 0.0,
+        inc_lanes: vec![],
+        int_lanes: [":C_0_0", ":C_2_0", ":C_4_0", ":C_6_0"]
+            .map(String::from)
+            .to_vec(),
+        requests: vec![
+            request(0, bits(&[])),
+            request(1, bits(&[])),
+            request(2, bits(&[])),
+            request(3, bits(&[0, 1])),
+        ],
+    });
+    let yielding = queue_at_end(&sc);
+    assert!(
+        free <= 5 && yielding >= free + 10,
+        "side-road queue at the end: {free} merging freely, {yielding} yielding"
+    );
+}
+
 fn own_durations_every_step_change_nothing(sc: &Scenario, make: &dyn Fn() -> MicroSim) {
     let mut plain = make();
     let base = run(&mut plain, sc, |_, _| {}, false);

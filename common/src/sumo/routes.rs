@@ -563,13 +563,12 @@ impl<'a> RouteReader<'a> {
     ) -> Result<DemandItem, ScenarioError> {
         let first = &self.net.edges[route[0]];
         let depart_lane = match node.attribute("departLane") {
-            // SUMO's default, `first`: the rightmost lane the vehicle may use.
-            None => first
-                .lanes
-                .iter()
-                .position(|&l| self.net.lanes[l].allows_passenger)
-                .map_or(DepartLane::Best, |i| DepartLane::Index(i as u32)),
-            Some("best" | "free" | "random" | "allowed" | "first") => DepartLane::Best,
+            // SUMO 1.28's default (`--default.departlane` is `best_prob`):
+            // lanes that serve the route, by their room.
+            None => DepartLane::Best,
+            Some("best" | "best_prob" | "free" | "random" | "allowed" | "first") => {
+                DepartLane::Best
+            }
             Some(raw) => match raw.parse::<u32>() {
                 Ok(i) if (i as usize) < first.lanes.len() => DepartLane::Index(i),
                 Ok(i) => {
@@ -591,8 +590,9 @@ impl<'a> RouteReader<'a> {
             },
         };
         let depart_speed = match node.attribute("departSpeed") {
-            None => DepartSpeed::Zero,
-            Some("max" | "desired" | "speedLimit" | "avg" | "last") => DepartSpeed::Max,
+            // SUMO's default (`--default.departspeed`) is `avg`.
+            None | Some("avg") => DepartSpeed::Avg,
+            Some("max" | "desired" | "speedLimit" | "last") => DepartSpeed::Max,
             Some(raw) => match raw.parse::<f64>() {
                 Ok(v) if v.is_finite() && v >= 0.0 => DepartSpeed::Value(v),
                 _ => {

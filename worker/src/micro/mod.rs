@@ -42,6 +42,9 @@ const JAM_SPEED: f64 = 1.0;
 /// there: at an `s` link it may now go.
 const STOP_LINE_REACHED: f64 = 1.0;
 
+/// Time margin (s) a vehicle at a minor link keeps to foe vehicles.
+const YIELD_HEADWAY: f64 = 1.0;
+
 /// Vehicles further than this from their lane's end (beyond their braking
 /// distance) ignore the junction ahead; it saves work on long lanes.
 const LOOKAHEAD_SLACK: f64 = 20.0;
@@ -49,7 +52,7 @@ const LOOKAHEAD_SLACK: f64 = 20.0;
 /// A vehicle on a wrong lane this close to the lane's end asks the vehicles
 /// behind it on the target lane to leave a gap (SUMO's cooperative lane
 /// changing, simplified).
-const COURTESY_DISTANCE: f64 = 60.0;
+const COURTESY_DISTANCE: f64 = 150.0;
 
 /// Speed-gain lane changing (after SUMO's LC2013): a vehicle accumulates
 /// the relative speed it would gain on a neighbouring lane, `dt · gain`, and
@@ -1070,6 +1073,69 @@ impl MicroSim {
         (seen - exact).max(0.0) / dt / (y_full + 1.0) + y_full * cf.decel * dt + max_speed
     }
 
+    /// Whether a vehicle `dist` before the stop line of minor link `link`
+    /// must let a foe pass: a foe vehicle is inside the junction on a link
+    /// this one yields to, or will reach its stop line before this vehicle
+    /// has crossed (with `YIELD_HEADWAY` to spare) and not have cleared the
+    /// junction by the time this one arrives.
+    fn foe_comes(&self, veh: &Vehicle, link: &Link, dist: f64) -> bool {
+        let own_via: f64 = link.via[..link.n_via as usize]
+            .iter()
+            .map(|&l| self.net.lanes[l as usize].length)
+            .sum();
+        let own_arrive = dist / veh.speed.max(1.0);
+        // From a standstill at the line, crossing takes about sqrt(2 s / a).
+        let own_cross = if veh.speed < 1.0 {
+            (2.0 * (own_via + veh.length) / veh.cf.accel).sqrt()
+        } else {
+            (own_via + veh.length) / veh.speed
+        };
+        let own_clear = own_arrive + own_cross;
+        for &f in &self.net.yields[link.yields_start as usize..link.yields_end as usize] {
+            let foe = &self.net.links[f as usize];
+            let foe_minor = matches!(self.signal(foe), b'g' | b'm' | b'=' | b's');
+            let mut via = 0.0;
+            for &l in &foe.via[..foe.n_via as usize] {
+                // A foe inside the junction is crossing now.
+                if own_arrive < YIELD_HEADWAY * 2.0 && !self.lane_veh[l as usize].is_empty() {
+                    return true;
+                }
+                via += self.net.lanes[l as usize].length;
+            }
+            let from = foe.from_lane as usize;
+            let Some(&v) = self.lane_veh[from].last() else {
+                continue;
+            };
+            let other = self.vehicles[v as usize].as_ref().expect("live");
+            if other.link != f {
+                continue;
+            }
+            let d = self.net.lanes[from].length - other.pos;
+            // A foe standing at its line on a minor signal is yielding.
+            if !self.signal_lets_go(other, foe, d) || (foe_minor && other.speed < 0.5) {
+                continue;
+            }
+            let arrive = d / other.speed.max(1.0);
+            let clear = arrive + (via + other.length) / other.speed.max(2.0);
+            if arrive < own_clear + YIELD_HEADWAY && clear > own_arrive - YIELD_HEADWAY {
+                return true;
+            }
+        }
+        false
+    }
+
+    /// Whether `link`'s signal lets a vehicle `dist` before its stop line go
+    /// (ignoring right of way): the foe test of `foe_comes`.
+    #[inline]
+    fn signal_lets_go(&self, veh: &Vehicle, link: &Link, dist: f64) -> bool {
+        match self.signal(link) {
+            b'r' | b'u' => false,
+            b's' => dist < STOP_LINE_REACHED,
+            b'y' | b'Y' => Krauss::brake_gap(veh.speed, veh.cf.decel, self.dt) > dist,
+            _ => true,
+        }
+    }
+
     /// Whether a vehicle must stop at the end of its normal lane, `dist` away.
     #[inline]
     fn must_stop(&self, veh: &Vehicle, dist: f64) -> bool {
@@ -1090,6 +1156,11 @@ impl MicroSim {
             b's' if dist >= STOP_LINE_REACHED => return true,
             b'y' | b'Y' if Krauss::brake_gap(veh.speed, veh.cf.decel, self.dt) <= dist => {
                 return true
+            }
+            b'g' | b'm' | b'=' | b's' if link.yields_end > link.yields_start => {
+                if self.foe_comes(veh, link, dist) {
+                    return true;
+                }
             }
             _ => {}
         }
@@ -1543,6 +1614,19 @@ impl MicroSim {
         let speed = match depart_speed {
             DepartSpeed::Zero => 0.0,
             DepartSpeed::Max => safe,
+            DepartSpeed::Avg => {
+                let (sum, n) = list.iter().fold((0.0, 0usize), |(s, n), &x| {
+                    (
+                        s + self.vehicles[x as usize].as_ref().expect("live").speed,
+                        n + 1,
+                    )
+                });
+                if n == 0 {
+                    safe
+                } else {
+                    safe.min(sum / n as f64)
+                }
+            }
             DepartSpeed::Value(v) => {
                 if v > safe + 1e-9 {
                     return false;

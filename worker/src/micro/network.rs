@@ -61,6 +61,11 @@ pub struct Link {
     pub link_index: u32,
     /// SUMO's state letter for uncontrolled links.
     pub state: u8,
+    /// The links this one must yield to while its signal is minor (`g`,
+    /// `m`, `=`, `s`): `yields[yields_start..yields_end]`, from the
+    /// junction's `<request>` response bits.
+    pub yields_start: u32,
+    pub yields_end: u32,
 }
 
 impl Link {
@@ -88,6 +93,8 @@ pub struct Network {
     pub det_pos: Vec<f64>,
     /// Links grouped by the normal lane they end on.
     pub feeders: Vec<u32>,
+    /// Per link, the foe links it yields to (see `Link::yields_start`).
+    pub yields: Vec<u32>,
     /// Lanes (indices into `lanes`) of each edge, rightmost first.
     pub edge_lanes: Vec<Vec<u32>>,
 }
@@ -157,6 +164,8 @@ impl Network {
                 n_via: 0,
                 tl: c.tl.map_or(NONE, |t| t as u32),
                 link_index: c.link_index.unwrap_or(0),
+                yields_start: 0,
+                yields_end: 0,
                 state: if c.state.is_ascii() {
                     c.state as u8
                 } else {
@@ -198,6 +207,8 @@ impl Network {
             links.extend(ls);
             lanes[l].links_end = links.len() as u32;
         }
+
+        let yields = right_of_way(scenario, &mut links);
 
         let mut feeders_by: Vec<Vec<u32>> = vec![Vec::new(); lanes.len()];
         for (k, link) in links.iter().enumerate() {
@@ -243,6 +254,7 @@ impl Network {
             lane_dets,
             det_pos,
             feeders,
+            yields,
             edge_lanes,
         })
     }
@@ -261,4 +273,57 @@ impl Network {
             .iter()
             .any(|k| k.to_edge == edge)
     }
+}
+
+/// Fills every link's yield list from its junction's `<request>` rows and
+/// returns the flattened lists. A junction's request index k is the link
+/// whose internal lane is the k-th of the junction's `intLanes` (for a link
+/// with an internal junction that is its second internal lane, so each of
+/// a link's internal lanes is tried). Links without a request, on networks
+/// written without internal lanes, yield to nobody.
+fn right_of_way(scenario: &Scenario, links: &mut [Link]) -> Vec<u32> {
+    let net = &scenario.net;
+    // Internal lane -> (junction, request index).
+    let mut slot: HashMap<u32, (usize, u32)> = HashMap::new();
+    for (j, junction) in net.junctions.iter().enumerate() {
+        // Internal junctions list the foes' lanes of a waiting position, not links.
+        if junction.kind == "internal" {
+            continue;
+        }
+        for (k, id) in junction.int_lanes.iter().enumerate() {
+            if let Some(l) = net.lane(id) {
+                slot.insert(l as u32, (j, k as u32));
+            }
+        }
+    }
+    let link_slot: Vec<Option<(usize, u32)>> = links
+        .iter()
+        .map(|link| {
+            link.via[..link.n_via as usize]
+                .iter()
+                .find_map(|v| slot.get(v).copied())
+        })
+        .collect();
+    let by_slot: HashMap<(usize, u32), u32> = link_slot
+        .iter()
+        .enumerate()
+        .filter_map(|(i, s)| s.map(|s| (s, i as u32)))
+        .collect();
+    let mut yields = Vec::new();
+    for (i, link) in links.iter_mut().enumerate() {
+        link.yields_start = yields.len() as u32;
+        if let Some((j, k)) = link_slot[i] {
+            if let Some(req) = net.junctions[j].requests.iter().find(|r| r.index == k) {
+                for (foe, &bit) in req.response.iter().enumerate() {
+                    if bit {
+                        if let Some(&f) = by_slot.get(&(j, foe as u32)) {
+                            yields.push(f);
+                        }
+                    }
+                }
+            }
+        }
+        link.yields_end = yields.len() as u32;
+    }
+    yields
 }
