@@ -96,6 +96,82 @@ fn learning(episodes: u64) {
         "  learner updates {}, policy versions {}",
         status["learner_steps"], status["policy_version"]
     );
+    let (split, best) = best_constant_split("network-a", &eval_seeds(&evals));
+    println!(
+        "  reference: the best constant split on the same evaluation seeds ({:.0} % of the controlled cycle to phase 1, every step) gives {best:+.1} %; DDPG reaches {:.0} % of that reduction",
+        split * 100.0,
+        100.0 * mean_d / best
+    );
+}
+
+/// The evaluation seeds that occur in a run's history.
+fn eval_seeds(evals: &[&learner::store::EpisodeRecord]) -> Vec<u64> {
+    let mut seeds: Vec<u64> = evals.iter().map(|r| r.seed).collect();
+    seeds.sort_unstable();
+    seeds.dedup();
+    seeds
+}
+
+/// Ceiling of non-adaptive control under the cycle-keeping phase
+/// adjustment: the same factors every episode step, searched over a grid of
+/// splits on a two-phase scenario. Returns (split, delay change in %).
+fn best_constant_split(scenario: &str, seeds: &[u64]) -> (f64, f64) {
+    use common::phase::PhaseLayout;
+    use worker::episode::{run_paired, Action, Controller, StepInput};
+
+    struct Constant {
+        factors: Vec<f64>,
+        durations: Vec<Vec<f64>>,
+    }
+    impl Controller for Constant {
+        fn begin_episode(&mut self, _seed: u64, _explore: bool) {}
+        fn act(&mut self, _input: &StepInput<'_>) -> Action {
+            Action {
+                values: self.factors.iter().map(|f| *f as f32).collect(),
+                durations: Some(self.durations.clone()),
+                policy_version: 0,
+            }
+        }
+    }
+
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenarios")
+        .join(scenario);
+    let sc = common::scenario::load(&dir).expect("built-in scenario");
+    let layout = PhaseLayout::from_scenario(&sc);
+    assert_eq!(layout.n_actions(), 2, "{scenario}: a two-phase scenario");
+    let mut best = (0.5, f64::INFINITY);
+    for i in 0..=40 {
+        let split = 0.3 + 0.01 * i as f64;
+        let factors = vec![split, 1.0 - split];
+        let mut c = Constant {
+            durations: layout.adjust(&factors),
+            factors,
+        };
+        let (mut agent, mut base) = (0.0, 0.0);
+        for &seed in seeds {
+            let mut a = worker::micro::MicroSim::new(&sc, seed).expect("engine");
+            let mut b = worker::micro::MicroSim::new(&sc, seed).expect("engine");
+            let o = run_paired(
+                &sc,
+                &layout,
+                &mut a,
+                &mut b,
+                &mut c,
+                seed,
+                false,
+                &mut |_| {},
+            )
+            .expect("episode");
+            agent += o.agent.mean_delay_s;
+            base += o.baseline.mean_delay_s;
+        }
+        let change = 100.0 * (agent / base - 1.0);
+        if change < best.1 {
+            best = (split, change);
+        }
+    }
+    best
 }
 
 fn episode_rate(episodes: u64) {

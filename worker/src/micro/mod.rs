@@ -1157,10 +1157,10 @@ impl MicroSim {
             b'y' | b'Y' if Krauss::brake_gap(veh.speed, veh.cf.decel, self.dt) <= dist => {
                 return true
             }
-            b'g' | b'm' | b'=' | b's' if link.yields_end > link.yields_start => {
-                if self.foe_comes(veh, link, dist) {
-                    return true;
-                }
+            b'g' | b'm' | b'=' | b's'
+                if link.yields_end > link.yields_start && self.foe_comes(veh, link, dist) =>
+            {
+                return true
             }
             _ => {}
         }
