@@ -119,6 +119,9 @@ struct Vehicle {
     depart: f64,
     /// SUMO's `timeLoss`: time lost driving below the vehicle's ideal speed.
     time_loss: f64,
+    /// `route_reach` of the current (normal) lane, kept from when the vehicle
+    /// came onto it: lane choice asks for it every step.
+    reach: f64,
     /// Accumulated wish to change lanes for speed: positive toward the
     /// left neighbour, negative toward the right (see `SPEED_GAIN_THRESHOLD`).
     speed_gain: f64,
@@ -808,19 +811,23 @@ impl MicroSim {
         };
         let info = &self.net.lanes[veh.lane as usize];
         let edge_lanes = &self.net.edge_lanes[info.edge as usize];
-        if std::env::var("NO_STRAT").is_err() {
-            if let Some(target) = self.wanted_lane(veh) {
-                // The route needs another lane soon: that comes first.
-                if self.gap_allows(veh, target) {
-                    self.move_to_lane(v, target);
-                    self.vehicles[v as usize].as_mut().expect("live").speed_gain = 0.0;
-                } else {
-                    self.ask_for_gap(v, target);
-                }
-                return;
+        if let Some(target) = self.wanted_lane(veh) {
+            // The route needs another lane soon: that comes first.
+            if self.gap_allows(veh, target) {
+                self.move_to_lane(v, target);
+                self.vehicles[v as usize].as_mut().expect("live").speed_gain = 0.0;
+            } else {
+                self.ask_for_gap(v, target);
             }
+            return;
         }
         let here = self.anticipated_speed(veh, veh.lane, veh.link);
+        if here >= self.lane_max(veh, veh.lane) - 1e-6 {
+            // Free to drive at its own limit: no lane does better.
+            let veh = self.vehicles[v as usize].as_mut().expect("live");
+            veh.speed_gain *= SPEED_GAIN_DECAY_PER_S.powf(self.dt);
+            return;
+        }
         let after = self.route_edge(veh, veh.route_idx + 2);
         // Whether the lane a link arrives on goes on toward the edge after next.
         let continues = |link: u32| {
@@ -886,7 +893,7 @@ impl MicroSim {
         let here = if veh.link == NONE {
             info.length
         } else {
-            self.route_reach(veh, veh.lane, veh.route_idx)
+            veh.reach
         };
         if veh.link != NONE && here - veh.pos >= STRATEGIC_DISTANCE {
             return None;
@@ -963,7 +970,10 @@ impl MicroSim {
         veh.lane = target;
         let veh = self.vehicles[v as usize].as_ref().expect("live");
         let link = self.choose_link(veh, target);
-        self.vehicles[v as usize].as_mut().expect("live").link = link;
+        let reach = self.route_reach(veh, target, veh.route_idx);
+        let veh = self.vehicles[v as usize].as_mut().expect("live");
+        veh.link = link;
+        veh.reach = reach;
     }
 
     /// Whether `veh` fits into `target` at its position: both the new leader
@@ -1480,7 +1490,10 @@ impl MicroSim {
                 veh.route_idx += 1;
                 let veh = self.vehicles[v as usize].as_ref().expect("live");
                 let new_link = self.choose_link(veh, next);
-                self.vehicles[v as usize].as_mut().expect("live").link = new_link;
+                let reach = self.route_reach(veh, next, veh.route_idx);
+                let veh = self.vehicles[v as usize].as_mut().expect("live");
+                veh.link = new_link;
+                veh.reach = reach;
             }
             let ni = &self.net.lanes[next as usize];
             for &d in &self.net.lane_dets[ni.dets_start as usize..ni.dets_end as usize] {
@@ -1654,8 +1667,10 @@ impl MicroSim {
             depart: now,
             time_loss: 0.0,
             speed_gain: 0.0,
+            reach: 0.0,
         };
         veh.link = self.choose_link(&veh, lane);
+        veh.reach = self.route_reach(&veh, lane, 0);
         let brutto = veh.brutto();
         let slot = match self.free_slots.pop() {
             Some(s) => {
