@@ -44,6 +44,9 @@ const STOP_LINE_REACHED: f64 = 1.0;
 
 /// Time margin (s) a vehicle at a minor link keeps to foe vehicles.
 const YIELD_HEADWAY: f64 = 1.0;
+/// Share of a link's way through the junction up to where it has crossed
+/// its foes' paths (the conflict points lie near the middle).
+const CONFLICT_SHARE: f64 = 0.5;
 
 /// Vehicles further than this from their lane's end (beyond their braking
 /// distance) ignore the junction ahead; it saves work on long lanes.
@@ -1094,11 +1097,13 @@ impl MicroSim {
             .map(|&l| self.net.lanes[l as usize].length)
             .sum();
         let own_arrive = dist / veh.speed.max(1.0);
-        // From a standstill at the line, crossing takes about sqrt(2 s / a).
+        // Time to the far side of the conflict area, about halfway through
+        // the junction; from a standstill at the line about sqrt(2 s / a).
+        let to_clear = CONFLICT_SHARE * own_via + veh.length;
         let own_cross = if veh.speed < 1.0 {
-            (2.0 * (own_via + veh.length) / veh.cf.accel).sqrt()
+            (2.0 * to_clear / veh.cf.accel).sqrt()
         } else {
-            (own_via + veh.length) / veh.speed
+            to_clear / veh.speed
         };
         let own_clear = own_arrive + own_cross;
         for &f in &self.net.yields[link.yields_start as usize..link.yields_end as usize] {
