@@ -4,7 +4,9 @@
 
 use std::path::{Path, PathBuf};
 
-use common::model::{DemandKind, Detector, EdgeFunction, FlowRate, Scenario};
+use common::model::{
+    DemandKind, DepartLane, DepartSpeed, Detector, EdgeFunction, FlowRate, Scenario,
+};
 use common::scenario::{expand_departures, generate_detectors, load};
 use common::sumo::additional::{read_detectors, write_detectors};
 use common::sumo::net::read_net;
@@ -371,6 +373,15 @@ fn routes_trips_and_flows() {
         "negative departPos counts from the lane end"
     );
     assert_eq!(d.vtypes[item("v1").vtype].id, "DEFAULT_VEHTYPE");
+    // Without departLane/departSpeed, SUMO 1.28's defaults (best_prob, avg).
+    assert_eq!(
+        (item("t0").depart_lane, item("t0").depart_speed),
+        (DepartLane::Best, DepartSpeed::Avg)
+    );
+    assert_eq!(
+        (item("v0").depart_lane, item("v0").depart_speed),
+        (DepartLane::Best, DepartSpeed::Max)
+    );
     let bus = &d.vtypes[item("t0").vtype];
     assert_eq!((bus.length, bus.accel), (12.0, 1.2), "SUMO's bus defaults");
     assert_eq!(

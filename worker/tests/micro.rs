@@ -494,6 +494,69 @@ fn minor_link_yields_to_its_foes() {
     );
 }
 
+#[test]
+fn avg_depart_speed_is_the_lanes_mean_speed() {
+    // SUMO's default `avg`: an empty lane lets a vehicle start at the
+    // limit; behind a standing queue it starts slow.
+    let (mut sc, _) = t_junction((0.0, 0.0, 0.0), 1);
+    for vt in &mut sc.demand.vtypes {
+        vt.sigma = 0.0;
+        vt.speed_dev = 0.0;
+    }
+    sc.demand.items[0].depart_speed = DepartSpeed::Avg;
+    sc.demand.items[0].depart_lane = DepartLane::Index(0);
+    let lane = sc.net.lane("in_0").unwrap();
+    let first = vec![Departure {
+        id: "main.0".into(),
+        depart: 1.0,
+        item: 0,
+    }];
+    let mut free = MicroSim::with_departures(&sc, 1, first).unwrap();
+    free.advance_to(2.5).unwrap();
+    let on = free.vehicles_on_lane(lane);
+    assert_eq!(on.len(), 1);
+    assert!(
+        on[0].2 > 13.0,
+        "empty lane: starts near 13.89 m/s, got {}",
+        on[0].2
+    );
+
+    // A queue held at red on lane 0: a later vehicle starts at their mean speed.
+    sc.net.tl_logics[0].phases = vec![Phase {
+        duration: 600.0,
+        state: "rrrG".into(),
+    }];
+    let deps: Vec<Departure> = (0..8)
+        .map(|k| Departure {
+            id: format!("main.{k}"),
+            depart: 1.0 + 4.0 * k as f64,
+            item: 0,
+        })
+        .chain(std::iter::once(Departure {
+            id: "main.late".into(),
+            depart: 200.0,
+            item: 0,
+        }))
+        .collect();
+    let mut queued = MicroSim::with_departures(&sc, 1, deps).unwrap();
+    queued.advance_to(199.5).unwrap();
+    assert!(
+        queued.vehicles_on_lane(lane).iter().all(|v| v.2 < 0.1),
+        "the queue stands"
+    );
+    queued.advance_to(200.75).unwrap();
+    let late = queued
+        .vehicles_on_lane(lane)
+        .into_iter()
+        .find(|v| v.0 == "main.late")
+        .expect("inserted behind the queue");
+    assert!(
+        late.2 < 2.0,
+        "behind a standing queue it starts slow: {}",
+        late.2
+    );
+}
+
 fn own_durations_every_step_change_nothing(sc: &Scenario, make: &dyn Fn() -> MicroSim) {
     let mut plain = make();
     let base = run(&mut plain, sc, |_, _| {}, false);
