@@ -20,8 +20,10 @@ use worker::sumo::find_sumo;
 
 type Error = Box<dyn std::error::Error>;
 
-/// Vehicle-seconds and standing seconds per lane id.
-type LaneTimes = HashMap<String, (f64, f64)>;
+/// Vehicle-seconds and standing seconds on one lane.
+type Times = (f64, f64);
+/// `Times` per lane id.
+type LaneTimes = HashMap<String, Times>;
 
 fn main() -> Result<(), Error> {
     let mut args = std::env::args().skip(1);
@@ -42,7 +44,7 @@ fn main() -> Result<(), Error> {
         "{}: seed {seed}; vehicle-seconds micro {mv:.0} / sumo {sv:.0}, standing micro {ms:.0} / sumo {ss:.0} (normal lanes only: SUMO's laneData leaves internal lanes out)",
         scenario.config.name
     );
-    let mut diffs: Vec<(&String, (f64, f64), (f64, f64))> = sumo
+    let mut diffs: Vec<(&String, Times, Times)> = sumo
         .keys()
         .chain(micro.keys())
         .filter(|l| !l.starts_with(':'))
@@ -71,7 +73,7 @@ fn main() -> Result<(), Error> {
 fn run_micro(scenario: &common::model::Scenario, seed: u64) -> Result<LaneTimes, Error> {
     let mut sim = MicroSim::new(scenario, seed)?;
     let dt = sim.step_length();
-    let mut times: Vec<(f64, f64)> = vec![(0.0, 0.0); scenario.net.lanes.len()];
+    let mut times: Vec<Times> = vec![(0.0, 0.0); scenario.net.lanes.len()];
     while !sim.finished() {
         sim.step();
         for (l, t) in times.iter_mut().enumerate() {
