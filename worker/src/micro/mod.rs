@@ -630,19 +630,18 @@ impl MicroSim {
         best
     }
 
-    /// `route_reach` for a vehicle about to be inserted on `lane`, the first
-    /// edge of the route `routes[route_start..route_start + route_len]`.
-    fn reach_from_start(&self, route_start: u32, route_len: u32, lane: u32) -> f64 {
-        let budget = self.net.lanes[lane as usize].length + ROUTE_LOOKAHEAD;
-        self.reach_on_route(route_start, route_len, lane, 0, budget)
-    }
-
     /// How far (m from `lane`'s start, at most `ROUTE_LOOKAHEAD` past its end)
     /// vehicle `v`, with route edge `idx` being `lane`'s edge, can drive
     /// along its route from `lane` without changing lanes.
     fn route_reach(&self, v: &Vehicle, lane: u32, idx: u32) -> f64 {
+        self.lane_reach(v.route_start, v.route_len, lane, idx)
+    }
+
+    /// `route_reach` for the route `routes[start..start + len]`, also for a
+    /// vehicle not yet inserted.
+    fn lane_reach(&self, start: u32, len: u32, lane: u32, idx: u32) -> f64 {
         let budget = self.net.lanes[lane as usize].length + ROUTE_LOOKAHEAD;
-        self.reach_on_route(v.route_start, v.route_len, lane, idx, budget)
+        self.reach_on_route(start, len, lane, idx, budget)
     }
 
     /// How far (m from `lane`'s start, at most `budget`) a vehicle whose
@@ -650,10 +649,8 @@ impl MicroSim {
     /// `lane` without changing lanes. The last route edge goes on forever.
     fn reach_on_route(&self, start: u32, len: u32, lane: u32, idx: u32, budget: f64) -> f64 {
         let info = &self.net.lanes[lane as usize];
-        if info.length >= budget {
-            return budget;
-        }
-        if idx + 1 >= len {
+        // Long enough, or the last route edge, which goes on forever.
+        if info.length >= budget || idx + 1 >= len {
             return budget;
         }
         let next = self.routes[(start + idx + 1) as usize];
@@ -668,12 +665,12 @@ impl MicroSim {
                 .map(|&l| self.net.lanes[l as usize].length)
                 .sum();
             let rest = budget - info.length - via;
-            let on = if rest <= 0.0 {
-                via + rest.max(0.0)
+            let beyond = if rest > 0.0 {
+                self.reach_on_route(start, len, link.to_lane, idx + 1, rest)
             } else {
-                via + self.reach_on_route(start, len, link.to_lane, idx + 1, rest)
+                0.0
             };
-            best = best.max(on);
+            best = best.max(via + beyond);
         }
         (info.length + best).min(budget)
     }
@@ -1140,7 +1137,8 @@ impl MicroSim {
     }
 
     /// Whether `link`'s signal lets a vehicle `dist` before its stop line go
-    /// (ignoring right of way): the foe test of `foe_comes`.
+    /// (ignoring right of way): red never, yellow only when it cannot stop
+    /// comfortably, SUMO's `s` (right turn on red) once stopped at the line.
     #[inline]
     fn signal_lets_go(&self, veh: &Vehicle, link: &Link, dist: f64) -> bool {
         match self.signal(link) {
@@ -1165,19 +1163,14 @@ impl MicroSim {
     #[inline]
     fn must_stop_at(&self, veh: &Vehicle, link: u32, dist: f64) -> bool {
         let link = &self.net.links[link as usize];
-        match self.signal(link) {
-            b'r' | b'u' => return true,
-            // Stop at the line first, then go (SUMO's `s`: right turn on red).
-            b's' if dist >= STOP_LINE_REACHED => return true,
-            b'y' | b'Y' if Krauss::brake_gap(veh.speed, veh.cf.decel, self.dt) <= dist => {
-                return true
-            }
-            b'g' | b'm' | b'=' | b's'
-                if link.yields_end > link.yields_start && self.foe_comes(veh, link, dist) =>
-            {
-                return true
-            }
-            _ => {}
+        if !self.signal_lets_go(veh, link, dist) {
+            return true;
+        }
+        if matches!(self.signal(link), b'g' | b'm' | b'=' | b's')
+            && link.yields_end > link.yields_start
+            && self.foe_comes(veh, link, dist)
+        {
+            return true;
         }
         // Don't enter a junction that cannot be left.
         let to = link.to_lane as usize;
@@ -1590,7 +1583,7 @@ impl MicroSim {
                     if !li.allows {
                         continue;
                     }
-                    let reach = self.reach_from_start(route_start, route_len, l);
+                    let reach = self.lane_reach(route_start, route_len, l, 0);
                     let key = (reach, room(l));
                     if best == NONE
                         || key.0 > best_key.0
@@ -1632,18 +1625,13 @@ impl MicroSim {
         let speed = match depart_speed {
             DepartSpeed::Zero => 0.0,
             DepartSpeed::Max => safe,
+            DepartSpeed::Avg if list.is_empty() => safe,
             DepartSpeed::Avg => {
-                let (sum, n) = list.iter().fold((0.0, 0usize), |(s, n), &x| {
-                    (
-                        s + self.vehicles[x as usize].as_ref().expect("live").speed,
-                        n + 1,
-                    )
-                });
-                if n == 0 {
-                    safe
-                } else {
-                    safe.min(sum / n as f64)
-                }
+                let sum: f64 = list
+                    .iter()
+                    .map(|&x| self.vehicles[x as usize].as_ref().expect("live").speed)
+                    .sum();
+                safe.min(sum / list.len() as f64)
             }
             DepartSpeed::Value(v) => {
                 if v > safe + 1e-9 {
