@@ -296,13 +296,7 @@ fn metrics_match_the_status_and_the_dashboard_draws_every_chart() {
         "the dashboard is self-contained"
     );
 
-    let Some(chromium) = chromium() else {
-        if in_ci() {
-            panic!("chromium is not installed (CI=true); run scripts/setup-chromium");
-        }
-        eprintln!(
-            "skipping the browser check: chromium is not installed (run scripts/setup-chromium)"
-        );
+    let Some(chromium) = chromium_or_skip() else {
         return;
     };
     // Five virtual seconds let the page's script poll and draw.

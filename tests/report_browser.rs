@@ -10,7 +10,7 @@ mod common;
 use std::path::Path;
 use std::process::{Command, Stdio};
 
-use common::{chromium, dump_dom, in_ci};
+use common::{chromium_or_skip, dump_dom};
 
 const FIGURES: [&str; 4] = ["reward", "delay_change", "gamma", "actor_grad_norm"];
 const EPISODES: usize = 6;
@@ -168,13 +168,7 @@ fn experiment_writes_every_file_and_every_figure_renders_in_chromium() {
         );
     }
 
-    let Some(chromium) = chromium() else {
-        if in_ci() {
-            panic!("chromium is not installed (CI=true); run scripts/setup-chromium");
-        }
-        eprintln!(
-            "skipping the browser check: chromium is not installed (run scripts/setup-chromium)"
-        );
+    let Some(chromium) = chromium_or_skip() else {
         return;
     };
 

@@ -190,6 +190,21 @@ pub fn chromium() -> Option<PathBuf> {
         .find(|p| p.is_file())
 }
 
+/// Chromium for a browser check, or `None` (with a note) to skip it where
+/// Chromium is missing; under CI a missing Chromium fails the test.
+pub fn chromium_or_skip() -> Option<PathBuf> {
+    let found = chromium();
+    if found.is_none() {
+        if in_ci() {
+            panic!("chromium is not installed (CI=true); run scripts/setup-chromium");
+        }
+        eprintln!(
+            "skipping the browser check: chromium is not installed (run scripts/setup-chromium)"
+        );
+    }
+    found
+}
+
 /// Under CI a missing tool fails the test instead of skipping it.
 pub fn in_ci() -> bool {
     std::env::var("CI").is_ok_and(|v| v == "true")
