@@ -209,7 +209,11 @@ mod tests {
             .zip(&y)
             .map(|(q, y)| 2.0 * (q - y) / (b * 6) as f32)
             .collect();
-        let (grads, _) = critic.backward(&tape, &dq, true, false);
+        // Through buffers left over from another step, as the learner
+        // reuses them: every entry must be overwritten.
+        let mut grads = crate::nets::zero_grads(&critic.params);
+        grads.iter_mut().flatten().for_each(|g| *g = 7.0);
+        critic.backward_into(&tape, &dq, Some(&mut grads), false);
 
         let dev = Device::Cpu;
         let c = CandleCritic::from_net(&critic, &dev).unwrap();
@@ -223,7 +227,7 @@ mod tests {
         }
         let loss = (q - yt).unwrap().sqr().unwrap().mean_all().unwrap();
         let want = grads_of(&loss, &c.vars).unwrap();
-        assert_close(&grads.unwrap(), &want, "critic");
+        assert_close(&grads, &want, "critic");
     }
 
     #[test]
@@ -239,8 +243,10 @@ mod tests {
         let pi = actor.forward(&s, b, Mode::Train);
         let q = critic.forward(&s, &pi.ratios, b);
         let n_q = (b * 6) as f32;
-        let (_, da) = critic.backward(&q, &vec![-1.0 / n_q; b * 6], false, true);
-        let grads = actor.backward(&pi, &da.unwrap());
+        let da = critic.backward_into(&q, &vec![-1.0 / n_q; b * 6], None, true);
+        let mut grads = crate::nets::zero_grads(&actor.params);
+        grads.iter_mut().flatten().for_each(|g| *g = -3.0);
+        actor.backward_into(&pi, &da.unwrap(), &mut grads);
 
         let st = Tensor::from_slice(&s, (b, 6), &dev).unwrap();
         let ratios = ca.forward(&st, true).unwrap();

@@ -12,7 +12,7 @@ use safetensors::tensor::{Dtype, TensorView};
 
 use crate::adam::{clip_factor, global_norm, Adam};
 use crate::config::DdpgConfig;
-use crate::nets::{ActorNet, CriticNet, Mode, Param};
+use crate::nets::{zero_grads, ActorNet, CriticNet, Mode, Param};
 use crate::replay::Batch;
 
 /// Why a DDPG operation failed.
@@ -62,6 +62,9 @@ pub struct Ddpg {
     adam_critic: Adam,
     /// Updates applied so far.
     updates: u64,
+    /// Gradient buffers reused by every update (contents are scratch).
+    actor_grads: Vec<Vec<f32>>,
+    critic_grads: Vec<Vec<f32>>,
 }
 
 fn sizes(params: &[Param]) -> Vec<usize> {
@@ -110,6 +113,8 @@ impl Ddpg {
             adam_critic: Adam::new(cfg.lr_critic, &sizes(&critic.params)),
             actor_target: actor.clone(),
             critic_target: critic.clone(),
+            actor_grads: zero_grads(&actor.params),
+            critic_grads: zero_grads(&critic.params),
             actor,
             critic,
             updates: 0,
@@ -176,12 +181,12 @@ impl Ddpg {
                 .zip(&y)
                 .map(|(q, y)| 2.0 * (q - y) / n_q)
                 .collect();
-        let (critic_grads, _) = self.critic.backward(&q, &dq, true, false);
-        let critic_grads = critic_grads.expect("parameter gradients requested");
-        let critic_grad_norm = global_norm(&critic_grads);
+        self.critic
+            .backward_into(&q, &dq, Some(&mut self.critic_grads), false);
+        let critic_grad_norm = global_norm(&self.critic_grads);
         self.adam_critic.step(
             self.critic.params.iter_mut().map(|p| &mut p.data[..]),
-            &critic_grads,
+            &self.critic_grads,
             clip_factor(critic_grad_norm, self.cfg.clip_norm),
         );
 
@@ -190,16 +195,16 @@ impl Ddpg {
         let pi = self.actor.forward(&batch.states, b, Mode::Train);
         let q_pi = self.critic.forward(&batch.states, &pi.ratios, b);
         let actor_loss = -q_pi.q.iter().sum::<f32>() / n_q;
-        let (_, d_action) = self
+        let d_action = self
             .critic
-            .backward(&q_pi, &vec![-1.0 / n_q; b * n_det], false, true);
-        let actor_grads = self
-            .actor
-            .backward(&pi, &d_action.expect("action gradient requested"));
-        let actor_grad_norm = global_norm(&actor_grads);
+            .backward_into(&q_pi, &vec![-1.0 / n_q; b * n_det], None, true)
+            .expect("action gradient requested");
+        self.actor
+            .backward_into(&pi, &d_action, &mut self.actor_grads);
+        let actor_grad_norm = global_norm(&self.actor_grads);
         self.adam_actor.step(
             self.actor.params.iter_mut().map(|p| &mut p.data[..]),
-            &actor_grads,
+            &self.actor_grads,
             clip_factor(actor_grad_norm, self.cfg.clip_norm),
         );
 

@@ -392,13 +392,23 @@ impl ActorNet {
     /// Gradients of every parameter, in `params` order, from the gradient of
     /// the loss with respect to the ratios.
     pub fn backward(&self, tape: &ActorTape, d_ratios: &[f32]) -> Vec<Vec<f32>> {
+        let mut grads = zero_grads(&self.params);
+        self.backward_into(tape, d_ratios, &mut grads);
+        grads
+    }
+
+    /// `backward` into caller-owned buffers, one per parameter and sized
+    /// like it (see `zero_grads`), whose contents it overwrites: a learner
+    /// reuses them across updates instead of allocating and zeroing half a
+    /// megabyte per step at Network C size.
+    pub fn backward_into(&self, tape: &ActorTape, d_ratios: &[f32], grads: &mut [Vec<f32>]) {
         let (batch, n_act) = (tape.batch, self.n_act);
         let adj = &self.adjustment;
-        let mut grads: Vec<Vec<f32>> = self
-            .params
-            .iter()
-            .map(|p| vec![0.0; p.data.len()])
-            .collect();
+        // Only batch normalisation's gradients accumulate; the dense layers'
+        // are written whole.
+        let bn = self.bn_index();
+        grads[bn].iter_mut().for_each(|v| *v = 0.0);
+        grads[bn + 1].iter_mut().for_each(|v| *v = 0.0);
 
         // Phase adjustment: ∂r_q/∂a_p = gain_q·(δ_pq/S − a_q/S²) within a group.
         let mut dz = vec![0.0f32; batch * n_act];
@@ -417,7 +427,6 @@ impl ActorNet {
             }
         }
 
-        let bn = self.bn_index();
         let (head, tail) = grads.split_at_mut(bn + 2);
         let (dw, db) = tail.split_at_mut(1);
         let d_bn_out = dense_backward(
@@ -475,8 +484,12 @@ impl ActorNet {
                 dx = n;
             }
         }
-        grads
     }
+}
+
+/// One zeroed gradient buffer per parameter, in `params` order.
+pub fn zero_grads(params: &[Param]) -> Vec<Vec<f32>> {
+    params.iter().map(|p| vec![0.0; p.data.len()]).collect()
 }
 
 /// Per-feature mean and biased variance of a `[batch, n]` array.
@@ -583,12 +596,20 @@ impl CriticNet {
         param_grads: bool,
         want_d_action: bool,
     ) -> (Option<Vec<Vec<f32>>>, Option<Vec<f32>>) {
-        let mut grads: Option<Vec<Vec<f32>>> = param_grads.then(|| {
-            self.params
-                .iter()
-                .map(|p| vec![0.0; p.data.len()])
-                .collect()
-        });
+        let mut grads = param_grads.then(|| zero_grads(&self.params));
+        let d_action = self.backward_into(tape, dq, grads.as_deref_mut(), want_d_action);
+        (grads, d_action)
+    }
+
+    /// `backward` into caller-owned parameter-gradient buffers (overwritten
+    /// whole; see `zero_grads`); returns dL/d(action) when asked.
+    pub fn backward_into(
+        &self,
+        tape: &CriticTape,
+        dq: &[f32],
+        mut grads: Option<&mut [Vec<f32>]>,
+        want_d_action: bool,
+    ) -> Option<Vec<f32>> {
         let mut d = dq.to_vec();
         let last = self.n_layers() - 1;
         let mut d_input = None;
@@ -608,12 +629,11 @@ impl CriticNet {
             }
         }
         let width = self.n_det + self.n_act;
-        let d_action = d_input.map(|d| {
+        d_input.map(|d| {
             d.chunks_exact(width)
                 .flat_map(|row| row[self.n_det..].iter().copied())
                 .collect()
-        });
-        (grads, d_action)
+        })
     }
 }
 
