@@ -146,10 +146,10 @@ fn leaky(h: &[f32], slope: f32) -> Vec<f32> {
 }
 
 fn leaky_backward(h: &[f32], dy: &mut [f32], slope: f32) {
+    // A select rather than a branch: the signs are random, so a branch
+    // mispredicts half the time, and the select vectorises.
     for (d, &v) in dy.iter_mut().zip(h) {
-        if v <= 0.0 {
-            *d *= slope;
-        }
+        *d *= if v > 0.0 { 1.0 } else { slope };
     }
 }
 
