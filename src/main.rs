@@ -27,7 +27,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Train on one machine: a learner plus N worker processes on loopback.
+    /// Train on one machine: a learner plus N worker processes on loopback
+    /// (300 episodes unless --episodes or --config says otherwise).
     Train(train::Args),
     /// Run a learner: replay buffer, networks, gamma schedule, gRPC server.
     Learner(serve::LearnerArgs),

@@ -27,8 +27,10 @@ pub struct Args {
     pub json: bool,
 }
 
-/// Default episode budget of `train`: a few minutes on a laptop.
-pub const DEFAULT_EPISODES: u64 = 100;
+/// Default episode budget of `train`: under a minute on a laptop, and long
+/// enough for DDPG on network-a to settle near the best constant split
+/// (−19.4 % delay over eight seeds at 300 episodes, about −15 % at 100).
+pub const DEFAULT_EPISODES: u64 = 300;
 
 /// A child process that is killed when dropped, so that an error or a
 /// Ctrl-C in `train` never leaves a learner or worker behind.
