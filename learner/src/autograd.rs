@@ -213,7 +213,7 @@ mod tests {
         // reuses them: every entry must be overwritten.
         let mut grads = crate::nets::zero_grads(&critic.params);
         grads.iter_mut().flatten().for_each(|g| *g = 7.0);
-        critic.backward_into(&tape, &dq, Some(&mut grads), false);
+        critic.backward(&tape, &dq, Some(&mut grads), false);
 
         let dev = Device::Cpu;
         let c = CandleCritic::from_net(&critic, &dev).unwrap();
@@ -243,10 +243,10 @@ mod tests {
         let pi = actor.forward(&s, b, Mode::Train);
         let q = critic.forward(&s, &pi.ratios, b);
         let n_q = (b * 6) as f32;
-        let da = critic.backward_into(&q, &vec![-1.0 / n_q; b * 6], None, true);
+        let da = critic.backward(&q, &vec![-1.0 / n_q; b * 6], None, true);
         let mut grads = crate::nets::zero_grads(&actor.params);
         grads.iter_mut().flatten().for_each(|g| *g = -3.0);
-        actor.backward_into(&pi, &da.unwrap(), &mut grads);
+        actor.backward(&pi, &da.unwrap(), &mut grads);
 
         let st = Tensor::from_slice(&s, (b, 6), &dev).unwrap();
         let ratios = ca.forward(&st, true).unwrap();
@@ -297,7 +297,8 @@ mod tests {
         for row in 0..b {
             d_ratios[row * n_act] = -1.0;
         }
-        let grads = actor.backward(&pi, &d_ratios);
+        let mut grads = crate::nets::zero_grads(&actor.params);
+        actor.backward(&pi, &d_ratios, &mut grads);
         let db = &grads[out_bias];
         assert!(db[0] < 0.0, "a descent step raises factor 0: {db:?}");
         assert_eq!(

@@ -182,7 +182,7 @@ impl Ddpg {
                 .map(|(q, y)| 2.0 * (q - y) / n_q)
                 .collect();
         self.critic
-            .backward_into(&q, &dq, Some(&mut self.critic_grads), false);
+            .backward(&q, &dq, Some(&mut self.critic_grads), false);
         let critic_grad_norm = global_norm(&self.critic_grads);
         self.adam_critic.step(
             self.critic.params.iter_mut().map(|p| &mut p.data[..]),
@@ -197,10 +197,9 @@ impl Ddpg {
         let actor_loss = -q_pi.q.iter().sum::<f32>() / n_q;
         let d_action = self
             .critic
-            .backward_into(&q_pi, &vec![-1.0 / n_q; b * n_det], None, true)
+            .backward(&q_pi, &vec![-1.0 / n_q; b * n_det], None, true)
             .expect("action gradient requested");
-        self.actor
-            .backward_into(&pi, &d_action, &mut self.actor_grads);
+        self.actor.backward(&pi, &d_action, &mut self.actor_grads);
         let actor_grad_norm = global_norm(&self.actor_grads);
         self.adam_actor.step(
             self.actor.params.iter_mut().map(|p| &mut p.data[..]),

@@ -390,18 +390,11 @@ impl ActorNet {
     }
 
     /// Gradients of every parameter, in `params` order, from the gradient of
-    /// the loss with respect to the ratios.
-    pub fn backward(&self, tape: &ActorTape, d_ratios: &[f32]) -> Vec<Vec<f32>> {
-        let mut grads = zero_grads(&self.params);
-        self.backward_into(tape, d_ratios, &mut grads);
-        grads
-    }
-
-    /// `backward` into caller-owned buffers, one per parameter and sized
-    /// like it (see `zero_grads`), whose contents it overwrites: a learner
-    /// reuses them across updates instead of allocating and zeroing half a
-    /// megabyte per step at Network C size.
-    pub fn backward_into(&self, tape: &ActorTape, d_ratios: &[f32], grads: &mut [Vec<f32>]) {
+    /// the loss with respect to the ratios, written into `grads`: one buffer
+    /// per parameter, sized like it (see `zero_grads`), whose contents are
+    /// overwritten, so a learner reuses them across updates instead of
+    /// allocating and zeroing half a megabyte per step at Network C size.
+    pub fn backward(&self, tape: &ActorTape, d_ratios: &[f32], grads: &mut [Vec<f32>]) {
         let (batch, n_act) = (tape.batch, self.n_act);
         let adj = &self.adjustment;
         // Only batch normalisation's gradients accumulate; the dense layers'
@@ -587,23 +580,10 @@ impl CriticNet {
         CriticTape { batch, xs, hs, q }
     }
 
-    /// Backward from dL/dQ. Returns the parameter gradients (when asked) and
-    /// dL/d(action), `[batch, n_act]`, which the actor update follows.
+    /// Backward from dL/dQ: the parameter gradients into `grads` when given
+    /// (buffers as for the actor, overwritten whole), and dL/d(action),
+    /// `[batch, n_act]`, which the actor update follows, when asked.
     pub fn backward(
-        &self,
-        tape: &CriticTape,
-        dq: &[f32],
-        param_grads: bool,
-        want_d_action: bool,
-    ) -> (Option<Vec<Vec<f32>>>, Option<Vec<f32>>) {
-        let mut grads = param_grads.then(|| zero_grads(&self.params));
-        let d_action = self.backward_into(tape, dq, grads.as_deref_mut(), want_d_action);
-        (grads, d_action)
-    }
-
-    /// `backward` into caller-owned parameter-gradient buffers (overwritten
-    /// whole; see `zero_grads`); returns dL/d(action) when asked.
-    pub fn backward_into(
         &self,
         tape: &CriticTape,
         dq: &[f32],
