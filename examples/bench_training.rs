@@ -102,6 +102,64 @@ fn learning(episodes: u64) {
         split * 100.0,
         100.0 * mean_d / best
     );
+    let bound = lookahead_bound("network-a", &eval_seeds(&evals), split);
+    println!(
+        "  upper bound: a clairvoyant controller (every episode step it forks the simulation, tries phase-1 shares from {:.0} to {:.0} % for that step followed by the constant split, and keeps the best) gives {bound:+.1} %; it sees the future randomness, so a controller that only reads the detectors can expect less",
+        (split - 0.15) * 100.0,
+        (split + 0.15) * 100.0
+    );
+}
+
+/// A clairvoyant reference for adapting within the hour: one-step
+/// look-ahead over the constant split `split`, with perfect knowledge of the
+/// future (each candidate is tried on a fork of the same run, random state
+/// included). Returns the delay change in % over `seeds` (ratio of sums, as
+/// for the constant split).
+fn lookahead_bound(scenario: &str, seeds: &[u64], split: f64) -> f64 {
+    use common::phase::PhaseLayout;
+    use worker::backend::Simulation;
+    use worker::micro::MicroSim;
+
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenarios")
+        .join(scenario);
+    let sc = common::scenario::load(&dir).expect("built-in scenario");
+    let layout = PhaseLayout::from_scenario(&sc);
+    let set = |sim: &mut MicroSim, share: f64| {
+        for (tl, d) in layout.tls.iter().zip(layout.adjust(&[share, 1.0 - share])) {
+            sim.set_phase_durations(tl.tl_index, &d).expect("durations");
+        }
+    };
+    let (end, step) = (sc.config.end, sc.config.episode_step);
+    let candidates: Vec<f64> = (-3..=3).map(|k| split + 0.05 * f64::from(k)).collect();
+    let (mut agent, mut base) = (0.0, 0.0);
+    for &seed in seeds {
+        let mut b = MicroSim::new(&sc, seed).expect("engine");
+        b.advance_to(end).expect("baseline run");
+        base += b.summary().expect("summary").mean_delay_s;
+        let mut sim = MicroSim::new(&sc, seed).expect("engine");
+        let mut t = sc.config.begin;
+        while t < end - 1e-9 {
+            let next = (t + step).min(end);
+            let mut best = (f64::INFINITY, split);
+            for &share in &candidates {
+                let mut fork = sim.clone();
+                set(&mut fork, share);
+                fork.advance_to(next).expect("fork step");
+                set(&mut fork, split);
+                fork.advance_to(end).expect("fork run");
+                let d = fork.summary().expect("summary").mean_delay_s;
+                if d < best.0 {
+                    best = (d, share);
+                }
+            }
+            set(&mut sim, best.1);
+            sim.advance_to(next).expect("step");
+            t = next;
+        }
+        agent += sim.summary().expect("summary").mean_delay_s;
+    }
+    100.0 * (agent / base - 1.0)
 }
 
 /// The evaluation seeds that occur in a run's history.
