@@ -102,12 +102,18 @@ fn learning(episodes: u64) {
         split * 100.0,
         100.0 * mean_d / best
     );
-    let bound = lookahead_bound("network-a", &eval_seeds(&evals), split);
+    let candidates = lookahead_shares(split);
+    let bound = lookahead_bound("network-a", &eval_seeds(&evals), split, &candidates);
     println!(
         "  upper bound: a clairvoyant controller (every episode step it forks the simulation, tries phase-1 shares from {:.0} to {:.0} % for that step followed by the constant split, and keeps the best) gives {bound:+.1} %; it sees the future randomness, so a controller that only reads the detectors can expect less",
-        (split - 0.15) * 100.0,
-        (split + 0.15) * 100.0
+        candidates[0] * 100.0,
+        candidates[candidates.len() - 1] * 100.0
     );
+}
+
+/// The phase-1 shares the look-ahead tries: `split` ± 15 points in steps of 5.
+fn lookahead_shares(split: f64) -> Vec<f64> {
+    (-3..=3).map(|k| split + 0.05 * f64::from(k)).collect()
 }
 
 /// A clairvoyant reference for adapting within the hour: one-step
@@ -115,23 +121,17 @@ fn learning(episodes: u64) {
 /// future (each candidate is tried on a fork of the same run, random state
 /// included). Returns the delay change in % over `seeds` (ratio of sums, as
 /// for the constant split).
-fn lookahead_bound(scenario: &str, seeds: &[u64], split: f64) -> f64 {
-    use common::phase::PhaseLayout;
+fn lookahead_bound(scenario: &str, seeds: &[u64], split: f64, candidates: &[f64]) -> f64 {
     use worker::backend::Simulation;
     use worker::micro::MicroSim;
 
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenarios")
-        .join(scenario);
-    let sc = common::scenario::load(&dir).expect("built-in scenario");
-    let layout = PhaseLayout::from_scenario(&sc);
+    let (sc, layout) = builtin(scenario);
     let set = |sim: &mut MicroSim, share: f64| {
         for (tl, d) in layout.tls.iter().zip(layout.adjust(&[share, 1.0 - share])) {
             sim.set_phase_durations(tl.tl_index, &d).expect("durations");
         }
     };
     let (end, step) = (sc.config.end, sc.config.episode_step);
-    let candidates: Vec<f64> = (-3..=3).map(|k| split + 0.05 * f64::from(k)).collect();
     let (mut agent, mut base) = (0.0, 0.0);
     for &seed in seeds {
         let mut b = MicroSim::new(&sc, seed).expect("engine");
@@ -142,7 +142,7 @@ fn lookahead_bound(scenario: &str, seeds: &[u64], split: f64) -> f64 {
         while t < end - 1e-9 {
             let next = (t + step).min(end);
             let mut best = (f64::INFINITY, split);
-            for &share in &candidates {
+            for &share in candidates {
                 let mut fork = sim.clone();
                 set(&mut fork, share);
                 fork.advance_to(next).expect("fork step");
@@ -162,6 +162,16 @@ fn lookahead_bound(scenario: &str, seeds: &[u64], split: f64) -> f64 {
     100.0 * (agent / base - 1.0)
 }
 
+/// A built-in scenario and its phase layout.
+fn builtin(scenario: &str) -> (common::model::Scenario, common::phase::PhaseLayout) {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenarios")
+        .join(scenario);
+    let sc = common::scenario::load(&dir).expect("built-in scenario");
+    let layout = common::phase::PhaseLayout::from_scenario(&sc);
+    (sc, layout)
+}
+
 /// The evaluation seeds that occur in a run's history.
 fn eval_seeds(evals: &[&learner::store::EpisodeRecord]) -> Vec<u64> {
     let mut seeds: Vec<u64> = evals.iter().map(|r| r.seed).collect();
@@ -174,7 +184,6 @@ fn eval_seeds(evals: &[&learner::store::EpisodeRecord]) -> Vec<u64> {
 /// adjustment: the same factors every episode step, searched over a grid of
 /// splits on a two-phase scenario. Returns (split, delay change in %).
 fn best_constant_split(scenario: &str, seeds: &[u64]) -> (f64, f64) {
-    use common::phase::PhaseLayout;
     use worker::episode::{run_paired, Action, Controller, StepInput};
 
     struct Constant {
@@ -192,11 +201,7 @@ fn best_constant_split(scenario: &str, seeds: &[u64]) -> (f64, f64) {
         }
     }
 
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenarios")
-        .join(scenario);
-    let sc = common::scenario::load(&dir).expect("built-in scenario");
-    let layout = PhaseLayout::from_scenario(&sc);
+    let (sc, layout) = builtin(scenario);
     assert_eq!(layout.n_actions(), 2, "{scenario}: a two-phase scenario");
     let mut best = (0.5, f64::INFINITY);
     for i in 0..=40 {
