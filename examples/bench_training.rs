@@ -96,19 +96,247 @@ fn learning(episodes: u64) {
         "  learner updates {}, policy versions {}",
         status["learner_steps"], status["policy_version"]
     );
-    let (split, best) = best_constant_split("network-a", &eval_seeds(&evals));
+    references("network-a", &dir, &eval_seeds(&evals), mean_d);
+}
+
+/// What DDPG's figure is to be read against, each measured here on the
+/// run's evaluation seeds and on fresh ones: the best constant split, the
+/// best linear feedback on the state that a search finds, the run's final
+/// policy, and a clairvoyant look-ahead.
+fn references(scenario: &str, dir: &Path, eval: &[u64], ddpg_last: f64) {
+    let (sc, layout) = builtin(scenario);
+    let fresh: Vec<u64> = (0..FRESH_SEEDS).map(|k| 5_000 + k).collect();
+    let (split, best) = best_constant_split(&sc, &layout, eval);
+    let constant_fresh = delay_change(
+        &sc,
+        &layout,
+        &mut Feedback::constant(&layout, split),
+        &fresh,
+    );
     println!(
-        "  reference: the best constant split on the same evaluation seeds ({:.0} % of the controlled cycle to phase 1, every step) gives {best:+.1} %; DDPG reaches {:.0} % of that reduction",
+        "  reference: the best constant split on the same evaluation seeds ({:.0} % of the controlled cycle to phase 1, every step) gives {best:+.1} % ({constant_fresh:+.1} % on {FRESH_SEEDS} fresh seeds); DDPG's last evaluations reach {:.0} % of that reduction",
         split * 100.0,
-        100.0 * mean_d / best
+        100.0 * ddpg_last / best
+    );
+    let search = Instant::now();
+    let (bias, weights) = linear_feedback(&sc, &layout, split);
+    let mut feedback = Feedback {
+        layout: &layout,
+        bias,
+        weights: &weights,
+    };
+    println!(
+        "  reference: the best linear feedback on the speed scores found by a cross-entropy search ({} episodes on other seeds, {:.0} s) gives {:+.1} % on the evaluation seeds and {:+.1} % on the fresh seeds",
+        CEM_ITERS * CEM_POP * CEM_SEEDS,
+        search.elapsed().as_secs_f64(),
+        delay_change(&sc, &layout, &mut feedback, eval),
+        delay_change(&sc, &layout, &mut feedback, &fresh),
+    );
+    let mut last = final_policy(dir, &sc, &layout);
+    println!(
+        "  DDPG's final policy (the target actor the workers held at the end, without noise) gives {:+.1} % on the evaluation seeds and {:+.1} % on the fresh seeds",
+        delay_change(&sc, &layout, &mut last, eval),
+        delay_change(&sc, &layout, &mut last, &fresh),
     );
     let candidates = lookahead_shares(split);
-    let bound = lookahead_bound("network-a", &eval_seeds(&evals), split, &candidates);
+    let bound = lookahead_bound(&sc, &layout, eval, split, &candidates);
     println!(
-        "  upper bound: a clairvoyant controller (every episode step it forks the simulation, tries phase-1 shares from {:.0} to {:.0} % for that step followed by the constant split, and keeps the best) gives {bound:+.1} %; it sees the future randomness, so a controller that only reads the detectors can expect less",
+        "  upper bound: a clairvoyant controller (every episode step it forks the simulation, tries phase-1 shares from {:.0} to {:.0} % for that step followed by the constant split, and keeps the best) gives {bound:+.1} % on the evaluation seeds; it sees the future randomness, so a controller that only reads the detectors can expect less",
         candidates[0] * 100.0,
         candidates[candidates.len() - 1] * 100.0
     );
+}
+
+/// Fresh seeds the references and the final policy are also measured on:
+/// three evaluation seeds leave a point or so of luck in every figure.
+const FRESH_SEEDS: u64 = 20;
+
+/// The cross-entropy search: iterations, candidates per iteration, seeds
+/// per candidate (new seeds every iteration, shared by its candidates).
+const CEM_ITERS: usize = 20;
+const CEM_POP: usize = 20;
+const CEM_SEEDS: usize = 8;
+/// Candidates whose mean and spread the next iteration samples from.
+const CEM_ELITE: usize = 5;
+
+/// A search for the best linear feedback on the state (see `Feedback`) by
+/// the cross-entropy method, started at the constant split `split`. Its
+/// seeds (from 100 on) are neither the evaluation seeds nor the fresh ones.
+/// Returns (bias, weights).
+fn linear_feedback(
+    sc: &common::model::Scenario,
+    layout: &common::phase::PhaseLayout,
+    split: f64,
+) -> (f64, Vec<f64>) {
+    use rand::{Rng, SeedableRng};
+
+    let n = 1 + sc.detectors.len();
+    let mut mean = vec![0.0; n];
+    mean[0] = split;
+    let mut spread = vec![0.15; n];
+    spread[0] = 0.03;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    for it in 0..CEM_ITERS {
+        let first = 100 + (it * CEM_SEEDS) as u64;
+        let seeds: Vec<u64> = (first..first + CEM_SEEDS as u64).collect();
+        let candidates: Vec<Vec<f64>> = (0..CEM_POP)
+            .map(|_| {
+                mean.iter()
+                    .zip(&spread)
+                    .map(|(m, s)| {
+                        // Box–Muller: one standard normal draw.
+                        let (u, v): (f64, f64) = (rng.gen::<f64>().max(1e-12), rng.gen());
+                        m + s * (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+                    })
+                    .collect()
+            })
+            .collect();
+        let seeds = &seeds;
+        let mut scored: Vec<(f64, &Vec<f64>)> = std::thread::scope(|s| {
+            let handles: Vec<_> = candidates
+                .chunks(CEM_POP.div_ceil(threads))
+                .map(|chunk| {
+                    s.spawn(move || {
+                        chunk
+                            .iter()
+                            .map(|c| {
+                                let mut f = Feedback {
+                                    layout,
+                                    bias: c[0],
+                                    weights: &c[1..],
+                                };
+                                (delay_change(sc, layout, &mut f, seeds), c)
+                            })
+                            .collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            handles
+                .into_iter()
+                .flat_map(|h| h.join().expect("search thread"))
+                .collect()
+        });
+        scored.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let elite = &scored[..CEM_ELITE];
+        for j in 0..n {
+            let m = elite.iter().map(|e| e.1[j]).sum::<f64>() / CEM_ELITE as f64;
+            let var = elite.iter().map(|e| (e.1[j] - m).powi(2)).sum::<f64>() / CEM_ELITE as f64;
+            mean[j] = m;
+            spread[j] = var.sqrt().max(0.005);
+        }
+    }
+    (mean[0], mean[1..].to_vec())
+}
+
+/// A controller of a two-phase scenario: every episode step phase 1 gets
+/// the share `bias + Σ_i weights_i · (score_i − 0.5)` of the controlled
+/// cycle, within the shares the actor's factor range [0.2, 3.0] can give.
+/// No weights: a constant split.
+struct Feedback<'a> {
+    layout: &'a common::phase::PhaseLayout,
+    bias: f64,
+    weights: &'a [f64],
+}
+
+impl<'a> Feedback<'a> {
+    fn constant(layout: &'a common::phase::PhaseLayout, split: f64) -> Feedback<'a> {
+        Feedback {
+            layout,
+            bias: split,
+            weights: &[],
+        }
+    }
+}
+
+impl worker::episode::Controller for Feedback<'_> {
+    fn begin_episode(&mut self, _seed: u64, _explore: bool) {}
+    fn act(&mut self, input: &worker::episode::StepInput<'_>) -> worker::episode::Action {
+        let lowest = 0.2 / (0.2 + 3.0);
+        let share = self
+            .weights
+            .iter()
+            .zip(input.state)
+            .map(|(w, s)| w * (f64::from(*s) - 0.5))
+            .sum::<f64>();
+        let share = (self.bias + share).clamp(lowest, 1.0 - lowest);
+        let factors = [share, 1.0 - share];
+        worker::episode::Action {
+            values: factors.iter().map(|f| *f as f32).collect(),
+            durations: Some(self.layout.adjust(&factors)),
+            policy_version: 0,
+        }
+    }
+}
+
+/// The run's final target actor, driven without noise as in an evaluation
+/// episode.
+fn final_policy(
+    dir: &Path,
+    sc: &common::model::Scenario,
+    layout: &common::phase::PhaseLayout,
+) -> impl worker::episode::Controller {
+    struct Final {
+        actor: common::actor::PolicyActor,
+        layout: common::phase::PhaseLayout,
+    }
+    impl worker::episode::Controller for Final {
+        fn begin_episode(&mut self, _seed: u64, _explore: bool) {}
+        fn act(&mut self, input: &worker::episode::StepInput<'_>) -> worker::episode::Action {
+            let values = self.actor.act(input.state, None);
+            let durations = common::actor::adjusted_durations(&self.layout, &values).ok();
+            worker::episode::Action {
+                values,
+                durations,
+                policy_version: 0,
+            }
+        }
+    }
+
+    let store = learner::store::Store::open(dir).expect("the run's state directory");
+    let ck = store
+        .load_checkpoint()
+        .expect("checkpoint")
+        .expect("a checkpoint");
+    let mut ddpg =
+        learner::ddpg::Ddpg::new(sc.detectors.len(), layout, &Default::default()).expect("DDPG");
+    ddpg.load_state(&ck.algo_state).expect("the run's networks");
+    let actor =
+        common::actor::PolicyActor::from_safetensors(&ddpg.actor_weights_safetensors(true), layout)
+            .expect("target actor");
+    Final {
+        actor,
+        layout: layout.clone(),
+    }
+}
+
+/// Delay change in % of the agent simulation driven by `controller` against
+/// the baseline over `seeds` (ratio of the summed mean delays).
+fn delay_change(
+    sc: &common::model::Scenario,
+    layout: &common::phase::PhaseLayout,
+    controller: &mut dyn worker::episode::Controller,
+    seeds: &[u64],
+) -> f64 {
+    let (mut agent, mut base) = (0.0, 0.0);
+    for &seed in seeds {
+        let mut a = worker::micro::MicroSim::new(sc, seed).expect("engine");
+        let mut b = worker::micro::MicroSim::new(sc, seed).expect("engine");
+        let o = worker::episode::run_paired(
+            sc,
+            layout,
+            &mut a,
+            &mut b,
+            controller,
+            seed,
+            false,
+            &mut |_| {},
+        )
+        .expect("episode");
+        agent += o.agent.mean_delay_s;
+        base += o.baseline.mean_delay_s;
+    }
+    100.0 * (agent / base - 1.0)
 }
 
 /// The phase-1 shares the look-ahead tries: `split` ± 15 points in steps of 5.
@@ -121,11 +349,16 @@ fn lookahead_shares(split: f64) -> Vec<f64> {
 /// future (each candidate is tried on a fork of the same run, random state
 /// included). Returns the delay change in % over `seeds` (ratio of sums, as
 /// for the constant split).
-fn lookahead_bound(scenario: &str, seeds: &[u64], split: f64, candidates: &[f64]) -> f64 {
+fn lookahead_bound(
+    sc: &common::model::Scenario,
+    layout: &common::phase::PhaseLayout,
+    seeds: &[u64],
+    split: f64,
+    candidates: &[f64],
+) -> f64 {
     use worker::backend::Simulation;
     use worker::micro::MicroSim;
 
-    let (sc, layout) = builtin(scenario);
     let set = |sim: &mut MicroSim, share: f64| {
         for (tl, d) in layout.tls.iter().zip(layout.adjust(&[share, 1.0 - share])) {
             sim.set_phase_durations(tl.tl_index, &d).expect("durations");
@@ -134,10 +367,10 @@ fn lookahead_bound(scenario: &str, seeds: &[u64], split: f64, candidates: &[f64]
     let (end, step) = (sc.config.end, sc.config.episode_step);
     let (mut agent, mut base) = (0.0, 0.0);
     for &seed in seeds {
-        let mut b = MicroSim::new(&sc, seed).expect("engine");
+        let mut b = MicroSim::new(sc, seed).expect("engine");
         b.advance_to(end).expect("baseline run");
         base += b.summary().expect("summary").mean_delay_s;
-        let mut sim = MicroSim::new(&sc, seed).expect("engine");
+        let mut sim = MicroSim::new(sc, seed).expect("engine");
         let mut t = sc.config.begin;
         while t < end - 1e-9 {
             let next = (t + step).min(end);
@@ -183,58 +416,25 @@ fn eval_seeds(evals: &[&learner::store::EpisodeRecord]) -> Vec<u64> {
 /// Ceiling of non-adaptive control under the cycle-keeping phase
 /// adjustment: the same factors every episode step, searched over a grid of
 /// splits on a two-phase scenario. Returns (split, delay change in %).
-fn best_constant_split(scenario: &str, seeds: &[u64]) -> (f64, f64) {
-    use worker::episode::{run_paired, Action, Controller, StepInput};
-
-    struct Constant {
-        factors: Vec<f64>,
-        durations: Vec<Vec<f64>>,
-    }
-    impl Controller for Constant {
-        fn begin_episode(&mut self, _seed: u64, _explore: bool) {}
-        fn act(&mut self, _input: &StepInput<'_>) -> Action {
-            Action {
-                values: self.factors.iter().map(|f| *f as f32).collect(),
-                durations: Some(self.durations.clone()),
-                policy_version: 0,
-            }
-        }
-    }
-
-    let (sc, layout) = builtin(scenario);
-    assert_eq!(layout.n_actions(), 2, "{scenario}: a two-phase scenario");
-    let mut best = (0.5, f64::INFINITY);
-    for i in 0..=40 {
-        let split = 0.3 + 0.01 * i as f64;
-        let factors = vec![split, 1.0 - split];
-        let mut c = Constant {
-            durations: layout.adjust(&factors),
-            factors,
-        };
-        let (mut agent, mut base) = (0.0, 0.0);
-        for &seed in seeds {
-            let mut a = worker::micro::MicroSim::new(&sc, seed).expect("engine");
-            let mut b = worker::micro::MicroSim::new(&sc, seed).expect("engine");
-            let o = run_paired(
-                &sc,
-                &layout,
-                &mut a,
-                &mut b,
-                &mut c,
-                seed,
-                false,
-                &mut |_| {},
-            )
-            .expect("episode");
-            agent += o.agent.mean_delay_s;
-            base += o.baseline.mean_delay_s;
-        }
-        let change = 100.0 * (agent / base - 1.0);
-        if change < best.1 {
-            best = (split, change);
-        }
-    }
-    best
+fn best_constant_split(
+    sc: &common::model::Scenario,
+    layout: &common::phase::PhaseLayout,
+    seeds: &[u64],
+) -> (f64, f64) {
+    assert_eq!(
+        layout.n_actions(),
+        2,
+        "{}: a two-phase scenario",
+        sc.dir.display()
+    );
+    (0..=40)
+        .map(|i| {
+            let split = 0.3 + 0.01 * f64::from(i);
+            let change = delay_change(sc, layout, &mut Feedback::constant(layout, split), seeds);
+            (split, change)
+        })
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .expect("splits")
 }
 
 fn episode_rate(episodes: u64) {
