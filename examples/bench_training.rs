@@ -1,6 +1,9 @@
-//! Training benchmarks: learning on network-a, episodes per second with 1
-//! and 2 workers, and transitions ingested per second over gRPC from several
-//! concurrent streams. Prints figures; asserts nothing about time.
+//! Training benchmarks: learning on network-a (a run on the defaults and a
+//! long run on examples/long-run.toml, read against references measured
+//! here: the best constant split, the best linear feedback a search finds,
+//! a clairvoyant look-ahead), episodes per second with 1 and 2 workers, and
+//! transitions ingested per second over gRPC from several concurrent
+//! streams. Prints figures; asserts nothing about time.
 //!
 //!   cargo build --release && cargo run --release --example bench_training [-- EPISODES | ingest]
 //!
@@ -23,16 +26,21 @@ mod support;
 
 use support::{greenwave, start_learner};
 
-fn train(scenario: &str, workers: usize, episodes: u64, dir: &Path) -> (f64, serde_json::Value) {
+fn train(
+    scenario: &str,
+    workers: usize,
+    episodes: u64,
+    config: Option<&Path>,
+    dir: &Path,
+) -> (f64, serde_json::Value) {
     let start = Instant::now();
-    let out = Command::new(greenwave())
-        .args([
-            "train",
-            "--scenario",
-            scenario,
-            "--workers",
-            &workers.to_string(),
-        ])
+    let mut cmd = Command::new(greenwave());
+    cmd.arg("train");
+    if let Some(c) = config {
+        cmd.arg("--config").arg(c);
+    }
+    let out = cmd
+        .args(["--scenario", scenario, "--workers", &workers.to_string()])
         .args(["--episodes", &episodes.to_string(), "--json", "--state-dir"])
         .arg(dir)
         .output()
@@ -48,13 +56,24 @@ fn train(scenario: &str, workers: usize, episodes: u64, dir: &Path) -> (f64, ser
     )
 }
 
-fn learning(episodes: u64) {
-    let tmp = tempfile::tempdir().unwrap();
-    let dir = tmp.path().join("learning");
-    let (wall, status) = train("network-a", 2, episodes, &dir);
-    let history = learner::store::read_history(&dir).expect("history");
+/// A learning run: where its state directory is, the evaluation seeds it
+/// used and the mean delay change of its last 10 evaluation episodes.
+struct Run {
+    label: String,
+    dir: std::path::PathBuf,
+    eval_seeds: Vec<u64>,
+    last_change: f64,
+}
+
+/// DDPG on network-a with 2 workers, on the defaults or `config`; prints
+/// when the evaluations first improved and where they ended.
+fn learning(label: &str, episodes: u64, config: Option<&Path>, dir: &Path) -> Run {
+    let (wall, status) = train("network-a", 2, episodes, config, dir);
+    let history = learner::store::read_history(dir).expect("history");
     let evals: Vec<_> = history.iter().filter(|r| !r.explore).collect();
-    println!("learning: DDPG on network-a, {episodes} episodes, 2 workers: {wall:.1} s wall");
+    println!(
+        "learning ({label}): DDPG on network-a, {episodes} episodes, 2 workers: {wall:.1} s wall"
+    );
     let first_good = evals
         .iter()
         .find(|r| r.avg_reward > 0.0 && r.delay_change_pct < 0.0);
@@ -74,6 +93,20 @@ fn learning(episodes: u64) {
                 r.episode_id, r.completed_at_s, r.delay_change_pct
             ),
             None => println!("  no evaluation reached {target} % lower delay"),
+        }
+    }
+    // Single evaluations reach a figure early by luck (three seeds, one
+    // episode each); the mean of 10 in a row says the policy holds it.
+    for target in [15.0, 20.0] {
+        match evals
+            .windows(10)
+            .find(|w| w.iter().map(|r| r.delay_change_pct).sum::<f64>() / 10.0 <= -target)
+        {
+            Some(w) => println!(
+                "  first 10 evaluations in a row averaging ≥ {target} % lower delay: up to episode {} after {:.1} s",
+                w[9].episode_id, w[9].completed_at_s
+            ),
+            None => println!("  no 10 evaluations in a row averaged {target} % lower delay"),
         }
     }
     let last: Vec<_> = evals.iter().rev().take(10).collect();
@@ -96,16 +129,27 @@ fn learning(episodes: u64) {
         "  learner updates {}, policy versions {}",
         status["learner_steps"], status["policy_version"]
     );
-    references("network-a", &dir, &eval_seeds(&evals), mean_d);
+    Run {
+        label: label.to_string(),
+        dir: dir.to_path_buf(),
+        eval_seeds: eval_seeds(&evals),
+        last_change: mean_d,
+    }
 }
 
 /// What DDPG's figure is to be read against, each measured here on the
 /// run's evaluation seeds and on fresh ones: the best constant split, the
 /// best linear feedback on the state that a search finds, the run's final
 /// policy, and a clairvoyant look-ahead.
-fn references(scenario: &str, dir: &Path, eval: &[u64], ddpg_last: f64) {
+fn references(scenario: &str, runs: &[Run]) {
     let (sc, layout) = builtin(scenario);
+    let eval = &runs[0].eval_seeds;
+    assert!(
+        runs.iter().all(|r| &r.eval_seeds == eval),
+        "the runs evaluated on different seeds"
+    );
     let fresh: Vec<u64> = (0..FRESH_SEEDS).map(|k| 5_000 + k).collect();
+    println!("references on the evaluation seeds {eval:?} and on {FRESH_SEEDS} fresh seeds:");
     let (split, best) = best_constant_split(&sc, &layout, eval);
     let constant_fresh = delay_change(
         &sc,
@@ -114,9 +158,8 @@ fn references(scenario: &str, dir: &Path, eval: &[u64], ddpg_last: f64) {
         &fresh,
     );
     println!(
-        "  reference: the best constant split on the same evaluation seeds ({:.0} % of the controlled cycle to phase 1, every step) gives {best:+.1} % ({constant_fresh:+.1} % on {FRESH_SEEDS} fresh seeds); DDPG's last evaluations reach {:.0} % of that reduction",
+        "  the best constant split on the evaluation seeds ({:.0} % of the controlled cycle to phase 1, every step): {best:+.1} % ({constant_fresh:+.1} % on the fresh seeds)",
         split * 100.0,
-        100.0 * ddpg_last / best
     );
     let search = Instant::now();
     let (bias, weights) = linear_feedback(&sc, &layout, split);
@@ -126,22 +169,27 @@ fn references(scenario: &str, dir: &Path, eval: &[u64], ddpg_last: f64) {
         weights: &weights,
     };
     println!(
-        "  reference: the best linear feedback on the speed scores found by a cross-entropy search ({} episodes on other seeds, {:.0} s) gives {:+.1} % on the evaluation seeds and {:+.1} % on the fresh seeds",
+        "  the best linear feedback on the speed scores found by a cross-entropy search ({} episodes on other seeds, {:.0} s): {:+.1} % on the evaluation seeds, {:+.1} % on the fresh seeds",
         CEM_ITERS * CEM_POP * CEM_SEEDS,
         search.elapsed().as_secs_f64(),
         delay_change(&sc, &layout, &mut feedback, eval),
         delay_change(&sc, &layout, &mut feedback, &fresh),
     );
-    let mut last = final_policy(dir, &sc, &layout);
-    println!(
-        "  DDPG's final policy (the target actor the workers held at the end, without noise) gives {:+.1} % on the evaluation seeds and {:+.1} % on the fresh seeds",
-        delay_change(&sc, &layout, &mut last, eval),
-        delay_change(&sc, &layout, &mut last, &fresh),
-    );
+    for run in runs {
+        let mut last = final_policy(&run.dir, &sc, &layout);
+        println!(
+            "  DDPG's final policy ({}; the target actor the workers held at the end, without noise): {:+.1} % on the evaluation seeds, {:+.1} % on the fresh seeds (its last 10 evaluations: {:+.1} %, {:.0} % of the constant split's reduction)",
+            run.label,
+            delay_change(&sc, &layout, &mut last, eval),
+            delay_change(&sc, &layout, &mut last, &fresh),
+            run.last_change,
+            100.0 * run.last_change / best
+        );
+    }
     let candidates = lookahead_shares(split);
     let bound = lookahead_bound(&sc, &layout, eval, split, &candidates);
     println!(
-        "  upper bound: a clairvoyant controller (every episode step it forks the simulation, tries phase-1 shares from {:.0} to {:.0} % for that step followed by the constant split, and keeps the best) gives {bound:+.1} % on the evaluation seeds; it sees the future randomness, so a controller that only reads the detectors can expect less",
+        "  upper bound: a clairvoyant controller (every episode step it forks the simulation, tries phase-1 shares from {:.0} to {:.0} % for that step followed by the constant split, and keeps the best): {bound:+.1} % on the evaluation seeds; it sees the future randomness, so a controller that only reads the detectors can expect less",
         candidates[0] * 100.0,
         candidates[candidates.len() - 1] * 100.0
     );
@@ -440,7 +488,13 @@ fn best_constant_split(
 fn episode_rate(episodes: u64) {
     for workers in [1, 2] {
         let tmp = tempfile::tempdir().unwrap();
-        let (wall, _) = train("network-a", workers, episodes, &tmp.path().join("rate"));
+        let (wall, _) = train(
+            "network-a",
+            workers,
+            episodes,
+            None,
+            &tmp.path().join("rate"),
+        );
         println!(
             "episodes/s on network-a with {workers} worker(s): {:.1} ({episodes} episodes in {wall:.1} s, learner start-up included)",
             episodes as f64 / wall
@@ -529,10 +583,31 @@ fn async_stream_batches(
     }))
 }
 
+/// Learner settings for long runs, shipped beside this program, and the
+/// episodes of the long run.
+const LONG_RUN_CONFIG: &str = "examples/long-run.toml";
+const LONG_RUN_EPISODES: u64 = 2000;
+
 fn main() {
     let arg = std::env::args().nth(1).unwrap_or_default();
     if arg != "ingest" {
-        learning(arg.parse().unwrap_or(300));
+        let tmp = tempfile::tempdir().unwrap();
+        let long = Path::new(env!("CARGO_MANIFEST_DIR")).join(LONG_RUN_CONFIG);
+        let runs = [
+            learning(
+                "defaults",
+                arg.parse().unwrap_or(300),
+                None,
+                &tmp.path().join("defaults"),
+            ),
+            learning(
+                LONG_RUN_CONFIG,
+                LONG_RUN_EPISODES,
+                Some(&long),
+                &tmp.path().join("long"),
+            ),
+        ];
+        references("network-a", &runs);
         episode_rate(100);
     }
     for streams in [1, 4, 8] {
