@@ -520,3 +520,29 @@ fn train_loop(shared: &Shared, mut algo: Box<dyn Algorithm>, cfg: &LearnerConfig
 pub fn default_state_dir(scenario: &str, algo: &str) -> PathBuf {
     PathBuf::from("greenwave-runs").join(format!("{}-{algo}", scenario.replace('/', "-")))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The long-run settings shipped in examples/ load through the same path
+    /// as `--config` and change only what they say: gamma held at 0.5 after
+    /// a myopic start.
+    #[test]
+    fn shipped_long_run_config_holds_gamma_at_half() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/long-run.toml");
+        let cfg = LearnerConfig::from_toml_file(&path).unwrap();
+        let g = &cfg.ddpg.gamma;
+        assert_eq!(g.gamma(0), 0.0);
+        assert!((g.gamma(10) - 0.25).abs() < 1e-12);
+        assert_eq!(g.gamma(20), 0.5);
+        assert_eq!(g.gamma(2000), 0.5);
+        let defaults = LearnerConfig::default();
+        let ddpg = crate::config::DdpgConfig {
+            gamma: defaults.ddpg.gamma.clone(),
+            ..cfg.ddpg.clone()
+        };
+        assert_eq!(ddpg, defaults.ddpg);
+        assert_eq!(cfg.episodes, defaults.episodes);
+    }
+}
