@@ -7,6 +7,9 @@
 //!
 //!   cargo build --release && cargo run --release --example bench_training [-- EPISODES | ingest]
 //!
+//! EPISODES sets the length of the run on the defaults (300); `ingest` runs
+//! only the ingest figures.
+//!
 //! Uses the `greenwave` binary next to this program (target/release).
 //! `GW_INGEST_CONFIG=FILE` passes a learner TOML to the ingest runs (e.g.
 //! `max_updates_per_transition = 0.0` to measure ingest without training).
@@ -61,6 +64,7 @@ fn train(
 struct Run {
     label: String,
     dir: std::path::PathBuf,
+    config: Option<std::path::PathBuf>,
     eval_seeds: Vec<u64>,
     last_change: f64,
 }
@@ -132,6 +136,7 @@ fn learning(label: &str, episodes: u64, config: Option<&Path>, dir: &Path) -> Ru
     Run {
         label: label.to_string(),
         dir: dir.to_path_buf(),
+        config: config.map(Path::to_path_buf),
         eval_seeds: eval_seeds(&evals),
         last_change: mean_d,
     }
@@ -176,7 +181,7 @@ fn references(scenario: &str, runs: &[Run]) {
         delay_change(&sc, &layout, &mut feedback, &fresh),
     );
     for run in runs {
-        let mut last = final_policy(&run.dir, &sc, &layout);
+        let mut last = final_policy(run, &sc, &layout);
         println!(
             "  DDPG's final policy ({}; the target actor the workers held at the end, without noise): {:+.1} % on the evaluation seeds, {:+.1} % on the fresh seeds (its last 10 evaluations: {:+.1} %, {:.0} % of the constant split's reduction)",
             run.label,
@@ -320,7 +325,7 @@ impl worker::episode::Controller for Feedback<'_> {
 /// The run's final target actor, driven without noise as in an evaluation
 /// episode.
 fn final_policy(
-    dir: &Path,
+    run: &Run,
     sc: &common::model::Scenario,
     layout: &common::phase::PhaseLayout,
 ) -> impl worker::episode::Controller {
@@ -341,13 +346,18 @@ fn final_policy(
         }
     }
 
-    let store = learner::store::Store::open(dir).expect("the run's state directory");
+    // The networks' shapes come from the run's settings.
+    let settings = match &run.config {
+        Some(p) => learner::run::LearnerConfig::from_toml_file(p).expect("the run's settings"),
+        None => learner::run::LearnerConfig::default(),
+    };
+    let store = learner::store::Store::open(&run.dir).expect("the run's state directory");
     let ck = store
         .load_checkpoint()
         .expect("checkpoint")
         .expect("a checkpoint");
     let mut ddpg =
-        learner::ddpg::Ddpg::new(sc.detectors.len(), layout, &Default::default()).expect("DDPG");
+        learner::ddpg::Ddpg::new(sc.detectors.len(), layout, &settings.ddpg).expect("DDPG");
     ddpg.load_state(&ck.algo_state).expect("the run's networks");
     let actor =
         common::actor::PolicyActor::from_safetensors(&ddpg.actor_weights_safetensors(true), layout)
