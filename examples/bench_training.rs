@@ -64,7 +64,6 @@ fn train(
 struct Run {
     label: String,
     dir: std::path::PathBuf,
-    config: Option<std::path::PathBuf>,
     eval_seeds: Vec<u64>,
     last_change: f64,
 }
@@ -136,7 +135,6 @@ fn learning(label: &str, episodes: u64, config: Option<&Path>, dir: &Path) -> Ru
     Run {
         label: label.to_string(),
         dir: dir.to_path_buf(),
-        config: config.map(Path::to_path_buf),
         eval_seeds: eval_seeds(&evals),
         last_change: mean_d,
     }
@@ -181,7 +179,7 @@ fn references(scenario: &str, runs: &[Run]) {
         delay_change(&sc, &layout, &mut feedback, &fresh),
     );
     for run in runs {
-        let mut last = final_policy(run, &sc, &layout);
+        let mut last = final_policy(&run.dir, &sc, &layout);
         println!(
             "  DDPG's final policy ({}; the target actor the workers held at the end, without noise): {:+.1} % on the evaluation seeds, {:+.1} % on the fresh seeds (its last 10 evaluations: {:+.1} %, {:.0} % of the constant split's reduction)",
             run.label,
@@ -305,7 +303,8 @@ impl<'a> Feedback<'a> {
 impl worker::episode::Controller for Feedback<'_> {
     fn begin_episode(&mut self, _seed: u64, _explore: bool) {}
     fn act(&mut self, input: &worker::episode::StepInput<'_>) -> worker::episode::Action {
-        let lowest = 0.2 / (0.2 + 3.0);
+        use common::actor::{FACTOR_MAX, FACTOR_MIN};
+        let lowest = f64::from(FACTOR_MIN / (FACTOR_MIN + FACTOR_MAX));
         let share = self
             .weights
             .iter()
@@ -322,50 +321,29 @@ impl worker::episode::Controller for Feedback<'_> {
     }
 }
 
-/// The run's final target actor, driven without noise as in an evaluation
-/// episode.
+/// The run's final policy (the target actor at its last checkpoint) in the
+/// worker's own controller, without noise as in an evaluation episode. The
+/// networks are rebuilt from the settings the learner recorded.
 fn final_policy(
-    run: &Run,
+    dir: &Path,
     sc: &common::model::Scenario,
     layout: &common::phase::PhaseLayout,
-) -> impl worker::episode::Controller {
-    struct Final {
-        actor: common::actor::PolicyActor,
-        layout: common::phase::PhaseLayout,
-    }
-    impl worker::episode::Controller for Final {
-        fn begin_episode(&mut self, _seed: u64, _explore: bool) {}
-        fn act(&mut self, input: &worker::episode::StepInput<'_>) -> worker::episode::Action {
-            let values = self.actor.act(input.state, None);
-            let durations = common::actor::adjusted_durations(&self.layout, &values).ok();
-            worker::episode::Action {
-                values,
-                durations,
-                policy_version: 0,
-            }
-        }
-    }
-
-    // The networks' shapes come from the run's settings.
-    let settings = match &run.config {
-        Some(p) => learner::run::LearnerConfig::from_toml_file(p).expect("the run's settings"),
-        None => learner::run::LearnerConfig::default(),
-    };
-    let store = learner::store::Store::open(&run.dir).expect("the run's state directory");
+) -> worker::policy::PolicyController {
+    let store = learner::store::Store::open(dir).expect("the run's state directory");
+    let settings: learner::run::LearnerConfig = store
+        .learner_config()
+        .expect("the run's settings")
+        .unwrap_or_default();
+    let mut algo = learner::run::make_algorithm(&settings, sc, layout).expect("the algorithm");
     let ck = store
         .load_checkpoint()
         .expect("checkpoint")
         .expect("a checkpoint");
-    let mut ddpg =
-        learner::ddpg::Ddpg::new(sc.detectors.len(), layout, &settings.ddpg).expect("DDPG");
-    ddpg.load_state(&ck.algo_state).expect("the run's networks");
-    let actor =
-        common::actor::PolicyActor::from_safetensors(&ddpg.actor_weights_safetensors(true), layout)
-            .expect("target actor");
-    Final {
-        actor,
-        layout: layout.clone(),
-    }
+    algo.load_state(&ck.algo_state).expect("the run's networks");
+    let bytes = algo.policy_bytes().expect("policy bytes");
+    let policy = worker::policy::decode(&settings.algo, ck.counters.policy_version, &bytes, layout)
+        .expect("the final policy");
+    worker::policy::PolicyController::fixed_policy(layout.clone(), policy)
 }
 
 /// Delay change in % of the agent simulation driven by `controller` against
