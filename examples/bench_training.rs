@@ -188,6 +188,16 @@ fn references(scenario: &str, runs: &[Run]) {
             run.last_change,
             100.0 * run.last_change / best
         );
+        if let Some((mut kept, info)) = best_policy(&run.dir, &layout) {
+            println!(
+                "  DDPG's best policy ({}; the one the learner kept when 10 evaluations in a row averaged {:+.1} %, by episode {}): {:+.1} % on the evaluation seeds, {:+.1} % on the fresh seeds",
+                run.label,
+                info.delay_change_pct,
+                info.at_episode,
+                delay_change(&sc, &layout, &mut kept, eval),
+                delay_change(&sc, &layout, &mut kept, &fresh),
+            );
+        }
     }
     let candidates = lookahead_shares(split);
     let bound = lookahead_bound(&sc, &layout, eval, split, &candidates);
@@ -344,6 +354,23 @@ fn final_policy(
     let policy = worker::policy::decode(&settings.algo, ck.counters.policy_version, &bytes, layout)
         .expect("the final policy");
     worker::policy::PolicyController::fixed_policy(layout.clone(), policy)
+}
+
+/// The policy the learner kept for the run's best 10 evaluations in a row,
+/// in the worker's own controller without noise.
+fn best_policy(
+    dir: &Path,
+    layout: &common::phase::PhaseLayout,
+) -> Option<(worker::policy::PolicyController, learner::store::BestInfo)> {
+    let store = learner::store::Store::open(dir).expect("the run's state directory");
+    let best = store.load_best_policy().expect("the best policy record")?;
+    let algo = store.identity().expect("identity").expect("a run").algo;
+    let policy = worker::policy::decode(&algo, best.info.policy_version, &best.bytes, layout)
+        .expect("the best policy");
+    Some((
+        worker::policy::PolicyController::fixed_policy(layout.clone(), policy),
+        best.info,
+    ))
 }
 
 /// Delay change in % of the agent simulation driven by `controller` against

@@ -24,6 +24,10 @@ pub struct Args {
     /// The scenario the run trained on (default: the name the run recorded).
     #[arg(long)]
     pub scenario: Option<String>,
+    /// Export the policy the learner kept for the run's best stretch of
+    /// evaluations instead of the last checkpoint's.
+    #[arg(long)]
+    pub best: bool,
 }
 
 /// One input of the actor.
@@ -111,7 +115,7 @@ pub fn describe(scenario: &Scenario) -> (Vec<Input>, Vec<Output>) {
 }
 
 /// Writes the weights and the sidecar; returns the sidecar's path.
-pub fn export(state_dir: &Path, out: &Path, scenario: Option<&str>) -> Result<PathBuf> {
+pub fn export(state_dir: &Path, out: &Path, scenario: Option<&str>, best: bool) -> Result<PathBuf> {
     let id = trained::identity(state_dir)?;
     if id.algo != "ddpg" {
         bail!(
@@ -124,7 +128,11 @@ pub fn export(state_dir: &Path, out: &Path, scenario: Option<&str>) -> Result<Pa
     let dir = crate::catalog::resolve(spec)?;
     let scenario =
         common::scenario::load(&dir).with_context(|| format!("loading scenario '{spec}'"))?;
-    let run = trained::load(state_dir, &scenario)?;
+    let run = if best {
+        trained::load_best(state_dir, &scenario)?.0
+    } else {
+        trained::load(state_dir, &scenario)?
+    };
     let sidecar = sidecar_path(out);
     if sidecar == out {
         bail!(
@@ -191,7 +199,12 @@ pub fn export(state_dir: &Path, out: &Path, scenario: Option<&str>) -> Result<Pa
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let sidecar = export(&args.state_dir, &args.out, args.scenario.as_deref())?;
+    let sidecar = export(
+        &args.state_dir,
+        &args.out,
+        args.scenario.as_deref(),
+        args.best,
+    )?;
     println!(
         "wrote {} (actor weights) and {} (inputs and outputs)",
         args.out.display(),
@@ -204,7 +217,7 @@ pub fn run(args: Args) -> Result<()> {
 mod tests {
     use super::*;
     use learner::run::LearnerConfig;
-    use learner::store::{Checkpoint, Counters, RunIdentity, Store};
+    use learner::store::{BestInfo, BestPolicy, Checkpoint, Counters, RunIdentity, Store};
 
     #[test]
     fn exported_actor_loads_back_and_acts_the_same() {
@@ -235,7 +248,7 @@ mod tests {
                 .unwrap();
         }
         let out = dir.path().join("out/actor.safetensors");
-        let sidecar = export(dir.path(), &out, None).unwrap();
+        let sidecar = export(dir.path(), &out, None, false).unwrap();
         assert_eq!(sidecar, dir.path().join("out/actor.json"));
         let exported =
             actor::PolicyActor::from_safetensors(&std::fs::read(&out).unwrap(), &layout).unwrap();
@@ -263,7 +276,49 @@ mod tests {
         );
         assert_eq!(meta.weights, "actor.safetensors");
         // An --out ending in .json would be overwritten by its own sidecar.
-        let e = export(dir.path(), &dir.path().join("x.json"), None).unwrap_err();
+        let e = export(dir.path(), &dir.path().join("x.json"), None, false).unwrap_err();
         assert!(format!("{e:#}").contains("overwrite"), "{e:#}");
+
+        // --best: none kept yet is an error that says why.
+        let best_out = dir.path().join("best/actor.safetensors");
+        let e = export(dir.path(), &best_out, None, true).unwrap_err();
+        assert!(
+            format!("{e:#}").contains("no best policy kept yet"),
+            "{e:#}"
+        );
+        // Once the learner kept one (here: the same actor with one output bias
+        // halved or doubled), --best writes exactly those bytes, with its
+        // version and updates, and the default stays the checkpoint's.
+        let mut best_bytes = algo.policy_bytes().unwrap();
+        *best_bytes.last_mut().unwrap() ^= 1;
+        actor::PolicyActor::from_safetensors(&best_bytes, &layout).expect("still a valid actor");
+        {
+            let store = Store::open(dir.path()).unwrap();
+            store
+                .save_best_policy(&BestPolicy {
+                    info: BestInfo {
+                        policy_version: 5,
+                        at_episode: 60,
+                        learner_steps: 4000,
+                        delay_change_pct: -21.0,
+                        avg_reward: 0.002,
+                    },
+                    bytes: best_bytes.clone(),
+                })
+                .unwrap();
+            store.flush().unwrap();
+        }
+        let sidecar = export(dir.path(), &best_out, None, true).unwrap();
+        assert!(
+            std::fs::read(&best_out).unwrap() == best_bytes,
+            "--best writes the kept bytes"
+        );
+        let meta: Sidecar = serde_json::from_slice(&std::fs::read(&sidecar).unwrap()).unwrap();
+        assert_eq!((meta.policy_version, meta.learner_steps), (5, 4000));
+        export(dir.path(), &out, None, false).unwrap();
+        assert!(
+            std::fs::read(&out).unwrap() != best_bytes,
+            "without --best the checkpoint's actor, not the kept one"
+        );
     }
 }

@@ -35,6 +35,9 @@ pub enum Controller {
     /// The trained policy of a learner's state directory, without
     /// exploration, against a baseline on the scenario's own timings.
     Policy(PathBuf),
+    /// The same with the policy the learner kept for the run's best
+    /// stretch of evaluations.
+    PolicyBest(PathBuf),
 }
 
 impl std::str::FromStr for Controller {
@@ -43,9 +46,12 @@ impl std::str::FromStr for Controller {
         match s {
             "fixed" => Ok(Controller::Fixed),
             "random" => Ok(Controller::Random),
-            _ => match s.strip_prefix("policy:") {
-                Some(dir) if !dir.is_empty() => Ok(Controller::Policy(PathBuf::from(dir))),
-                _ => Err(format!("'{s}': expected fixed, random or policy:STATE_DIR")),
+            _ => match (s.strip_prefix("policy:"), s.strip_prefix("policy-best:")) {
+                (Some(dir), _) if !dir.is_empty() => Ok(Controller::Policy(PathBuf::from(dir))),
+                (_, Some(dir)) if !dir.is_empty() => Ok(Controller::PolicyBest(PathBuf::from(dir))),
+                _ => Err(format!(
+                    "'{s}': expected fixed, random, policy:STATE_DIR or policy-best:STATE_DIR"
+                )),
             },
         }
     }
@@ -59,8 +65,9 @@ pub struct Args {
     /// Simulation backend.
     #[arg(long, value_enum, default_value = "micro")]
     pub backend: Backend,
-    /// Who sets the phase durations: fixed, random, or policy:STATE_DIR (a
-    /// trained run's policy, reported against the scenario's own timings).
+    /// Who sets the phase durations: fixed, random, policy:STATE_DIR (a
+    /// trained run's policy, reported against the scenario's own timings) or
+    /// policy-best:STATE_DIR (the policy it kept for its best evaluations).
     #[arg(long, default_value = "fixed")]
     pub controller: Controller,
     /// Random seed (flows, drivers, the random controller).
@@ -118,8 +125,10 @@ pub fn run(args: Args) -> Result<()> {
     let dir = crate::catalog::resolve(&args.scenario)?;
     let scenario = common::scenario::load(&dir)
         .with_context(|| format!("loading scenario '{}'", args.scenario))?;
-    if let Controller::Policy(state_dir) = &args.controller {
-        return run_policy(&args, &scenario, state_dir);
+    match &args.controller {
+        Controller::Policy(state_dir) => return run_policy(&args, &scenario, state_dir, false),
+        Controller::PolicyBest(state_dir) => return run_policy(&args, &scenario, state_dir, true),
+        Controller::Fixed | Controller::Random => {}
     }
     let report = run_once(&scenario, args.backend, &args.controller, args.seed)?;
     if args.json {
@@ -179,6 +188,7 @@ pub(crate) fn run_once(
             Controller::Fixed => "fixed",
             Controller::Random => "random",
             Controller::Policy(_) => "policy",
+            Controller::PolicyBest(_) => "policy-best",
         },
         seed,
         step_s: scenario.config.step_length,
@@ -290,8 +300,12 @@ struct PolicyReport {
 
 /// Runs a trained policy (no exploration) in the agent simulation and the
 /// scenario's own timings in the baseline simulation, same seed.
-fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path) -> Result<()> {
-    let trained = crate::trained::load(state_dir, scenario)?;
+fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) -> Result<()> {
+    let trained = if best {
+        crate::trained::load_best(state_dir, scenario)?.0
+    } else {
+        crate::trained::load(state_dir, scenario)?
+    };
     let layout = PhaseLayout::from_scenario(scenario);
     let policy = worker::policy::decode(
         &trained.identity.algo,
@@ -320,7 +334,11 @@ fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path) -> Result<()> 
             Backend::Micro => "micro",
             Backend::Sumo => "sumo",
         },
-        controller: format!("policy:{}", state_dir.display()),
+        controller: format!(
+            "{}:{}",
+            if best { "policy-best" } else { "policy" },
+            state_dir.display()
+        ),
         algo: trained.identity.algo.clone(),
         policy_version: trained.policy_version,
         seed: args.seed,

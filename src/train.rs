@@ -281,6 +281,15 @@ fn print_summary(s: &proto::Status, state_dir: &Path) -> Result<()> {
         "last evaluations (no noise, fixed seeds): average reward {:+.4}, mean delay change {:+.1} % vs the fixed timings",
         s.recent_avg_reward, s.recent_delay_change_pct
     );
+    if s.best_policy_version > 0 {
+        println!(
+            "best stretch of evaluations: mean delay change {:+.1} % by episode {}; its policy v{} is kept (--controller policy-best:{})",
+            s.best_delay_change_pct,
+            s.best_at_episode,
+            s.best_policy_version,
+            state_dir.display()
+        );
+    }
     println!(
         "transitions {} received, {} rejected; gamma now {:.3}",
         s.transitions_received, s.transitions_rejected, s.gamma

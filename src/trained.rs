@@ -1,7 +1,8 @@
 //! A trained policy read back from a learner's state directory: the run's
 //! identity and configuration, the algorithm rebuilt from its last
-//! checkpoint, and the policy bytes the workers would receive. Used by
-//! `greenwave simulate --controller policy:DIR` and `greenwave export`.
+//! checkpoint, and the policy bytes the workers would receive; or the best
+//! policy the learner kept (`load_best`). Used by `greenwave simulate
+//! --controller policy:DIR` / `policy-best:DIR` and `greenwave export`.
 //!
 //! sled allows one process per directory, so this works while no learner
 //! runs on it.
@@ -12,7 +13,7 @@ use anyhow::{bail, Context, Result};
 use common::model::Scenario;
 use common::phase::PhaseLayout;
 use learner::run::LearnerConfig;
-use learner::store::{RunIdentity, Store};
+use learner::store::{BestInfo, RunIdentity, Store};
 
 pub struct Trained {
     pub identity: RunIdentity,
@@ -111,4 +112,34 @@ pub fn load(dir: &Path, scenario: &Scenario) -> Result<Trained> {
         learner_steps,
         policy_bytes,
     })
+}
+
+/// The policy the learner kept for the run's best stretch of evaluations
+/// (the lowest mean delay change over a full window of evaluation episodes).
+pub fn load_best(dir: &Path, scenario: &Scenario) -> Result<(Trained, BestInfo)> {
+    let store = open(dir)?;
+    let identity = store.identity()?.ok_or_else(|| {
+        anyhow::anyhow!(
+            "{}: no run recorded (a learner never started on it)",
+            dir.display()
+        )
+    })?;
+    check_scenario(&identity, dir, scenario)?;
+    let best = store.load_best_policy()?.ok_or_else(|| {
+        anyhow::anyhow!(
+            "{}: no best policy kept yet; the learner keeps one once a full window of \
+             {} evaluation episodes has completed",
+            dir.display(),
+            learner::core::RECENT_EVALS
+        )
+    })?;
+    Ok((
+        Trained {
+            identity,
+            policy_version: best.info.policy_version,
+            learner_steps: best.info.learner_steps,
+            policy_bytes: best.bytes,
+        },
+        best.info,
+    ))
 }

@@ -11,6 +11,10 @@ fn exe() -> &'static str {
 
 /// `greenwave train --json` on network-a; returns the final status.
 fn train(algo: &str, state: &Path, episodes: u64) -> serde_json::Value {
+    train_with(algo, state, episodes, &[])
+}
+
+fn train_with(algo: &str, state: &Path, episodes: u64, extra: &[&str]) -> serde_json::Value {
     let out = Command::new(exe())
         .args([
             "train",
@@ -21,7 +25,9 @@ fn train(algo: &str, state: &Path, episodes: u64) -> serde_json::Value {
             "--workers",
             "1",
         ])
-        .args(["--episodes", &episodes.to_string(), "--json", "--state-dir"])
+        .args(["--episodes", &episodes.to_string(), "--json"])
+        .args(extra)
+        .arg("--state-dir")
         .arg(state)
         .output()
         .expect("greenwave runs");
@@ -45,11 +51,15 @@ fn u(v: &serde_json::Value, k: &str) -> u64 {
 }
 
 fn simulate_policy(state: &Path, seed: u64) -> serde_json::Value {
+    simulate_controller(&format!("policy:{}", state.display()), seed)
+}
+
+fn simulate_controller(controller: &str, seed: u64) -> serde_json::Value {
     let out = Command::new(exe())
         .args(["simulate", "--scenario", "network-a", "--json", "--seed"])
         .arg(seed.to_string())
         .arg("--controller")
-        .arg(format!("policy:{}", state.display()))
+        .arg(controller)
         .output()
         .expect("greenwave runs");
     assert!(
@@ -146,4 +156,72 @@ fn a_ddpg_run_exports_and_replays() {
     assert!(!run.status.success());
     let err = String::from_utf8_lossy(&run.stderr);
     assert!(err.contains("fixed run") && err.contains("DDPG"), "{err}");
+}
+
+#[test]
+fn the_learner_keeps_the_policy_of_the_best_evaluation_window() {
+    let dir = tempfile::tempdir().unwrap();
+    let state = dir.path().join("ddpg");
+    // Too few evaluations for a full window: nothing kept, and policy-best says why.
+    let s = train_with("ddpg", &state, 6, &["--eval-every", "2"]);
+    assert!(s["best"].is_null(), "{s}");
+    let out = Command::new(exe())
+        .args(["simulate", "--scenario", "network-a", "--controller"])
+        .arg(format!("policy-best:{}", state.display()))
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("no best policy kept yet"), "{err}");
+
+    // Continued to 30 episodes: 15 evaluations, so windows of 10 complete.
+    let s = train_with("ddpg", &state, 30, &["--eval-every", "2"]);
+    let best = &s["best"];
+    let version = u(best, "policy_version");
+    let at = u(best, "at_episode");
+    let delay = best["delay_change_pct"].as_f64().unwrap();
+    assert!(
+        (20..=30).contains(&at),
+        "the 10th evaluation is episode 20: {s}"
+    );
+    assert!(version >= 1 && version <= u(&s, "policy_version"), "{s}");
+    // The kept window is the best so far, so no worse than the last one.
+    assert!(
+        delay <= s["recent_delay_change_pct"].as_f64().unwrap() + 1e-9,
+        "{s}"
+    );
+    let r = simulate_controller(&format!("policy-best:{}", state.display()), 3);
+    assert_eq!(r["policy_version"].as_u64(), Some(version), "{r}");
+    assert_eq!(r["controller"], format!("policy-best:{}", state.display()));
+
+    // A resumed run starts from the kept best: it only ever improves.
+    let s2 = train_with("ddpg", &state, 40, &["--eval-every", "2"]);
+    let delay2 = s2["best"]["delay_change_pct"].as_f64().unwrap();
+    assert!(delay2 <= delay + 1e-9, "{s} then {s2}");
+    if u(&s2["best"], "policy_version") == version {
+        assert_eq!(u(&s2["best"], "at_episode"), at, "{s2}");
+    } else {
+        assert!(delay2 < delay && u(&s2["best"], "at_episode") > 30, "{s2}");
+    }
+
+    // export --best writes the kept policy.
+    let out = dir.path().join("best.safetensors");
+    let run = Command::new(exe())
+        .args(["export", "--best", "--state-dir"])
+        .arg(&state)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let meta: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("best.json")).unwrap()).unwrap();
+    assert_eq!(
+        meta["policy_version"].as_u64(),
+        Some(u(&s2["best"], "policy_version"))
+    );
 }

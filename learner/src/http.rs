@@ -254,6 +254,12 @@ pub fn status_json(s: &proto::Status) -> serde_json::Value {
         "gamma": s.gamma,
         "recent_avg_reward": s.recent_avg_reward,
         "recent_delay_change_pct": s.recent_delay_change_pct,
+        "best": (s.best_policy_version > 0).then(|| json!({
+            "policy_version": s.best_policy_version,
+            "at_episode": s.best_at_episode,
+            "delay_change_pct": s.best_delay_change_pct,
+            "avg_reward": s.best_avg_reward,
+        })),
         "actor_grad_norm": s.actor_grad_norm,
         "critic_loss": s.critic_loss,
         "uptime_s": s.uptime_s,

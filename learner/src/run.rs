@@ -192,6 +192,8 @@ pub async fn run(
     for r in history.iter().filter(|r| !r.explore) {
         state.record_evaluation(r);
     }
+    // The kept best is the one to beat (the replay above only refills the window).
+    state.best = store.load_best_policy()?.map(|b| b.info);
     let mut episode_log = crate::core::EpisodeLog::default();
     for r in &history {
         episode_log.push(r.clone());

@@ -17,9 +17,9 @@ use proto::{
 use tokio_stream::{Stream, StreamExt};
 use tonic::{Request, Response, Status, Streaming};
 
-use crate::core::Shared;
+use crate::core::{Shared, State};
 use crate::replay::Transition;
-use crate::store::{EpisodeRecord, SimRecord};
+use crate::store::{BestInfo, BestPolicy, EpisodeRecord, SimRecord};
 
 /// Policy bytes per `PolicyChunk`, well under the message limit.
 pub const POLICY_CHUNK_BYTES: usize = 1 << 20;
@@ -29,6 +29,37 @@ pub struct LearnerService {
 }
 
 type BoxStream<T> = Pin<Box<dyn Stream<Item = Result<T, Status>> + Send + 'static>>;
+
+/// Keeps the policy published now as the run's best: the evaluation window
+/// that just ended has the lowest mean delay change so far. Called with the
+/// state locked, so concurrent reports replace the best in order; the write
+/// is flushed by the caller. A failed write is logged and leaves the previous
+/// best; training goes on either way.
+fn keep_best(s: &Shared, st: &mut State, at_episode: u64, avg_reward: f64, delay_change_pct: f64) {
+    let published = s.policy.borrow().clone();
+    let best = BestPolicy {
+        info: BestInfo {
+            policy_version: published.version,
+            at_episode,
+            learner_steps: st.counters.learner_steps,
+            delay_change_pct,
+            avg_reward,
+        },
+        bytes: published.bytes.clone(),
+    };
+    match s.store.save_best_policy(&best) {
+        Ok(()) => {
+            tracing::info!(
+                version = best.info.policy_version,
+                episode = at_episode,
+                delay_change_pct,
+                "best evaluation window so far: policy kept"
+            );
+            st.best = Some(best.info);
+        }
+        Err(e) => tracing::warn!("keeping the best policy failed: {e:#}"),
+    }
+}
 
 fn sim_record(m: Option<&SimMeasures>) -> Result<SimRecord, Status> {
     let m = m.ok_or_else(|| {
@@ -166,6 +197,10 @@ impl LearnerService {
             gamma: st.gamma,
             recent_avg_reward: recent_reward,
             recent_delay_change_pct: recent_delay,
+            best_policy_version: st.best.as_ref().map_or(0, |b| b.policy_version),
+            best_at_episode: st.best.as_ref().map_or(0, |b| b.at_episode),
+            best_delay_change_pct: st.best.as_ref().map_or(0.0, |b| b.delay_change_pct),
+            best_avg_reward: st.best.as_ref().map_or(0.0, |b| b.avg_reward),
             actor_grad_norm: st.last_stats.actor_grad_norm,
             critic_loss: st.last_stats.critic_loss,
             workers: st
@@ -396,14 +431,30 @@ impl Learner for LearnerService {
             .lock()
             .unwrap_or_else(|e| e.into_inner())
             .push(record.clone());
-        let mut st = s.lock();
-        st.episodes_completed += 1;
-        if !record.explore {
-            st.record_evaluation(&record);
-        }
-        if let Some(w) = st.workers.get_mut(&r.worker_id) {
-            w.episodes += 1;
-            w.policy_version = w.policy_version.max(r.policy_version);
+        let (episodes_completed, kept_best) = {
+            let mut st = s.lock();
+            st.episodes_completed += 1;
+            let new_best = if record.explore {
+                None
+            } else {
+                st.record_evaluation(&record)
+            };
+            if let Some((avg_reward, delay_change_pct)) = new_best {
+                let at = st.episodes_completed;
+                keep_best(&s, &mut st, at, avg_reward, delay_change_pct);
+            }
+            if let Some(w) = st.workers.get_mut(&r.worker_id) {
+                w.episodes += 1;
+                w.policy_version = w.policy_version.max(r.policy_version);
+            }
+            (st.episodes_completed, new_best.is_some())
+        };
+        if kept_best {
+            let store_shared = s.clone();
+            let flushed = tokio::task::spawn_blocking(move || store_shared.store.flush()).await;
+            if let Err(e) = flushed.map_err(anyhow::Error::from).and_then(|r| r) {
+                tracing::warn!("flushing the best policy failed: {e:#}");
+            }
         }
         tracing::info!(
             episode = record.episode_id,
@@ -413,9 +464,7 @@ impl Learner for LearnerService {
             delay_change_pct = record.delay_change_pct,
             "episode completed"
         );
-        Ok(Response::new(ReportAck {
-            episodes_completed: st.episodes_completed,
-        }))
+        Ok(Response::new(ReportAck { episodes_completed }))
     }
 
     async fn get_status(

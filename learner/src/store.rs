@@ -68,6 +68,28 @@ pub struct EpisodeRecord {
     pub completed_at_s: f64,
 }
 
+/// The run's best stretch of evaluations so far: the lowest mean delay
+/// change over `core::RECENT_EVALS` consecutive evaluation episodes, and the
+/// policy that was published when that stretch ended. Kept beside the last
+/// checkpoint so that a late slip in training does not cost the best policy.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BestInfo {
+    pub policy_version: u64,
+    /// Episodes completed when the stretch ended.
+    pub at_episode: u64,
+    /// Learner updates behind the kept policy.
+    pub learner_steps: u64,
+    pub delay_change_pct: f64,
+    pub avg_reward: f64,
+}
+
+#[derive(Debug, Clone)]
+pub struct BestPolicy {
+    pub info: BestInfo,
+    /// The policy as workers receive it.
+    pub bytes: Vec<u8>,
+}
+
 /// Identity of a run, written once: a state directory belongs to one scenario and algorithm.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunIdentity {
@@ -90,6 +112,7 @@ const KEY_IDENTITY: &[u8] = b"identity";
 const KEY_ACKED: &[u8] = b"transitions_acknowledged";
 const KEY_POLICY_HIGH: &[u8] = b"policy_version_high";
 const KEY_LEARNER_CONFIG: &[u8] = b"learner_config";
+const KEY_BEST_POLICY: &[u8] = b"best_policy";
 
 impl Store {
     pub fn open(dir: &Path) -> Result<Store> {
@@ -177,11 +200,7 @@ impl Store {
 
     /// Writes a checkpoint atomically (one key) and flushes it.
     pub fn save_checkpoint(&self, c: &Checkpoint) -> Result<()> {
-        let header = serde_json::to_vec(&c.counters)?;
-        let mut value = Vec::with_capacity(8 + header.len() + c.algo_state.len());
-        value.extend_from_slice(&(header.len() as u64).to_le_bytes());
-        value.extend_from_slice(&header);
-        value.extend_from_slice(&c.algo_state);
+        let value = framed(&serde_json::to_vec(&c.counters)?, &c.algo_state);
         self.meta.insert(KEY_CHECKPOINT, value)?;
         self.db.flush()?;
         Ok(())
@@ -191,21 +210,48 @@ impl Store {
         let Some(value) = self.meta.get(KEY_CHECKPOINT)? else {
             return Ok(None);
         };
+        let (header, body) = self.unframed(&value, "the checkpoint")?;
+        let counters: Counters =
+            serde_json::from_slice(header).context("reading the checkpoint's counters")?;
+        Ok(Some(Checkpoint {
+            counters,
+            algo_state: body.to_vec(),
+        }))
+    }
+
+    /// Replaces the best policy (one key, so a kill leaves the previous one);
+    /// on disk after the next `flush`.
+    pub fn save_best_policy(&self, b: &BestPolicy) -> Result<()> {
+        let value = framed(&serde_json::to_vec(&b.info)?, &b.bytes);
+        self.meta.insert(KEY_BEST_POLICY, value)?;
+        Ok(())
+    }
+
+    pub fn load_best_policy(&self) -> Result<Option<BestPolicy>> {
+        let Some(value) = self.meta.get(KEY_BEST_POLICY)? else {
+            return Ok(None);
+        };
+        let (header, body) = self.unframed(&value, "the best policy")?;
+        let info: BestInfo =
+            serde_json::from_slice(header).context("reading the best policy's record")?;
+        Ok(Some(BestPolicy {
+            info,
+            bytes: body.to_vec(),
+        }))
+    }
+
+    /// Splits a value written by `framed` into its JSON header and its body.
+    fn unframed<'a>(&self, value: &'a [u8], what: &str) -> Result<(&'a [u8], &'a [u8])> {
         let bad = || {
             anyhow::anyhow!(
-                "{}: the checkpoint is damaged (truncated header)",
+                "{}: {what} is damaged (truncated header)",
                 self.path.display()
             )
         };
         let n = u64::from_le_bytes(value.get(..8).ok_or_else(bad)?.try_into().expect("8 bytes"))
             as usize;
-        let header = value.get(8..8 + n).ok_or_else(bad)?;
-        let counters: Counters =
-            serde_json::from_slice(header).context("reading the checkpoint's counters")?;
-        Ok(Some(Checkpoint {
-            counters,
-            algo_state: value[8 + n..].to_vec(),
-        }))
+        let header = value.get(8..8usize.saturating_add(n)).ok_or_else(bad)?;
+        Ok((header, &value[8 + n..]))
     }
 
     /// Records the highest policy version ever reserved (the learner reserves
@@ -332,6 +378,15 @@ impl Store {
     }
 }
 
+/// A JSON header's length (8 bytes, little-endian), the header, then the body.
+fn framed(header: &[u8], body: &[u8]) -> Vec<u8> {
+    let mut value = Vec::with_capacity(8 + header.len() + body.len());
+    value.extend_from_slice(&(header.len() as u64).to_le_bytes());
+    value.extend_from_slice(header);
+    value.extend_from_slice(body);
+    value
+}
+
 /// Transition keys: a 't' prefix, then the sequence number big-endian so that
 /// sled's order is insertion order.
 fn seq_key(s: u64) -> [u8; 9] {
@@ -376,6 +431,34 @@ mod tests {
             next_state: vec![x; 2],
             done: false,
         }
+    }
+
+    #[test]
+    fn best_policy_survives_reopen_and_is_replaced_whole() {
+        let dir = tempfile::tempdir().unwrap();
+        let best = |v: u64, bytes: &[u8]| BestPolicy {
+            info: BestInfo {
+                policy_version: v,
+                at_episode: 10 * v,
+                learner_steps: 100 * v,
+                delay_change_pct: -(v as f64),
+                avg_reward: 0.001,
+            },
+            bytes: bytes.to_vec(),
+        };
+        {
+            let s = Store::open(dir.path()).unwrap();
+            assert!(s.load_best_policy().unwrap().is_none());
+            s.save_best_policy(&best(3, &[1, 2, 3, 4, 5])).unwrap();
+            s.save_best_policy(&best(7, &[9, 8])).unwrap();
+            s.flush().unwrap();
+        }
+        let s = Store::open(dir.path()).unwrap();
+        let got = s.load_best_policy().unwrap().unwrap();
+        assert_eq!(got.info, best(7, &[]).info);
+        assert_eq!(got.bytes, vec![9, 8]);
+        // The checkpoint under its own key is untouched by it.
+        assert!(s.load_checkpoint().unwrap().is_none());
     }
 
     #[test]
