@@ -72,8 +72,8 @@ fn open(dir: &Path) -> Result<Store> {
     })
 }
 
-/// Rebuilds the run's algorithm on `scenario` from the last checkpoint.
-pub fn load(dir: &Path, scenario: &Scenario) -> Result<Trained> {
+/// The store of a recorded run on `scenario`, and the run's identity.
+fn open_run(dir: &Path, scenario: &Scenario) -> Result<(Store, RunIdentity)> {
     let store = open(dir)?;
     let identity = store.identity()?.ok_or_else(|| {
         anyhow::anyhow!(
@@ -82,6 +82,12 @@ pub fn load(dir: &Path, scenario: &Scenario) -> Result<Trained> {
         )
     })?;
     check_scenario(&identity, dir, scenario)?;
+    Ok((store, identity))
+}
+
+/// Rebuilds the run's algorithm on `scenario` from the last checkpoint.
+pub fn load(dir: &Path, scenario: &Scenario) -> Result<Trained> {
+    let (store, identity) = open_run(dir, scenario)?;
     // The configuration the learner recorded (defaults for a directory
     // that recorded none): the networks' widths come from it.
     let mut config: LearnerConfig = store.learner_config()?.unwrap_or_default();
@@ -117,14 +123,7 @@ pub fn load(dir: &Path, scenario: &Scenario) -> Result<Trained> {
 /// The policy the learner kept for the run's best stretch of evaluations
 /// (the lowest mean delay change over a full window of evaluation episodes).
 pub fn load_best(dir: &Path, scenario: &Scenario) -> Result<(Trained, BestInfo)> {
-    let store = open(dir)?;
-    let identity = store.identity()?.ok_or_else(|| {
-        anyhow::anyhow!(
-            "{}: no run recorded (a learner never started on it)",
-            dir.display()
-        )
-    })?;
-    check_scenario(&identity, dir, scenario)?;
+    let (store, identity) = open_run(dir, scenario)?;
     let best = store.load_best_policy()?.ok_or_else(|| {
         anyhow::anyhow!(
             "{}: no best policy kept yet; the learner keeps one once a full window of \

@@ -70,6 +70,25 @@ fn simulate_controller(controller: &str, seed: u64) -> serde_json::Value {
     serde_json::from_slice(&out.stdout).expect("simulate --json prints JSON")
 }
 
+/// `greenwave export` of a run's actor to `out`; returns the sidecar beside it.
+fn export(state: &Path, out: &Path, extra: &[&str]) -> serde_json::Value {
+    let run = Command::new(exe())
+        .arg("export")
+        .args(extra)
+        .arg("--state-dir")
+        .arg(state)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    serde_json::from_slice(&std::fs::read(out.with_extension("json")).unwrap()).unwrap()
+}
+
 #[test]
 fn every_algorithm_trains_through_learner_and_workers() {
     let dir = tempfile::tempdir().unwrap();
@@ -123,20 +142,7 @@ fn a_ddpg_run_exports_and_replays() {
     let s = train("ddpg", &state, 2);
     assert_eq!(s["finished"], true, "{s}");
     let out = dir.path().join("actor.safetensors");
-    let run = Command::new(exe())
-        .args(["export", "--state-dir"])
-        .arg(&state)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
-    let meta: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(dir.path().join("actor.json")).unwrap()).unwrap();
+    let meta = export(&state, &out, &[]);
     assert_eq!(meta["inputs"].as_array().unwrap().len(), 8);
     assert_eq!(meta["outputs"].as_array().unwrap().len(), 2);
     assert_eq!(meta["outputs"][1]["tl"], "C");
@@ -205,21 +211,7 @@ fn the_learner_keeps_the_policy_of_the_best_evaluation_window() {
     }
 
     // export --best writes the kept policy.
-    let out = dir.path().join("best.safetensors");
-    let run = Command::new(exe())
-        .args(["export", "--best", "--state-dir"])
-        .arg(&state)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
-    let meta: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(dir.path().join("best.json")).unwrap()).unwrap();
+    let meta = export(&state, &dir.path().join("best.safetensors"), &["--best"]);
     assert_eq!(
         meta["policy_version"].as_u64(),
         Some(u(&s2["best"], "policy_version"))
