@@ -128,11 +128,7 @@ pub fn export(state_dir: &Path, out: &Path, scenario: Option<&str>, best: bool) 
     let dir = crate::catalog::resolve(spec)?;
     let scenario =
         common::scenario::load(&dir).with_context(|| format!("loading scenario '{spec}'"))?;
-    let run = if best {
-        trained::load_best(state_dir, &scenario)?.0
-    } else {
-        trained::load(state_dir, &scenario)?
-    };
+    let run = trained::load_policy(state_dir, &scenario, best)?;
     let sidecar = sidecar_path(out);
     if sidecar == out {
         bail!(

@@ -301,11 +301,7 @@ struct PolicyReport {
 /// Runs a trained policy (no exploration) in the agent simulation and the
 /// scenario's own timings in the baseline simulation, same seed.
 fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) -> Result<()> {
-    let trained = if best {
-        crate::trained::load_best(state_dir, scenario)?.0
-    } else {
-        crate::trained::load(state_dir, scenario)?
-    };
+    let trained = crate::trained::load_policy(state_dir, scenario, best)?;
     let layout = PhaseLayout::from_scenario(scenario);
     let policy = worker::policy::decode(
         &trained.identity.algo,

@@ -13,7 +13,7 @@ use anyhow::{bail, Context, Result};
 use common::model::Scenario;
 use common::phase::PhaseLayout;
 use learner::run::LearnerConfig;
-use learner::store::{BestInfo, RunIdentity, Store};
+use learner::store::{RunIdentity, Store};
 
 pub struct Trained {
     pub identity: RunIdentity,
@@ -122,7 +122,7 @@ pub fn load(dir: &Path, scenario: &Scenario) -> Result<Trained> {
 
 /// The policy the learner kept for the run's best stretch of evaluations
 /// (the lowest mean delay change over a full window of evaluation episodes).
-pub fn load_best(dir: &Path, scenario: &Scenario) -> Result<(Trained, BestInfo)> {
+pub fn load_best(dir: &Path, scenario: &Scenario) -> Result<Trained> {
     let (store, identity) = open_run(dir, scenario)?;
     let best = store.load_best_policy()?.ok_or_else(|| {
         anyhow::anyhow!(
@@ -132,13 +132,19 @@ pub fn load_best(dir: &Path, scenario: &Scenario) -> Result<(Trained, BestInfo)>
             learner::core::RECENT_EVALS
         )
     })?;
-    Ok((
-        Trained {
-            identity,
-            policy_version: best.info.policy_version,
-            learner_steps: best.info.learner_steps,
-            policy_bytes: best.bytes,
-        },
-        best.info,
-    ))
+    Ok(Trained {
+        identity,
+        policy_version: best.info.policy_version,
+        learner_steps: best.info.learner_steps,
+        policy_bytes: best.bytes,
+    })
+}
+
+/// The kept best policy when `best`, else the last checkpoint's.
+pub fn load_policy(dir: &Path, scenario: &Scenario, best: bool) -> Result<Trained> {
+    if best {
+        load_best(dir, scenario)
+    } else {
+        load(dir, scenario)
+    }
 }
