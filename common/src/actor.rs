@@ -1,15 +1,16 @@
 //! The DDPG actor as the workers run it: inference only, in plain f32 loops.
 //!
-//! The learner trains the actor with candle and ships the target actor's
-//! weights as safetensors bytes; this module reads those bytes and computes
+//! The learner trains the actor (its own forward and backward passes) and
+//! ships the target actor's weights as safetensors bytes; this module reads those bytes and computes
 //! the same function as the learner's actor in evaluation mode (batch
 //! normalisation with its running statistics), so that the worker crate needs
 //! no tensor library. The tensor names and layouts below are the contract
 //! between the two sides.
 //!
-//! The actor, front to back (DESIGN.md, "DDPG as the paper sets it"):
+//! The actor, front to back, as the paper sets it:
 //! dense Leaky-ReLU layers → batch normalisation → dense + ReLU →
-//! clip to [0.2, 3.0] → exploration noise (clip again) → phase adjustment.
+//! clip to [0.2, 3.0] → exploration noise (clip again) → phase adjustment
+//! ([`crate::phase::PhaseAdjustment`]).
 //! Its output is one duration *ratio* per controlled phase: new duration over
 //! own duration, so a ratio of 1.0 leaves a phase as it is.
 
@@ -20,7 +21,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 
-use crate::phase::{PhaseLayout, MIN_SHARE};
+use crate::phase::{PhaseAdjustment, PhaseLayout};
 
 /// Smallest factor the actor emits before the phase adjustment.
 pub const FACTOR_MIN: f32 = 0.2;
@@ -121,100 +122,6 @@ impl NoiseState {
         }
         &self.x
     }
-}
-
-/// The phase adjustment as the actor's last layer sees it: with factors `a`,
-/// ratio_p = d'_p / d_p = 0.2 + gain_p · a_p / Σ_{q∈g(p)} a_q, where
-/// gain_p = 0.8 · C_g / d_p. Precomputed once per layout.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PhaseAdjustment {
-    /// For each action, the index of its junction group (traffic light).
-    pub groups: Vec<usize>,
-    /// Number of groups (traffic lights in the layout, even those without
-    /// controlled phases, so indices match `PhaseLayout::tls`).
-    pub n_groups: usize,
-    /// 0.8 · C_g / d_p per action.
-    pub gain: Vec<f32>,
-}
-
-impl PhaseAdjustment {
-    pub fn from_layout(layout: &PhaseLayout) -> Result<PhaseAdjustment, String> {
-        let durations = layout.controlled_durations();
-        let groups = layout.action_groups();
-        let n_groups = layout.tls.len();
-        let mut cycle = vec![0.0f64; n_groups];
-        for (d, &g) in durations.iter().zip(&groups) {
-            if !(d.is_finite() && *d > 0.0) {
-                return Err(format!(
-                    "traffic light '{}': controlled phase duration {d} s, expected a positive number",
-                    layout.tls[g].tl_id
-                ));
-            }
-            cycle[g] += d;
-        }
-        let gain = durations
-            .iter()
-            .zip(&groups)
-            .map(|(d, &g)| ((1.0 - MIN_SHARE) * cycle[g] / d) as f32)
-            .collect();
-        Ok(PhaseAdjustment {
-            groups,
-            n_groups,
-            gain,
-        })
-    }
-
-    pub fn n_actions(&self) -> usize {
-        self.groups.len()
-    }
-
-    /// Ratios from positive factors (one row).
-    pub fn apply(&self, factors: &[f32]) -> Vec<f32> {
-        let mut sums = vec![0.0f32; self.n_groups];
-        for (a, &g) in factors.iter().zip(&self.groups) {
-            sums[g] += a;
-        }
-        factors
-            .iter()
-            .zip(&self.groups)
-            .zip(&self.gain)
-            .map(|((a, &g), k)| MIN_SHARE as f32 + k * a / sums[g])
-            .collect()
-    }
-}
-
-/// Turns the actor's ratios into every phase's duration of every controlled
-/// traffic light (ratio × own duration for controlled phases, own duration
-/// for the others), in `layout` order.
-pub fn adjusted_durations(layout: &PhaseLayout, ratios: &[f32]) -> Result<Vec<Vec<f64>>, String> {
-    if ratios.len() != layout.n_actions() {
-        return Err(format!(
-            "{} duration ratios, expected one per controlled phase ({})",
-            ratios.len(),
-            layout.n_actions()
-        ));
-    }
-    if let Some(r) = ratios.iter().find(|r| !(r.is_finite() && **r > 0.0)) {
-        return Err(format!("duration ratio {r}, expected a positive number"));
-    }
-    let mut it = ratios.iter();
-    Ok(layout
-        .tls
-        .iter()
-        .map(|t| {
-            t.durations
-                .iter()
-                .zip(&t.controlled)
-                .map(|(d, &c)| {
-                    if c {
-                        d * f64::from(*it.next().expect("length checked above"))
-                    } else {
-                        *d
-                    }
-                })
-                .collect()
-        })
-        .collect())
 }
 
 /// A dense layer, weight stored `[in, out]` row-major.
@@ -402,39 +309,6 @@ impl PolicyActor {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::phase::TlPhases;
-
-    fn layout() -> PhaseLayout {
-        PhaseLayout {
-            tls: vec![
-                TlPhases {
-                    tl_id: "a".into(),
-                    tl_index: 0,
-                    durations: vec![15.0, 5.0, 70.0, 5.0],
-                    controlled: vec![true, false, true, false],
-                },
-                TlPhases {
-                    tl_id: "b".into(),
-                    tl_index: 1,
-                    durations: vec![30.0, 3.0, 20.0, 3.0, 10.0],
-                    controlled: vec![true, false, true, false, true],
-                },
-            ],
-        }
-    }
-
-    #[test]
-    fn adjustment_matches_phase_layout() {
-        let l = layout();
-        let adj = PhaseAdjustment::from_layout(&l).unwrap();
-        let factors = [0.5f32, 2.0, 3.0, 0.2, 1.1];
-        let ratios = adj.apply(&factors);
-        let got = adjusted_durations(&l, &ratios).unwrap();
-        let want = l.adjust(&factors.map(f64::from));
-        for (g, w) in got.iter().flatten().zip(want.iter().flatten()) {
-            assert!((g - w).abs() < 1e-4, "{got:?} vs {want:?}");
-        }
-    }
 
     #[test]
     fn ou_noise_is_seeded_and_mean_reverting() {
@@ -448,14 +322,5 @@ mod tests {
         let mut c = NoiseState::new(quiet, 1, 1);
         c.x[0] = 1.0;
         assert!((c.sample()[0] - 0.85).abs() < 1e-6);
-    }
-
-    #[test]
-    fn bad_ratio_count_is_an_error() {
-        let err = adjusted_durations(&layout(), &[1.0]).unwrap_err();
-        assert!(
-            err.contains("expected one per controlled phase (5)"),
-            "{err}"
-        );
     }
 }

@@ -1,11 +1,16 @@
-//! The cycle-preserving phase adjustment (DESIGN.md, "State, action, reward").
+//! The cycle-preserving phase adjustment, the paper's action.
 //!
 //! For junction j with controlled phases P and controlled cycle time
 //! C = Σ d_p, factors a_p give new durations
 //! `d'_p = 0.2·d_p + 0.8·C·a_p / Σ_{q∈P} a_q`, so Σ d'_p = C and every phase
 //! keeps at least 20 % of its own duration. Uncontrolled phases (inter-phases,
-//! phases of 2 s or less) keep their duration. The learner applies the same
-//! arithmetic as a fixed layer at the end of the actor.
+//! phases of 2 s or less) keep their duration.
+//!
+//! One formula, two views: [`adjust_group`] / [`PhaseLayout::adjust`] in f64
+//! with guards against non-positive factors (the classical controllers'
+//! weights), and [`PhaseAdjustment`] in f32 as the actor's last layer
+//! (its factors are clipped to be positive before it), whose ratios
+//! [`adjusted_durations`] turns into durations.
 
 use serde::{Deserialize, Serialize};
 
@@ -166,6 +171,100 @@ pub fn adjust_group(durations: &[f64], weights: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// The phase adjustment as the actor's last layer sees it: with factors `a`,
+/// ratio_p = d'_p / d_p = 0.2 + gain_p · a_p / Σ_{q∈g(p)} a_q, where
+/// gain_p = 0.8 · C_g / d_p. Precomputed once per layout.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PhaseAdjustment {
+    /// For each action, the index of its junction group (traffic light).
+    pub groups: Vec<usize>,
+    /// Number of groups (traffic lights in the layout, even those without
+    /// controlled phases, so indices match `PhaseLayout::tls`).
+    pub n_groups: usize,
+    /// 0.8 · C_g / d_p per action.
+    pub gain: Vec<f32>,
+}
+
+impl PhaseAdjustment {
+    pub fn from_layout(layout: &PhaseLayout) -> Result<PhaseAdjustment, String> {
+        let durations = layout.controlled_durations();
+        let groups = layout.action_groups();
+        let n_groups = layout.tls.len();
+        let mut cycle = vec![0.0f64; n_groups];
+        for (d, &g) in durations.iter().zip(&groups) {
+            if !(d.is_finite() && *d > 0.0) {
+                return Err(format!(
+                    "traffic light '{}': controlled phase duration {d} s, expected a positive number",
+                    layout.tls[g].tl_id
+                ));
+            }
+            cycle[g] += d;
+        }
+        let gain = durations
+            .iter()
+            .zip(&groups)
+            .map(|(d, &g)| ((1.0 - MIN_SHARE) * cycle[g] / d) as f32)
+            .collect();
+        Ok(PhaseAdjustment {
+            groups,
+            n_groups,
+            gain,
+        })
+    }
+
+    pub fn n_actions(&self) -> usize {
+        self.groups.len()
+    }
+
+    /// Ratios from positive factors (one row).
+    pub fn apply(&self, factors: &[f32]) -> Vec<f32> {
+        let mut sums = vec![0.0f32; self.n_groups];
+        for (a, &g) in factors.iter().zip(&self.groups) {
+            sums[g] += a;
+        }
+        factors
+            .iter()
+            .zip(&self.groups)
+            .zip(&self.gain)
+            .map(|((a, &g), k)| MIN_SHARE as f32 + k * a / sums[g])
+            .collect()
+    }
+}
+
+/// Turns the actor's ratios into every phase's duration of every controlled
+/// traffic light (ratio × own duration for controlled phases, own duration
+/// for the others), in `layout` order.
+pub fn adjusted_durations(layout: &PhaseLayout, ratios: &[f32]) -> Result<Vec<Vec<f64>>, String> {
+    if ratios.len() != layout.n_actions() {
+        return Err(format!(
+            "{} duration ratios, expected one per controlled phase ({})",
+            ratios.len(),
+            layout.n_actions()
+        ));
+    }
+    if let Some(r) = ratios.iter().find(|r| !(r.is_finite() && **r > 0.0)) {
+        return Err(format!("duration ratio {r}, expected a positive number"));
+    }
+    let mut it = ratios.iter();
+    Ok(layout
+        .tls
+        .iter()
+        .map(|t| {
+            t.durations
+                .iter()
+                .zip(&t.controlled)
+                .map(|(d, &c)| {
+                    if c {
+                        d * f64::from(*it.next().expect("length checked above"))
+                    } else {
+                        *d
+                    }
+                })
+                .collect()
+        })
+        .collect())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -237,5 +336,35 @@ mod tests {
         }
         assert_eq!(l.n_actions(), 5);
         assert_eq!(l.action_groups(), vec![0, 0, 1, 1, 1]);
+    }
+
+    /// A layout whose last junction ends on a controlled phase.
+    fn actor_layout() -> PhaseLayout {
+        let mut l = layout();
+        l.tls[1].durations.pop();
+        l.tls[1].controlled.pop();
+        l
+    }
+
+    #[test]
+    fn adjustment_matches_phase_layout() {
+        let l = actor_layout();
+        let adj = PhaseAdjustment::from_layout(&l).unwrap();
+        let factors = [0.5f32, 2.0, 3.0, 0.2, 1.1];
+        let ratios = adj.apply(&factors);
+        let got = adjusted_durations(&l, &ratios).unwrap();
+        let want = l.adjust(&factors.map(f64::from));
+        for (g, w) in got.iter().flatten().zip(want.iter().flatten()) {
+            assert!((g - w).abs() < 1e-4, "{got:?} vs {want:?}");
+        }
+    }
+
+    #[test]
+    fn bad_ratio_count_is_an_error() {
+        let err = adjusted_durations(&actor_layout(), &[1.0]).unwrap_err();
+        assert!(
+            err.contains("expected one per controlled phase (5)"),
+            "{err}"
+        );
     }
 }

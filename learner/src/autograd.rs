@@ -145,7 +145,8 @@ pub fn grads_of(loss: &Tensor, vars: &[Var]) -> Result<Vec<Vec<f32>>> {
 mod tests {
     use super::*;
     use crate::nets::Mode;
-    use common::actor::{PhaseAdjustment, PolicyActor, FACTOR_MIN};
+    use common::actor::{PolicyActor, FACTOR_MIN};
+    use common::phase::PhaseAdjustment;
     use common::phase::{PhaseLayout, TlPhases};
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;

@@ -4,7 +4,8 @@
 
 use std::collections::HashMap;
 
-use common::actor::{self, NoiseState, PhaseAdjustment, FACTOR_MAX, FACTOR_MIN};
+use common::actor::{self, NoiseState, FACTOR_MAX, FACTOR_MIN};
+use common::phase::PhaseAdjustment;
 use common::phase::PhaseLayout;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;

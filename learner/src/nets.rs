@@ -12,7 +12,8 @@
 //!
 //! Layouts: activations are `[batch, width]`, weights `[in, out]`.
 
-use common::actor::{self, PhaseAdjustment, FACTOR_MAX, FACTOR_MIN};
+use common::actor::{self, FACTOR_MAX, FACTOR_MIN};
+use common::phase::PhaseAdjustment;
 use common::phase::MIN_SHARE;
 use rand::Rng;
 use rand_distr::{Distribution, Normal};

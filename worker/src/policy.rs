@@ -10,7 +10,8 @@
 
 use std::sync::Arc;
 
-use common::actor::{adjusted_durations, NoiseConfig, NoiseState, PolicyActor};
+use common::actor::{NoiseConfig, NoiseState, PolicyActor};
+use common::phase::adjusted_durations;
 use common::phase::PhaseLayout;
 use common::policies::{
     q_greedy, q_state_key, webster_weights, BaselinePolicy, QTables, WebsterPlan, Q_RATIOS,
