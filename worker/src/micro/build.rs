@@ -1,0 +1,192 @@
+//! Construction: a scenario's network, demand and signal programs checked
+//! and resolved into the engine's index-addressed arrays, so that the step
+//! loop never looks anything up.
+
+use std::collections::VecDeque;
+
+use common::model::{Departure, Scenario};
+
+use super::krauss::Krauss;
+use super::movement::DetectorAcc;
+use super::network::Network;
+use super::signals::TlState;
+use super::{to_ms, Crossings, MicroSim};
+use crate::backend::BackendError;
+
+/// SUMO's default emergency deceleration for passenger cars, in m/s².
+const EMERGENCY_DECEL: f64 = 9.0;
+
+impl MicroSim {
+    /// A simulation of `scenario` whose flows are expanded for `seed`.
+    pub fn new(scenario: &Scenario, seed: u64) -> Result<MicroSim, BackendError> {
+        let departures = common::scenario::expand_departures(scenario, seed);
+        MicroSim::with_departures(scenario, seed, departures)
+    }
+
+    /// A simulation of `scenario` with an explicit list of departures (any order).
+    pub fn with_departures(
+        scenario: &Scenario,
+        seed: u64,
+        mut departures: Vec<Departure>,
+    ) -> Result<MicroSim, BackendError> {
+        let cfg = &scenario.config;
+        let where_ = scenario.dir.display();
+        if !(cfg.step_length > 0.0 && cfg.step_length.is_finite()) {
+            return Err(BackendError::Invalid(format!(
+                "{where_}: step_length {} in scenario.toml, expected a positive number of seconds",
+                cfg.step_length
+            )));
+        }
+        if cfg.end.partial_cmp(&cfg.begin) != Some(std::cmp::Ordering::Greater) {
+            return Err(BackendError::Invalid(format!(
+                "{where_}: end {} is not after begin {} in scenario.toml",
+                cfg.end, cfg.begin
+            )));
+        }
+        let net = Network::build(scenario)?;
+
+        let mut routes = Vec::new();
+        let mut item_route = Vec::new();
+        let mut item_type = Vec::new();
+        let mut items = Vec::new();
+        for item in &scenario.demand.items {
+            if item.route.is_empty() {
+                return Err(BackendError::Invalid(format!(
+                    "{where_}: vehicle/flow '{}' has an empty route",
+                    item.id
+                )));
+            }
+            for w in item.route.windows(2) {
+                let connected = net.edge_lanes[w[0]]
+                    .iter()
+                    .any(|&l| net.leads_to(l, w[1] as u32));
+                if !connected {
+                    return Err(BackendError::Invalid(format!(
+                        "{where_}: route of '{}': no connection from edge '{}' to edge '{}'",
+                        item.id, scenario.net.edges[w[0]].id, scenario.net.edges[w[1]].id
+                    )));
+                }
+            }
+            item_route.push((routes.len() as u32, item.route.len() as u32));
+            routes.extend(item.route.iter().map(|&e| e as u32));
+            let vt = scenario.demand.vtypes.get(item.vtype).ok_or_else(|| {
+                BackendError::Invalid(format!(
+                    "{where_}: '{}' refers to vehicle type #{}, which does not exist",
+                    item.id, item.vtype
+                ))
+            })?;
+            if !(vt.accel > 0.0 && vt.decel > 0.0 && vt.tau > 0.0 && vt.length > 0.0) {
+                return Err(BackendError::Invalid(format!(
+                    "{where_}: vType '{}': accel, decel, tau and length must be positive (got {}, {}, {}, {})",
+                    vt.id, vt.accel, vt.decel, vt.tau, vt.length
+                )));
+            }
+            item_type.push((
+                Krauss {
+                    accel: vt.accel,
+                    decel: vt.decel,
+                    emergency_decel: EMERGENCY_DECEL.max(vt.decel),
+                    sigma: vt.sigma.clamp(0.0, 1.0),
+                    tau: vt.tau,
+                },
+                vt.length,
+                vt.min_gap.max(0.0),
+                vt.max_speed,
+                vt.speed_factor,
+                vt.speed_dev.max(0.0),
+            ));
+            items.push((item.depart_lane, item.depart_speed, item.depart_pos));
+        }
+        for d in &departures {
+            if d.item >= items.len() {
+                return Err(BackendError::Invalid(format!(
+                    "{where_}: departure '{}' refers to demand item #{}, which does not exist",
+                    d.id, d.item
+                )));
+            }
+        }
+        // Stable: equal times keep the readers' order, as SUMO's insertion does.
+        departures.sort_by(|a, b| a.depart.total_cmp(&b.depart));
+
+        let begin_ms = to_ms(cfg.begin);
+        let tls = scenario
+            .net
+            .tl_logics
+            .iter()
+            .map(|logic| {
+                let own_ms: Vec<i64> = logic.phases.iter().map(|p| to_ms(p.duration)).collect();
+                let mut tl = TlState {
+                    states: logic
+                        .phases
+                        .iter()
+                        .map(|p| p.state.as_bytes().to_vec())
+                        .collect(),
+                    durations_ms: own_ms.clone(),
+                    own_ms,
+                    current: 0,
+                    phase_start_ms: begin_ms,
+                };
+                // SUMO runs the program in advance by (begin - offset) mod cycle.
+                let cycle: i64 = tl.own_ms.iter().sum();
+                if cycle > 0 {
+                    let mut advance = (begin_ms - to_ms(logic.offset)).rem_euclid(cycle);
+                    while advance >= tl.own_ms[tl.current] {
+                        advance -= tl.own_ms[tl.current];
+                        tl.current = (tl.current + 1) % tl.own_ms.len();
+                    }
+                    tl.phase_start_ms = begin_ms - advance;
+                }
+                tl
+            })
+            .collect::<Vec<_>>();
+        for (tl, logic) in tls.iter().zip(&scenario.net.tl_logics) {
+            if tl.states.is_empty() {
+                return Err(BackendError::Invalid(format!(
+                    "{where_}: traffic light '{}' has no phases",
+                    logic.id
+                )));
+            }
+        }
+
+        let n_lanes = net.lanes.len();
+        let n_edges = net.edge_lanes.len();
+        Ok(MicroSim {
+            tls,
+            vehicles: Vec::new(),
+            free_slots: Vec::new(),
+            vnext: Vec::new(),
+            lane_veh: vec![Vec::new(); n_lanes],
+            lane_brutto: vec![0.0; n_lanes],
+            incoming_brutto: vec![0.0; n_lanes],
+            yield_to: vec![f64::NEG_INFINITY; n_lanes],
+            occupied: vec![0; n_lanes.div_ceil(64)],
+            active: Vec::new(),
+            routes,
+            item_route,
+            item_type,
+            departures,
+            items,
+            next_departure: 0,
+            insert_queue: vec![VecDeque::new(); n_edges],
+            queued_edges: Vec::new(),
+            scratch: Vec::new(),
+            scratch_gain: Vec::new(),
+            detectors: vec![DetectorAcc::default(); scenario.detectors.len()],
+            det_interval_start: cfg.begin,
+            seed,
+            begin: cfg.begin,
+            end: cfg.end,
+            dt: cfg.step_length,
+            dt_ms: to_ms(cfg.step_length).max(1),
+            begin_ms,
+            steps: 0,
+            crossings: Crossings::default(),
+            inserted: 0,
+            arrived: 0,
+            vehicle_steps: 0,
+            sum_duration: 0.0,
+            sum_delay_arrived: 0.0,
+            net,
+        })
+    }
+}

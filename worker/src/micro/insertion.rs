@@ -1,0 +1,197 @@
+//! Insertion (SUMO's `MSInsertionControl`): departures wait in per-edge
+//! queues until their entry lane has room, then enter with a driver drawn
+//! from their own random stream.
+
+use common::model::{DepartLane, DepartSpeed};
+
+use super::network::NONE;
+use super::vehicle::{normal, splitmix, Vehicle};
+use super::MicroSim;
+use crate::backend::Simulation;
+
+/// Speed-factor bounds relative to the type's mean, as SUMO's default
+/// `normc(mean, dev, 0.2, 2)` distribution clips them.
+const SPEED_FACTOR_MIN: f64 = 0.2;
+const SPEED_FACTOR_MAX: f64 = 2.0;
+
+impl MicroSim {
+    /// Queue the departures due by `now`, then insert from every queue while
+    /// the entry lane has room.
+    pub(super) fn insert(&mut self, now: f64) {
+        while let Some(d) = self.departures.get(self.next_departure) {
+            if d.depart > now + 1e-9 {
+                break;
+            }
+            let (start, _) = self.item_route[d.item];
+            let edge = self.routes[start as usize];
+            if self.insert_queue[edge as usize].is_empty() {
+                self.queued_edges.push(edge);
+            }
+            self.insert_queue[edge as usize].push_back(self.next_departure as u32);
+            self.next_departure += 1;
+        }
+        let mut i = 0;
+        while i < self.queued_edges.len() {
+            let edge = self.queued_edges[i];
+            while let Some(&d) = self.insert_queue[edge as usize].front() {
+                if !self.try_insert(d, now) {
+                    break;
+                }
+                self.insert_queue[edge as usize].pop_front();
+            }
+            if self.insert_queue[edge as usize].is_empty() {
+                self.queued_edges.remove(i);
+            } else {
+                i += 1;
+            }
+        }
+    }
+
+    fn try_insert(&mut self, d: u32, now: f64) -> bool {
+        let dep = &self.departures[d as usize];
+        let item = dep.item;
+        let (route_start, route_len) = self.item_route[item];
+        let (cf, length, min_gap, type_max, sf_mean, sf_dev) = self.item_type[item];
+        let (depart_lane, depart_speed, depart_pos) = self.items[item];
+        let edge = self.routes[route_start as usize];
+
+        let mut rng = self.seed ^ (d as u64).wrapping_mul(0xD1B5_4A32_D192_ED03);
+        splitmix(&mut rng);
+        let mut speed_factor = sf_mean;
+        if sf_dev > 0.0 {
+            let (lo, hi) = (SPEED_FACTOR_MIN * sf_mean, SPEED_FACTOR_MAX * sf_mean);
+            speed_factor = (sf_mean + sf_dev * normal(&mut rng)).clamp(lo, hi);
+        }
+
+        let lanes = &self.net.edge_lanes[edge as usize];
+        let lane = match depart_lane {
+            DepartLane::Index(i) => match lanes.get(i as usize) {
+                Some(&l) => l,
+                None => lanes[0],
+            },
+            DepartLane::Best => {
+                // Lanes toward the next edge, the one with most room at its start.
+                let room = |l: u32| -> f64 {
+                    match self.lane_veh[l as usize].first() {
+                        Some(&b) => {
+                            let b = self.vehicles[b as usize].as_ref().expect("live");
+                            b.pos - b.length
+                        }
+                        None => self.net.lanes[l as usize].length,
+                    }
+                };
+                let mut best = NONE;
+                let mut best_key = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+                for &l in lanes {
+                    let li = &self.net.lanes[l as usize];
+                    if !li.allows {
+                        continue;
+                    }
+                    let reach = self.lane_reach(route_start, route_len, l, 0);
+                    let key = (reach, room(l));
+                    if best == NONE
+                        || key.0 > best_key.0
+                        || (key.0 == best_key.0 && key.1 > best_key.1)
+                    {
+                        best = l;
+                        best_key = key;
+                    }
+                }
+                if best == NONE {
+                    lanes[0]
+                } else {
+                    best
+                }
+            }
+        };
+        let lane_len = self.net.lanes[lane as usize].length;
+        let pos = depart_pos.max(length).min(lane_len);
+        let lane_max = (self.net.lanes[lane as usize].speed * speed_factor).min(type_max);
+
+        let list = &self.lane_veh[lane as usize];
+        let at =
+            list.partition_point(|&x| self.vehicles[x as usize].as_ref().expect("live").pos < pos);
+        let mut safe = lane_max;
+        if let Some(&l) = list.get(at) {
+            let leader = self.vehicles[l as usize].as_ref().expect("live");
+            let gap = leader.pos - leader.length - pos - min_gap;
+            if gap < 0.0 {
+                return false;
+            }
+            safe = safe.min(cf.safe_follow_speed(gap, 0.0, leader.speed, leader.cf.decel, self.dt));
+        }
+        if at > 0 {
+            let follower = self.vehicles[list[at - 1] as usize].as_ref().expect("live");
+            if pos - length - follower.pos - follower.min_gap < 0.0 {
+                return false;
+            }
+        }
+        let speed = match depart_speed {
+            DepartSpeed::Zero => 0.0,
+            DepartSpeed::Max => safe,
+            DepartSpeed::Avg if list.is_empty() => safe,
+            DepartSpeed::Avg => {
+                let sum: f64 = list
+                    .iter()
+                    .map(|&x| self.vehicles[x as usize].as_ref().expect("live").speed)
+                    .sum();
+                safe.min(sum / list.len() as f64)
+            }
+            DepartSpeed::Value(v) => {
+                if v > safe + 1e-9 {
+                    return false;
+                }
+                v.min(lane_max)
+            }
+        };
+        let mut veh = Vehicle {
+            pos,
+            speed,
+            lane,
+            link: NONE,
+            chain: 0,
+            prev_lane: NONE,
+            route_start,
+            route_len,
+            route_idx: 0,
+            cf,
+            length,
+            min_gap,
+            type_max,
+            speed_factor,
+            rng,
+            departure: d,
+            depart: now,
+            time_loss: 0.0,
+            speed_gain: 0.0,
+            reach: 0.0,
+            reach_side: [f64::NEG_INFINITY; 2],
+            reach_other: f64::NEG_INFINITY,
+        };
+        veh.link = self.choose_link(&veh, lane);
+        let brutto = veh.brutto();
+        let slot = match self.free_slots.pop() {
+            Some(s) => {
+                self.vehicles[s as usize] = Some(veh);
+                s
+            }
+            None => {
+                self.vehicles.push(Some(veh));
+                self.vnext.push(0.0);
+                (self.vehicles.len() - 1) as u32
+            }
+        };
+        self.place_on_lane(slot, lane, pos);
+        self.lane_brutto[lane as usize] += brutto;
+        self.update_reaches(slot);
+        self.inserted += 1;
+        true
+    }
+
+    /// Departures due (intended depart before now) that were never inserted.
+    pub(super) fn waiting(&self) -> u64 {
+        let now = self.time();
+        let due = self.departures.partition_point(|d| d.depart < now - 1e-9) as u64;
+        due.saturating_sub(self.inserted)
+    }
+}

@@ -1,0 +1,150 @@
+//! Speed planning (SUMO's `planMove` and `finalizeSpeed`): every vehicle's
+//! next speed from the state at the start of the step, before anyone moves.
+
+use super::krauss::Krauss;
+use super::vehicle::{uniform, Vehicle};
+use super::MicroSim;
+
+/// Vehicles further than this from their lane's end (beyond their braking
+/// distance) ignore the junction ahead; it saves work on long lanes.
+const LOOKAHEAD_SLACK: f64 = 20.0;
+
+impl MicroSim {
+    /// Plan every vehicle's next speed (SUMO's planMove + finalizeSpeed),
+    /// from the positions and speeds at the start of the step.
+    pub(super) fn plan(&mut self) {
+        let dt = self.dt;
+        if self.vnext.len() < self.vehicles.len() {
+            self.vnext.resize(self.vehicles.len(), 0.0);
+        }
+        // Lane changes may have filled lanes that were empty.
+        self.collect_active();
+        for i in 0..self.active.len() {
+            let lane = self.active[i] as usize;
+            let n = self.lane_veh[lane].len();
+            if n == 0 {
+                continue;
+            }
+            let info = &self.net.lanes[lane];
+            let length = info.length;
+            let mut yield_back = self.yield_to[lane];
+            for k in (0..n).rev() {
+                let v = self.lane_veh[lane][k];
+                let veh = self.vehicles[v as usize].as_ref().expect("live");
+                let lane_max = self.lane_max(veh, lane as u32);
+                let mut v_pos = veh.cf.max_next_speed(veh.speed, lane_max, dt);
+                let dist = length - veh.pos;
+                let last_edge = !info.internal && veh.route_idx + 1 >= veh.route_len;
+                let horizon = veh.speed * veh.speed / (2.0 * veh.cf.decel)
+                    + veh.speed * veh.cf.tau
+                    + LOOKAHEAD_SLACK;
+                if k + 1 < n {
+                    let leader = self.vehicles[self.lane_veh[lane][k + 1] as usize]
+                        .as_ref()
+                        .expect("live");
+                    let gap = leader.pos - leader.length - veh.pos - veh.min_gap;
+                    v_pos = v_pos.min(veh.cf.follow_speed(
+                        veh.speed,
+                        gap,
+                        leader.speed,
+                        leader.cf.decel,
+                        lane_max,
+                        dt,
+                    ));
+                }
+                if !last_edge && dist < horizon {
+                    let stop = if info.internal {
+                        self.waits_inside(veh, dist)
+                    } else {
+                        self.must_stop(veh, dist)
+                    };
+                    if stop {
+                        v_pos = v_pos.min(veh.cf.stop_speed(veh.speed, dist, lane_max, dt));
+                    } else {
+                        v_pos =
+                            v_pos.min(self.look_ahead(veh, lane as u32, dist, horizon, k + 1 == n));
+                    }
+                }
+                if veh.pos < yield_back {
+                    let gap = yield_back - veh.pos - veh.min_gap;
+                    if gap >= 0.0 && Krauss::brake_gap(veh.speed, veh.cf.decel, dt) <= gap {
+                        v_pos = v_pos.min(veh.cf.stop_speed(veh.speed, gap, lane_max, dt));
+                        yield_back = f64::NEG_INFINITY;
+                    }
+                }
+                let mut rng = veh.rng;
+                let u = uniform(&mut rng);
+                let next = veh
+                    .cf
+                    .finalize_speed(veh.speed, v_pos, lane_max, veh.type_max, dt, u);
+                self.vnext[v as usize] = next;
+                self.vehicles[v as usize].as_mut().expect("live").rng = rng;
+            }
+        }
+    }
+
+    /// Speed bound from the lanes beyond the current one: their speed limits,
+    /// their last vehicles and vehicles merging from other links into the
+    /// same lane (both only for the lane's front vehicle; the others follow
+    /// their leader on the lane).
+    fn look_ahead(&self, veh: &Vehicle, lane: u32, dist: f64, horizon: f64, front: bool) -> f64 {
+        let dt = self.dt;
+        let link = &self.net.links[veh.link as usize];
+        let info = &self.net.lanes[lane as usize];
+        let mut k = if info.internal {
+            veh.chain as usize + 1
+        } else {
+            0
+        };
+        let mut seen = dist;
+        let mut bound = f64::INFINITY;
+        loop {
+            let next = link.lane_at(k);
+            let next_max = self.lane_max(veh, next);
+            bound = bound.min(Self::free_speed(&veh.cf, seen, next_max, dt));
+            if front {
+                if next == link.to_lane {
+                    bound = bound.min(self.merge_bound(veh, seen));
+                }
+                if let Some(&l) = self.lane_veh[next as usize].first() {
+                    let leader = self.vehicles[l as usize].as_ref().expect("live");
+                    let gap = seen + leader.pos - leader.length - veh.min_gap;
+                    bound = bound.min(veh.cf.safe_follow_speed(
+                        gap,
+                        veh.speed,
+                        leader.speed,
+                        leader.cf.decel,
+                        dt,
+                    ));
+                    break;
+                }
+            }
+            if next == link.to_lane {
+                break;
+            }
+            seen += self.net.lanes[next as usize].length;
+            if seen > horizon {
+                break;
+            }
+            k += 1;
+        }
+        bound
+    }
+
+    /// SUMO's `freeSpeed`: the highest speed from which the vehicle can slow to
+    /// `max_speed` within `seen` metres.
+    #[inline]
+    fn free_speed(cf: &Krauss, seen: f64, max_speed: f64, dt: f64) -> f64 {
+        let v = max_speed * dt;
+        if seen < v {
+            return max_speed;
+        }
+        let b = cf.decel * dt * dt;
+        let y = (((b + 2.0 * v) * (b + 2.0 * v) + 8.0 * b * seen).sqrt() - b) * 0.5 - v;
+        let y = (y / b).max(0.0);
+        let y_full = y.floor();
+        let exact =
+            (y_full * y_full + y_full) * 0.5 * b + y_full * v + if y > y_full { v } else { 0.0 };
+        (seen - exact).max(0.0) / dt / (y_full + 1.0) + y_full * cf.decel * dt + max_speed
+    }
+}

@@ -1,0 +1,196 @@
+//! Right of way (SUMO's junction logic): when a vehicle must stop before a
+//! junction or inside it, for foes on conflicting links, for a jam beyond
+//! it, and in which order vehicles of different links merge onto one lane.
+
+use super::network::{Link, NONE};
+use super::vehicle::Vehicle;
+use super::MicroSim;
+
+/// A waiting queue's tail vehicle slower than this (m/s) counts as standing:
+/// a vehicle does not enter a junction it could not leave.
+const JAM_SPEED: f64 = 1.0;
+
+/// Time margin (s) a vehicle at a minor link keeps to foe vehicles.
+const YIELD_HEADWAY: f64 = 1.0;
+/// Share of a link's way through the junction up to where it has crossed
+/// its foes' paths (the conflict points lie near the middle).
+const CONFLICT_SHARE: f64 = 0.5;
+
+impl MicroSim {
+    /// Whether a vehicle `dist` before the stop line of minor link `link`
+    /// must let a foe pass: a foe vehicle is inside the junction on a link
+    /// this one yields to, or will reach its stop line before this vehicle
+    /// has crossed (with `YIELD_HEADWAY` to spare) and not have cleared the
+    /// junction by the time this one arrives.
+    fn foe_comes(&self, veh: &Vehicle, link: &Link, dist: f64) -> bool {
+        // The conflict points lie about halfway through the junction.
+        self.foe_comes_before(veh, link, dist, CONFLICT_SHARE * self.via_length(link, 0))
+    }
+
+    /// Length of `link`'s internal lanes from the `from`-th on.
+    pub(super) fn via_length(&self, link: &Link, from: usize) -> f64 {
+        link.via[from..link.n_via as usize]
+            .iter()
+            .map(|&l| self.net.lanes[l as usize].length)
+            .sum()
+    }
+
+    /// `foe_comes` for a vehicle `dist` before the point where it must give
+    /// way, `ahead` metres before the far side of the conflict area.
+    fn foe_comes_before(&self, veh: &Vehicle, link: &Link, dist: f64, ahead: f64) -> bool {
+        let own_arrive = dist / veh.speed.max(1.0);
+        // Time to the far side of the conflict area; from a standstill
+        // about sqrt(2 s / a).
+        let to_clear = ahead + veh.length;
+        let own_cross = if veh.speed < 1.0 {
+            (2.0 * to_clear / veh.cf.accel).sqrt()
+        } else {
+            to_clear / veh.speed
+        };
+        let own_clear = own_arrive + own_cross;
+        for &f in &self.net.yields[link.yields_start as usize..link.yields_end as usize] {
+            let foe = &self.net.links[f as usize];
+            let foe_minor = matches!(self.signal(foe), b'g' | b'm' | b'=' | b's');
+            let mut via = 0.0;
+            for (k, &l) in foe.via[..foe.n_via as usize].iter().enumerate() {
+                // A foe inside the junction is crossing now, unless it
+                // stands at its waiting position there, giving way itself.
+                if own_arrive < YIELD_HEADWAY * 2.0 {
+                    if let Some(&x) = self.lane_veh[l as usize].last() {
+                        let waiting = k == 0
+                            && foe.waits_inside
+                            && self.vehicles[x as usize].as_ref().expect("live").speed < 0.5;
+                        if !waiting {
+                            return true;
+                        }
+                    }
+                }
+                via += self.net.lanes[l as usize].length;
+            }
+            let from = foe.from_lane as usize;
+            let Some(&v) = self.lane_veh[from].last() else {
+                continue;
+            };
+            let other = self.vehicles[v as usize].as_ref().expect("live");
+            if other.link != f {
+                continue;
+            }
+            let d = self.net.lanes[from].length - other.pos;
+            // A foe standing at its line on a minor signal is yielding.
+            if !self.signal_lets_go(other, foe, d) || (foe_minor && other.speed < 0.5) {
+                continue;
+            }
+            let arrive = d / other.speed.max(1.0);
+            let clear = arrive + (via + other.length) / other.speed.max(2.0);
+            if arrive < own_clear + YIELD_HEADWAY && clear > own_arrive - YIELD_HEADWAY {
+                return true;
+            }
+        }
+        false
+    }
+
+    /// Whether a vehicle on the first internal lane of a `waits_inside`
+    /// link, `dist` before its end, must wait there for foes: unless its
+    /// signal is a major green, as at the stop line of a minor link.
+    pub(super) fn waits_inside(&self, veh: &Vehicle, dist: f64) -> bool {
+        let link = &self.net.links[veh.link as usize];
+        if !link.waits_inside || veh.chain != 0 || matches!(self.signal(link), b'G' | b'O') {
+            return false;
+        }
+        self.foe_comes_before(veh, link, dist, CONFLICT_SHARE * self.via_length(link, 1))
+    }
+
+    /// Whether a vehicle must stop at the end of its normal lane, `dist` away.
+    #[inline]
+    pub(super) fn must_stop(&self, veh: &Vehicle, dist: f64) -> bool {
+        if veh.link == NONE {
+            // No way on from this lane (wrong lane), unless this is the last edge.
+            return veh.route_idx + 1 < veh.route_len;
+        }
+        self.must_stop_at(veh, veh.link, dist)
+    }
+
+    /// Whether a vehicle taking `link` must stop at its stop line, `dist` away.
+    #[inline]
+    pub(super) fn must_stop_at(&self, veh: &Vehicle, link: u32, dist: f64) -> bool {
+        let link = &self.net.links[link as usize];
+        if !self.signal_lets_go(veh, link, dist) {
+            return true;
+        }
+        if matches!(self.signal(link), b'g' | b'm' | b'=' | b's')
+            && link.yields_end > link.yields_start
+            && !link.waits_inside
+            && self.foe_comes(veh, link, dist)
+        {
+            return true;
+        }
+        // Don't enter a junction that cannot be left.
+        let to = link.to_lane as usize;
+        let free = self.net.lanes[to].length - self.lane_brutto[to] - self.incoming_brutto[to];
+        if free < veh.brutto() {
+            if let Some(&tail) = self.lane_veh[to].first() {
+                if self.vehicles[tail as usize].as_ref().expect("live").speed < JAM_SPEED {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+
+    /// Vehicles of different links that end on the same lane enter it in the
+    /// order of their distance to it (ties: lower link index first); `dist` is
+    /// this vehicle's distance to the lane's start.
+    pub(super) fn merge_bound(&self, veh: &Vehicle, dist: f64) -> f64 {
+        let own = veh.link;
+        let to = &self.net.lanes[self.net.links[own as usize].to_lane as usize];
+        let mut bound = f64::INFINITY;
+        if to.feeders_end - to.feeders_start < 2 {
+            return bound;
+        }
+        for &f in &self.net.feeders[to.feeders_start as usize..to.feeders_end as usize] {
+            if f == own {
+                continue;
+            }
+            let Some((other_dist, other)) = self.merge_candidate(f) else {
+                continue;
+            };
+            if other_dist < dist || (other_dist == dist && f < own) {
+                let gap = dist - other_dist - other.length - veh.min_gap;
+                bound = bound.min(veh.cf.safe_follow_speed(
+                    gap,
+                    veh.speed,
+                    other.speed,
+                    other.cf.decel,
+                    self.dt,
+                ));
+            }
+        }
+        bound
+    }
+
+    /// The vehicle of link `li` nearest its arrival lane, with its distance to
+    /// it: the front vehicle inside the junction, else the approach lane's
+    /// front vehicle if it takes this link and will not stop at the line.
+    pub(super) fn merge_candidate(&self, li: u32) -> Option<(f64, &Vehicle)> {
+        let link = &self.net.links[li as usize];
+        let mut after = 0.0;
+        for k in (0..link.n_via as usize).rev() {
+            let lane = link.via[k] as usize;
+            if let Some(&v) = self.lane_veh[lane].last() {
+                let veh = self.vehicles[v as usize].as_ref().expect("live");
+                let dist = self.net.lanes[lane].length - veh.pos;
+                // Giving way at its waiting position, it merges later.
+                if self.waits_inside(veh, dist) {
+                    return None;
+                }
+                return Some((dist + after, veh));
+            }
+            after += self.net.lanes[lane].length;
+        }
+        let from = link.from_lane as usize;
+        let &v = self.lane_veh[from].last()?;
+        let veh = self.vehicles[v as usize].as_ref().expect("live");
+        let dist = self.net.lanes[from].length - veh.pos;
+        (veh.link == li && !self.must_stop(veh, dist)).then_some((dist + after, veh))
+    }
+}
