@@ -16,6 +16,23 @@ use crate::backend::BackendError;
 /// SUMO's default emergency deceleration for passenger cars, in m/s².
 const EMERGENCY_DECEL: f64 = 9.0;
 
+/// A demand item's vehicle type as insertion needs it, checked and clamped
+/// once at construction.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct VehicleType {
+    pub(super) cf: Krauss,
+    /// Length in m.
+    pub(super) length: f64,
+    /// Gap to the leader when standing, in m.
+    pub(super) min_gap: f64,
+    /// The type's top speed, in m/s.
+    pub(super) max_speed: f64,
+    /// Mean and deviation of the speed factor, the multiplier of lane speed
+    /// limits each vehicle draws once.
+    pub(super) speed_factor: f64,
+    pub(super) speed_dev: f64,
+}
+
 impl MicroSim {
     /// A simulation of `scenario` whose flows are expanded for `seed`.
     pub fn new(scenario: &Scenario, seed: u64) -> Result<MicroSim, BackendError> {
@@ -81,20 +98,20 @@ impl MicroSim {
                     vt.id, vt.accel, vt.decel, vt.tau, vt.length
                 )));
             }
-            item_type.push((
-                Krauss {
+            item_type.push(VehicleType {
+                cf: Krauss {
                     accel: vt.accel,
                     decel: vt.decel,
                     emergency_decel: EMERGENCY_DECEL.max(vt.decel),
                     sigma: vt.sigma.clamp(0.0, 1.0),
                     tau: vt.tau,
                 },
-                vt.length,
-                vt.min_gap.max(0.0),
-                vt.max_speed,
-                vt.speed_factor,
-                vt.speed_dev.max(0.0),
-            ));
+                length: vt.length,
+                min_gap: vt.min_gap.max(0.0),
+                max_speed: vt.max_speed,
+                speed_factor: vt.speed_factor,
+                speed_dev: vt.speed_dev.max(0.0),
+            });
             items.push((item.depart_lane, item.depart_speed, item.depart_pos));
         }
         for d in &departures {

@@ -4,6 +4,7 @@
 
 use common::model::{DepartLane, DepartSpeed};
 
+use super::build::VehicleType;
 use super::network::NONE;
 use super::vehicle::{normal, splitmix, Vehicle};
 use super::MicroSim;
@@ -51,7 +52,14 @@ impl MicroSim {
         let dep = &self.departures[d as usize];
         let item = dep.item;
         let (route_start, route_len) = self.item_route[item];
-        let (cf, length, min_gap, type_max, sf_mean, sf_dev) = self.item_type[item];
+        let VehicleType {
+            cf,
+            length,
+            min_gap,
+            max_speed: type_max,
+            speed_factor: sf_mean,
+            speed_dev: sf_dev,
+        } = self.item_type[item];
         let (depart_lane, depart_speed, depart_pos) = self.items[item];
         let edge = self.routes[route_start as usize];
 

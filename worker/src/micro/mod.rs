@@ -42,6 +42,7 @@ use common::measures::{DetectorInterval, TripSummary};
 use common::model::{DepartLane, DepartSpeed, Departure};
 
 use crate::backend::{BackendError, Simulation};
+use build::VehicleType;
 pub use inspect::Crossings;
 pub use krauss::Krauss;
 use movement::DetectorAcc;
@@ -77,8 +78,8 @@ pub struct MicroSim {
     routes: Vec<u32>,
     /// Per demand item: (route start, route length).
     item_route: Vec<(u32, u32)>,
-    /// Per demand item: car-following and size parameters of its type.
-    item_type: Vec<(Krauss, f64, f64, f64, f64, f64)>,
+    /// Per demand item: its vehicle type.
+    item_type: Vec<VehicleType>,
     departures: Vec<Departure>,
     /// Demand items, kept for depart lane/speed/pos.
     items: Vec<(DepartLane, DepartSpeed, f64)>,
