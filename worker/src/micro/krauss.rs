@@ -126,6 +126,23 @@ impl Krauss {
         (speed + self.accel * dt).min(max_speed)
     }
 
+    /// SUMO's `freeSpeed`: the highest speed from which the vehicle can slow to
+    /// `max_speed` within `seen` metres.
+    #[inline]
+    pub fn free_speed(&self, seen: f64, max_speed: f64, dt: f64) -> f64 {
+        let v = max_speed * dt;
+        if seen < v {
+            return max_speed;
+        }
+        let b = self.decel * dt * dt;
+        let y = (((b + 2.0 * v) * (b + 2.0 * v) + 8.0 * b * seen).sqrt() - b) * 0.5 - v;
+        let y = (y / b).max(0.0);
+        let y_full = y.floor();
+        let exact =
+            (y_full * y_full + y_full) * 0.5 * b + y_full * v + if y > y_full { v } else { 0.0 };
+        (seen - exact).max(0.0) / dt / (y_full + 1.0) + y_full * self.decel * dt + max_speed
+    }
+
     /// SUMO's `finalizeSpeed` for Krauss: bound the planned speed `v_pos` by the
     /// vehicle's acceleration and deceleration and by `lane_max` (the lane's
     /// limit times the speed factor), then dawdle with the uniform draw `u` in [0, 1).

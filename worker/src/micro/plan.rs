@@ -101,7 +101,7 @@ impl MicroSim {
         loop {
             let next = link.lane_at(k);
             let next_max = self.lane_max(veh, next);
-            bound = bound.min(Self::free_speed(&veh.cf, seen, next_max, dt));
+            bound = bound.min(veh.cf.free_speed(seen, next_max, dt));
             if front {
                 if next == link.to_lane {
                     bound = bound.min(self.merge_bound(veh, seen));
@@ -129,22 +129,5 @@ impl MicroSim {
             k += 1;
         }
         bound
-    }
-
-    /// SUMO's `freeSpeed`: the highest speed from which the vehicle can slow to
-    /// `max_speed` within `seen` metres.
-    #[inline]
-    fn free_speed(cf: &Krauss, seen: f64, max_speed: f64, dt: f64) -> f64 {
-        let v = max_speed * dt;
-        if seen < v {
-            return max_speed;
-        }
-        let b = cf.decel * dt * dt;
-        let y = (((b + 2.0 * v) * (b + 2.0 * v) + 8.0 * b * seen).sqrt() - b) * 0.5 - v;
-        let y = (y / b).max(0.0);
-        let y_full = y.floor();
-        let exact =
-            (y_full * y_full + y_full) * 0.5 * b + y_full * v + if y > y_full { v } else { 0.0 };
-        (seen - exact).max(0.0) / dt / (y_full + 1.0) + y_full * cf.decel * dt + max_speed
     }
 }
