@@ -130,31 +130,7 @@ impl MicroSim {
             .net
             .tl_logics
             .iter()
-            .map(|logic| {
-                let own_ms: Vec<i64> = logic.phases.iter().map(|p| to_ms(p.duration)).collect();
-                let mut tl = TlState {
-                    states: logic
-                        .phases
-                        .iter()
-                        .map(|p| p.state.as_bytes().to_vec())
-                        .collect(),
-                    durations_ms: own_ms.clone(),
-                    own_ms,
-                    current: 0,
-                    phase_start_ms: begin_ms,
-                };
-                // SUMO runs the program in advance by (begin - offset) mod cycle.
-                let cycle: i64 = tl.own_ms.iter().sum();
-                if cycle > 0 {
-                    let mut advance = (begin_ms - to_ms(logic.offset)).rem_euclid(cycle);
-                    while advance >= tl.own_ms[tl.current] {
-                        advance -= tl.own_ms[tl.current];
-                        tl.current = (tl.current + 1) % tl.own_ms.len();
-                    }
-                    tl.phase_start_ms = begin_ms - advance;
-                }
-                tl
-            })
+            .map(|logic| TlState::start(logic, begin_ms))
             .collect::<Vec<_>>();
         for (tl, logic) in tls.iter().zip(&scenario.net.tl_logics) {
             if tl.states.is_empty() {

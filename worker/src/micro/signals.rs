@@ -1,10 +1,12 @@
 //! Traffic-light programs (SUMO's `MSTrafficLightLogic`): phase switching
 //! and what a link's signal lets a vehicle do.
 
+use common::model::TlLogic;
+
 use super::krauss::Krauss;
 use super::network::{Link, NONE};
 use super::vehicle::Vehicle;
-use super::MicroSim;
+use super::{to_ms, MicroSim};
 
 /// A vehicle whose front is this close to the stop line (m) has stopped
 /// there: at an `s` link it may now go.
@@ -16,12 +18,41 @@ pub(super) struct TlState {
     /// Phase states as bytes, in program order.
     pub(super) states: Vec<Vec<u8>>,
     /// The phases' own durations, in ms.
-    pub(super) own_ms: Vec<i64>,
+    own_ms: Vec<i64>,
     /// Durations in force, in ms.
     pub(super) durations_ms: Vec<i64>,
-    pub(super) current: usize,
+    current: usize,
     /// When the current phase began, in ms of simulated time.
-    pub(super) phase_start_ms: i64,
+    phase_start_ms: i64,
+}
+
+impl TlState {
+    /// `logic`'s program as it runs at `begin_ms`.
+    pub(super) fn start(logic: &TlLogic, begin_ms: i64) -> TlState {
+        let own_ms: Vec<i64> = logic.phases.iter().map(|p| to_ms(p.duration)).collect();
+        let mut tl = TlState {
+            states: logic
+                .phases
+                .iter()
+                .map(|p| p.state.as_bytes().to_vec())
+                .collect(),
+            durations_ms: own_ms.clone(),
+            own_ms,
+            current: 0,
+            phase_start_ms: begin_ms,
+        };
+        // SUMO runs the program in advance by (begin - offset) mod cycle.
+        let cycle: i64 = tl.own_ms.iter().sum();
+        if cycle > 0 {
+            let mut advance = (begin_ms - to_ms(logic.offset)).rem_euclid(cycle);
+            while advance >= tl.own_ms[tl.current] {
+                advance -= tl.own_ms[tl.current];
+                tl.current = (tl.current + 1) % tl.own_ms.len();
+            }
+            tl.phase_start_ms = begin_ms - advance;
+        }
+        tl
+    }
 }
 
 impl MicroSim {
