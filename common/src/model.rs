@@ -284,6 +284,77 @@ pub struct Detector {
     pub pos: f64,
 }
 
+/// Which side of a traffic light's junction a lane-area detector watches.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+pub enum LaneSide {
+    /// The lane is the from-lane of a link the traffic light controls.
+    Incoming,
+    /// The lane is the to-lane of such a link.
+    Outgoing,
+}
+
+/// One traffic light a lane-area detector's lane leads into or out of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+pub struct DetectorRole {
+    /// Index into `Net::tl_logics`.
+    pub tl: usize,
+    pub side: LaneSide,
+}
+
+/// A lane-area detector (SUMO's E2, `<laneAreaDetector>`) on one lane.
+///
+/// It covers the lane from `start` to `end` (m from the lane start); what it measures is
+/// defined in [`crate::measures::LaneAreaCollector`]. The thresholds are
+/// SUMO's and keep SUMO's defaults when a file leaves them out, so that both
+/// backends measure a detector the same way.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LaneAreaDetector {
+    pub id: String,
+    /// The lane id, as in the file.
+    pub lane: String,
+    /// Index into `Net::lanes`.
+    pub lane_index: usize,
+    /// Start position along the lane in m (SUMO's `pos`, resolved: 0 ≤ start < end).
+    pub start: f64,
+    /// End position along the lane in m (SUMO's `endPos`, resolved: end ≤ lane length).
+    pub end: f64,
+    /// SUMO's aggregation period (`period`, formerly `freq`) in s; `None`
+    /// when the file gives none (SUMO then aggregates over the whole run).
+    /// It only shapes SUMO's file output and interval getters.
+    pub period: Option<f64>,
+    /// `speedThreshold` in m/s: a vehicle slower than this is halting.
+    pub speed_threshold: f64,
+    /// `timeThreshold` in s: a vehicle halting for longer than this is jammed.
+    pub time_threshold: f64,
+    /// `jamThreshold` in m. Kept to be written back to SUMO; see
+    /// [`crate::measures::LaneAreaCollector`] for why it never splits a jam.
+    pub jam_threshold: f64,
+    /// The traffic lights whose links start (incoming) or end (outgoing) on
+    /// the lane, every traffic light of the net, ordered by (tl, side).
+    pub roles: Vec<DetectorRole>,
+}
+
+impl LaneAreaDetector {
+    /// Covered length in m.
+    pub fn length(&self) -> f64 {
+        self.end - self.start
+    }
+
+    /// Whether the detector's lane is on `side` of traffic light `tl`.
+    pub fn has_role(&self, tl: usize, side: LaneSide) -> bool {
+        self.roles.contains(&DetectorRole { tl, side })
+    }
+}
+
+/// SUMO's default `speedThreshold` for lane-area detectors: 5 km/h in m/s,
+/// computed in single precision as `NLHandler::addE2Detector` does
+/// (`5.0f / 3.6f`), so that the value is SUMO's to the last bit.
+pub const SUMO_E2_SPEED_THRESHOLD: f64 = (5.0f32 / 3.6f32) as f64;
+/// SUMO's default `timeThreshold` for lane-area detectors, in s.
+pub const SUMO_E2_TIME_THRESHOLD: f64 = 1.0;
+/// SUMO's default `jamThreshold` for lane-area detectors, in m.
+pub const SUMO_E2_JAM_THRESHOLD: f64 = 10.0;
+
 /// `scenario.toml`: what SUMO's files do not say. Every field has a default so
 /// that a plain SUMO folder is a scenario.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
