@@ -6,6 +6,7 @@
 
 pub mod actor;
 pub mod error;
+pub mod lane_area;
 pub mod measures;
 pub mod model;
 pub mod phase;

@@ -404,6 +404,10 @@ pub struct Scenario {
     pub net: Net,
     pub demand: Demand,
     pub detectors: Vec<Detector>,
+    /// Lane-area detectors (E2), read from the additional files or generated
+    /// ([`crate::lane_area::generate_lane_area_detectors`]); the `phases`
+    /// mode observes these, the paper's state does not.
+    pub lane_area_detectors: Vec<LaneAreaDetector>,
     /// Indices into `Net::tl_logics` that greenwave controls, in a stable order
     /// (the order of the action vector's junction groups).
     pub controlled_tls: Vec<usize>,

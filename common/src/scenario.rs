@@ -5,7 +5,8 @@
 //! first of: `scenario.toml`, the `.sumocfg`, greenwave's defaults
 //! ([`ScenarioConfig::default`]). Files not named anywhere are found by
 //! their SUMO extensions. A folder without induction loops gets generated
-//! ones ([`generate_detectors`]).
+//! ones ([`generate_detectors`]), and one without lane-area detectors gets
+//! generated ones too ([`generate_lane_area_detectors`]).
 
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
@@ -14,10 +15,12 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::error::ScenarioError;
+use crate::lane_area::{generate_lane_area_detectors, GENERATED_E2_REACH};
 use crate::model::{
-    Demand, DemandKind, Departure, Detector, EdgeFunction, FlowRate, Net, Scenario, ScenarioConfig,
+    Demand, DemandKind, Departure, Detector, EdgeFunction, FlowRate, LaneAreaDetector, Net,
+    Scenario, ScenarioConfig,
 };
-use crate::sumo::additional::read_detectors;
+use crate::sumo::additional::read_additional;
 use crate::sumo::net::read_net;
 use crate::sumo::routes::read_route_files;
 use crate::sumo::sumocfg::{read_sumocfg, SumoConfig};
@@ -222,22 +225,40 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
     let controlled_tls = resolve_controlled(&net, &config, toml.as_ref(), &toml_path)?;
 
     let mut detectors: Vec<Detector> = Vec::new();
+    let mut lane_area_detectors: Vec<LaneAreaDetector> = Vec::new();
+    let duplicate = |path: &Path, tag: &str, id: &str| {
+        ScenarioError::new(
+            path,
+            None,
+            format!("<{tag} id=\"{id}\">"),
+            "duplicate detector id: another additional file of the scenario already defines it",
+        )
+    };
     for add in &config.additional_files {
         let path = dir.join(add);
-        for d in read_detectors(&path, &net)? {
+        let found = read_additional(&path, &net)?;
+        for d in found.loops {
             if detectors.iter().any(|o| o.id == d.id) {
-                return Err(ScenarioError::new(
-                    &path,
-                    None,
-                    format!("<inductionLoop id=\"{}\">", d.id),
-                    "duplicate detector id: another additional file of the scenario already defines it",
-                ));
+                return Err(duplicate(&path, "inductionLoop", &d.id));
             }
             detectors.push(d);
         }
+        for d in found.areas {
+            if lane_area_detectors.iter().any(|o| o.id == d.id) {
+                return Err(duplicate(&path, "laneAreaDetector", &d.id));
+            }
+            lane_area_detectors.push(d);
+        }
     }
+    // Each kind is generated on its own: a folder with loops but no
+    // lane-area detectors (such as a RESCO city with greenwave's loops
+    // written next to it) still gets lane-area detectors, and vice versa.
     if detectors.is_empty() {
         detectors = generate_detectors(&net, &controlled_tls);
+    }
+    if lane_area_detectors.is_empty() {
+        lane_area_detectors =
+            generate_lane_area_detectors(&net, &controlled_tls, GENERATED_E2_REACH);
     }
 
     Ok(Scenario {
@@ -246,6 +267,7 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
         net,
         demand,
         detectors,
+        lane_area_detectors,
         controlled_tls,
     })
 }
@@ -521,8 +543,9 @@ pub fn expand_departures(scenario: &Scenario, seed: u64) -> Vec<Departure> {
 impl Scenario {
     /// Every file the scenario consists of, relative to [`Scenario::dir`]:
     /// `scenario.toml` and the `.sumocfg` when present, the network, route
-    /// and additional files. Shipping these reproduces the scenario (loops
-    /// generated for a folder without any are generated again on load).
+    /// and additional files. Shipping these reproduces the scenario (loops and
+    /// lane-area detectors generated for a folder without any are generated
+    /// again on load).
     pub fn files(&self) -> Vec<PathBuf> {
         let mut files = Vec::new();
         if self.dir.join(SCENARIO_TOML).is_file() {

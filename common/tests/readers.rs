@@ -4,11 +4,16 @@
 
 use std::path::{Path, PathBuf};
 
+use common::lane_area::{generate_lane_area_detectors, lane_roles, GENERATED_E2_REACH};
 use common::model::{
-    DemandKind, DepartLane, DepartSpeed, Detector, EdgeFunction, FlowRate, Scenario,
+    DemandKind, DepartLane, DepartSpeed, Detector, DetectorRole, EdgeFunction, FlowRate, LaneSide,
+    Scenario, SUMO_E2_JAM_THRESHOLD, SUMO_E2_SPEED_THRESHOLD, SUMO_E2_TIME_THRESHOLD,
 };
 use common::scenario::{expand_departures, generate_detectors, load};
-use common::sumo::additional::{read_detectors, write_detectors};
+use common::sumo::additional::{
+    read_additional, read_detectors, read_lane_area_detectors, write_detectors,
+    write_lane_area_detectors_with_period,
+};
 use common::sumo::net::read_net;
 use common::sumo::routes::read_routes;
 use common::sumo::sumocfg::read_sumocfg;
@@ -88,6 +93,30 @@ fn check_consistent(s: &Scenario) {
     for d in &s.detectors {
         assert_eq!(net.lanes[d.lane_index].id, d.lane);
         assert!(d.pos >= 0.0 && d.pos <= net.lanes[d.lane_index].length);
+    }
+    let roles = lane_roles(net);
+    let mut e2_ids = std::collections::HashSet::new();
+    for d in &s.lane_area_detectors {
+        assert!(
+            e2_ids.insert(&d.id),
+            "duplicate lane-area detector {}",
+            d.id
+        );
+        assert_eq!(net.lanes[d.lane_index].id, d.lane);
+        assert!(0.0 <= d.start && d.start < d.end, "{d:?}");
+        assert!(d.end <= net.lanes[d.lane_index].length, "{d:?}");
+        assert_eq!(d.roles, roles[d.lane_index]);
+    }
+    // Every controlled traffic light has something for `phases` to observe.
+    for &tl in &s.controlled_tls {
+        assert!(
+            s.lane_area_detectors
+                .iter()
+                .any(|d| d.has_role(tl, LaneSide::Incoming)),
+            "{}: traffic light {} has no incoming lane-area detector",
+            s.config.name,
+            net.tl_logics[tl].id
+        );
     }
     for item in &s.demand.items {
         assert!(item.vtype < s.demand.vtypes.len());
@@ -462,6 +491,39 @@ fn scenario_defaults_and_generated_detectors() {
             ("gw_in_S_0", 7.5),
             ("gw_out_E_0", 10.0)
         ]
+    );
+    // Lane-area detectors: both incoming lanes are shorter than the reach,
+    // so they are covered whole, as is the outgoing one.
+    let areas: Vec<(&str, f64, f64)> = s
+        .lane_area_detectors
+        .iter()
+        .map(|d| (d.id.as_str(), d.start, d.end))
+        .collect();
+    assert_eq!(
+        areas,
+        [
+            ("e2_in_W_0", 0.0, 95.0),
+            ("e2_in_S_0", 0.0, 15.0),
+            ("e2_out_E_0", 0.0, 95.0)
+        ]
+    );
+    let w = &s.lane_area_detectors[0];
+    assert_eq!(
+        w.roles,
+        [DetectorRole {
+            tl: 0,
+            side: LaneSide::Incoming
+        }]
+    );
+    assert_eq!((w.speed_threshold, w.time_threshold), (0.1, 1.0));
+    assert_eq!(w.period, None);
+    // A shorter reach ends at the stop line and starts at the lane start.
+    let short = generate_lane_area_detectors(&s.net, &s.controlled_tls, 30.0);
+    assert_eq!((short[0].start, short[0].end), (65.0, 95.0));
+    assert_eq!((short[2].start, short[2].end), (0.0, 30.0));
+    assert_eq!(
+        generate_lane_area_detectors(&s.net, &s.controlled_tls, GENERATED_E2_REACH),
+        s.lane_area_detectors
     );
     assert_eq!(
         s.files(),
@@ -867,5 +929,269 @@ fn route_files_add_up_and_share_definitions() {
         r#"<vehicle id="a0">"#,
         Some(2),
         "duplicate vehicle id",
+    );
+}
+
+// ---------------------------------------------------------------------------
+// Lane-area detectors (E2).
+
+#[test]
+fn lane_area_detectors_in_each_of_sumos_forms() {
+    let tmp = small_scenario();
+    let net = read_net(&tmp.path().join("t.net.xml")).unwrap();
+    let p = write(
+        tmp.path(),
+        "e2.add.xml",
+        r#"<additional>
+    <inductionLoop id="loop" lane="W_0" pos="50" period="60" file="NUL"/>
+    <laneAreaDetector id="a" lane="W_0" pos="10" length="50" period="60" file="a.xml"/>
+    <e2Detector id="b" lane="W_0" endPos="-5" length="30" freq="30" file="b.xml"/>
+    <laneAreaDetector id="c" lane="E_0" pos="0" endPos="-0.05" file="c.xml"/>
+    <laneAreaDetector id="d" lanes="S_0" speedThreshold="0.1" timeThreshold="2" jamThreshold="5" file="d.xml"/>
+    <laneAreaDetector id="e" lane="X_0" pos="5" file="e.xml" tl="J1" detectPersons="none"/>
+    <laneAreaDetector id="f" lane="S_0" length="15" file="f.xml"/>
+    <laneAreaDetector id="g" lane="S_0" pos="3" endPos="40" friendlyPos="true" file="g.xml"/>
+    <laneAreaDetector id="h" lane="W_0" pos="10" endPos="20" length="30" file="h.xml"/>
+</additional>
+"#,
+    );
+    let add = read_additional(&p, &net).unwrap();
+    assert_eq!(add.loops.len(), 1);
+    assert_eq!(read_lane_area_detectors(&p, &net).unwrap(), add.areas);
+    let got: Vec<(&str, &str, f64, f64, Option<f64>)> = add
+        .areas
+        .iter()
+        .map(|d| (d.id.as_str(), d.lane.as_str(), d.start, d.end, d.period))
+        .collect();
+    assert_eq!(
+        got,
+        [
+            ("a", "W_0", 10.0, 60.0, Some(60.0)),
+            // endPos counts from the lane end; length reaches upstream.
+            ("b", "W_0", 60.0, 90.0, Some(30.0)),
+            // Within SUMO's 0.1 m of the lane end: snapped onto it.
+            ("c", "E_0", 0.0, 95.0, None),
+            ("d", "S_0", 0.0, 15.0, None),
+            ("e", "X_0", 5.0, 50.0, None),
+            ("f", "S_0", 0.0, 15.0, None),
+            // friendlyPos moves the end onto the lane.
+            ("g", "S_0", 3.0, 15.0, None),
+            // With pos and length, SUMO ignores endPos.
+            ("h", "W_0", 10.0, 40.0, None),
+        ]
+    );
+    let a = &add.areas[0];
+    assert_eq!(
+        (a.speed_threshold, a.time_threshold, a.jam_threshold),
+        (
+            SUMO_E2_SPEED_THRESHOLD,
+            SUMO_E2_TIME_THRESHOLD,
+            SUMO_E2_JAM_THRESHOLD
+        )
+    );
+    assert!((SUMO_E2_SPEED_THRESHOLD - 5.0 / 3.6).abs() < 1e-6);
+    let d = &add.areas[3];
+    assert_eq!(
+        (d.speed_threshold, d.time_threshold, d.jam_threshold),
+        (0.1, 2.0, 5.0)
+    );
+    let incoming = DetectorRole {
+        tl: 0,
+        side: LaneSide::Incoming,
+    };
+    let outgoing = DetectorRole {
+        tl: 0,
+        side: LaneSide::Outgoing,
+    };
+    assert_eq!(a.roles, [incoming]);
+    assert_eq!(add.areas[2].roles, [outgoing]);
+    // X leads to a dead end, past no traffic light.
+    assert!(add.areas[4].roles.is_empty());
+}
+
+#[test]
+fn lane_area_detectors_round_trip_through_an_additional_file() {
+    let tmp = small_scenario();
+    let s = load(tmp.path()).unwrap();
+    let path = tmp.path().join("gw.e2.add.xml");
+    write_lane_area_detectors_with_period(&s.lane_area_detectors, &path, 10.0).unwrap();
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(text.contains(r#"<laneAreaDetector id="e2_in_W_0" lane="W_0" pos="0" endPos="95" period="10" speedThreshold="0.1" timeThreshold="1" jamThreshold="10" file="NUL"/>"#), "{text}");
+    let back = read_lane_area_detectors(&path, &s.net).unwrap();
+    let mut expected = s.lane_area_detectors.clone();
+    for d in &mut expected {
+        d.period = Some(10.0);
+    }
+    assert_eq!(back, expected);
+    // Loaded with the scenario, they replace the generated ones, while the
+    // loops (none in the file) are still generated.
+    let s2 = load(tmp.path()).unwrap();
+    assert_eq!(s2.lane_area_detectors, expected);
+    assert_eq!(s2.detectors, s.detectors);
+    assert_eq!(s2.config.additional_files, ["gw.e2.add.xml"]);
+}
+
+#[test]
+fn a_folder_with_loops_only_still_gets_lane_area_detectors() {
+    let tmp = small_scenario();
+    write(
+        tmp.path(),
+        "loops.add.xml",
+        r#"<additional><inductionLoop id="mine" lane="W_0" pos="50" period="60" file="NUL"/></additional>"#,
+    );
+    let s = load(tmp.path()).unwrap();
+    assert_eq!(s.detectors.len(), 1);
+    assert_eq!(s.lane_area_detectors.len(), 3);
+}
+
+/// Writes `element` as the only child of an additional file (on line 2)
+/// and reads it.
+fn broken_area(element: &str) -> (tempfile::TempDir, PathBuf, common::error::ScenarioError) {
+    let tmp = small_scenario();
+    let p = write(
+        tmp.path(),
+        "e2.add.xml",
+        &format!("<additional>\n    {element}\n</additional>\n"),
+    );
+    let net = read_net(&tmp.path().join("t.net.xml")).unwrap();
+    let err = read_lane_area_detectors(&p, &net).unwrap_err();
+    (tmp, p, err)
+}
+
+#[test]
+fn lane_area_detector_on_a_missing_lane() {
+    let (tmp, p, err) =
+        broken_area(r#"<laneAreaDetector id="m" lane="Q_0" pos="0" length="10" file="NUL"/>"#);
+    assert_error(
+        err,
+        &p,
+        r#"<laneAreaDetector id="m" lane="Q_0">"#,
+        Some(2),
+        "attribute `lane`=\"Q_0\" names a lane the network does not have",
+    );
+    // The loader reports the same, through the folder.
+    assert_error(
+        load(tmp.path()).unwrap_err(),
+        &p,
+        r#"id="m""#,
+        Some(2),
+        "\"Q_0\"",
+    );
+}
+
+#[test]
+fn lane_area_detector_errors_name_the_value_and_what_was_expected() {
+    let cases: &[(&str, &str, &str)] = &[
+        (
+            r#"<laneAreaDetector id="x" pos="0" length="10"/>"#,
+            r#"<laneAreaDetector id="x">"#,
+            "missing required attribute `lane`",
+        ),
+        (
+            r#"<laneAreaDetector id="x" lane="S_0" pos="5" length="20"/>"#,
+            r#"<laneAreaDetector id="x" lane="S_0">"#,
+            "attribute `length`=\"20\" from position 5 m runs 10 m past the end of lane \"S_0\", which is 15 m long",
+        ),
+        (
+            r#"<laneAreaDetector id="x" lane="S_0" endPos="10" length="20"/>"#,
+            r#"id="x""#,
+            "starts 10 m before lane \"S_0\" begins",
+        ),
+        (
+            r#"<laneAreaDetector id="x" lane="S_0" pos="0" endPos="40"/>"#,
+            r#"id="x""#,
+            "attribute `endPos`=\"40\" lies off lane \"S_0\", which is 15 m long; expected a position in (-15, 15]",
+        ),
+        (
+            r#"<laneAreaDetector id="x" lane="S_0" pos="-20" endPos="10"/>"#,
+            r#"id="x""#,
+            "attribute `pos`=\"-20\" lies off lane \"S_0\", which is 15 m long; expected a position in [-15, 15)",
+        ),
+        (
+            r#"<laneAreaDetector id="x" lane="W_0" pos="10" endPos="5"/>"#,
+            r#"id="x""#,
+            "covers [10, 5] m of lane \"W_0\"; expected its start (`pos`) before its end (`endPos`)",
+        ),
+        (
+            r#"<laneAreaDetector id="x" lane="W_0" length="10"/>"#,
+            r#"id="x""#,
+            "attribute `length`=\"10\" without `pos` or `endPos`",
+        ),
+        (
+            r#"<laneAreaDetector id="x" lane="W_0" pos="0" length="-3"/>"#,
+            r#"id="x""#,
+            "attribute `length`=\"-3\" must be positive (in m)",
+        ),
+        (
+            r#"<laneAreaDetector id="x" lanes="W_0 E_0" pos="0" endPos="10"/>"#,
+            r#"<laneAreaDetector id="x">"#,
+            "attribute `lanes`=\"W_0 E_0\" names 2 lanes",
+        ),
+        (
+            r#"<laneAreaDetector id="x" lane="W_0" vTypes="bus"/>"#,
+            r#"id="x""#,
+            "attribute `vTypes`=\"bus\" makes SUMO count only some vehicles",
+        ),
+        (
+            r#"<laneAreaDetector id="x" lane="W_0" detectPersons="walk"/>"#,
+            r#"id="x""#,
+            "attribute `detectPersons`=\"walk\"",
+        ),
+        (
+            r#"<laneAreaDetector id="x" lane="W_0" speedThreshold="-1"/>"#,
+            r#"id="x""#,
+            "attribute `speedThreshold`=\"-1\" must be non-negative (in m/s)",
+        ),
+        (
+            r#"<laneAreaDetector id="x" lane="W_0" period="0"/>"#,
+            r#"id="x""#,
+            "attribute `period`=\"0\" must be positive (in s)",
+        ),
+        (
+            r#"<laneAreaDetector id="x" lane="W_0" timeThreshold="soon"/>"#,
+            r#"id="x""#,
+            "attribute `timeThreshold`=\"soon\" is not a finite number",
+        ),
+    ];
+    for (element, shown, says) in cases {
+        let (_tmp, p, err) = broken_area(element);
+        assert_error(err, &p, shown, Some(2), says);
+    }
+}
+
+#[test]
+fn duplicate_lane_area_detector_ids() {
+    let tmp = small_scenario();
+    let net = read_net(&tmp.path().join("t.net.xml")).unwrap();
+    let p = write(
+        tmp.path(),
+        "a.add.xml",
+        "<additional>\n  <laneAreaDetector id=\"d\" lane=\"W_0\"/>\n  <laneAreaDetector id=\"d\" lane=\"E_0\"/>\n</additional>\n",
+    );
+    assert_error(
+        read_lane_area_detectors(&p, &net).unwrap_err(),
+        &p,
+        r#"<laneAreaDetector id="d" lane="E_0">"#,
+        Some(3),
+        "duplicate lane-area detector id \"d\"",
+    );
+    // Across files, the loader names the second file. A loop may share an
+    // id with a lane-area detector: SUMO keeps one list per kind.
+    write(
+        tmp.path(),
+        "a.add.xml",
+        r#"<additional><laneAreaDetector id="d" lane="W_0"/><inductionLoop id="d" lane="W_0" pos="5"/></additional>"#,
+    );
+    let b = write(
+        tmp.path(),
+        "b.add.xml",
+        r#"<additional><laneAreaDetector id="d" lane="E_0"/></additional>"#,
+    );
+    assert_error(
+        load(tmp.path()).unwrap_err(),
+        &b,
+        r#"<laneAreaDetector id="d">"#,
+        None,
+        "duplicate detector id",
     );
 }

@@ -218,6 +218,7 @@ fn t_junction(flows: (f64, f64, f64), seed: u64) -> (Scenario, Vec<Departure>) {
         net,
         demand,
         detectors,
+        lane_area_detectors: vec![],
         controlled_tls: vec![0],
     };
 
@@ -299,6 +300,7 @@ fn one_phase_scenario(
             items,
         },
         detectors: vec![],
+        lane_area_detectors: vec![],
         controlled_tls: vec![0],
     }
 }

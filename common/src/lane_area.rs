@@ -1,0 +1,125 @@
+//! Where lane-area detectors (SUMO's E2) sit relative to the traffic
+//! lights: which traffic lights a lane leads into or out of, and the
+//! detectors generated for a scenario whose additional files define none.
+//!
+//! The `phases` mode reads, for every controlled traffic light, a detector
+//! ending at the stop line of each incoming lane (the queue it can serve) and
+//! one starting at the start of each outgoing lane (the queue its traffic
+//! runs into, which max-pressure subtracts).
+
+use std::collections::HashSet;
+
+use crate::model::{
+    DetectorRole, EdgeFunction, LaneAreaDetector, LaneSide, Net, SUMO_E2_JAM_THRESHOLD,
+    SUMO_E2_TIME_THRESHOLD,
+};
+
+/// How far generated detectors reach, in m: upstream from the stop line on
+/// incoming lanes, downstream from the lane start on outgoing lanes. Lanes
+/// shorter than this are covered whole. RESCO limits what its controllers
+/// see to 200 m for max-pressure and 50 m for MaxWave (`agent_config.py`,
+/// `max_distance`); 100 m holds a queue of some 13 cars (5 m long, 2.5 m
+/// apart) per lane.
+pub const GENERATED_E2_REACH: f64 = 100.0;
+
+/// `speedThreshold` of generated detectors, in m/s: SUMO's halting speed
+/// (`SUMO_const_haltingSpeed`), the one its waiting time and
+/// `lane.getLastStepHaltingNumber` use. RESCO counts a vehicle as queued
+/// once it has waiting time, sumo-rl counts the lane's halting number; both
+/// mean "stopped", where SUMO's E2 default (5 km/h) also counts crawling cars.
+pub const GENERATED_E2_SPEED_THRESHOLD: f64 = 0.1;
+
+/// Lanes shorter than this (SUMO's `POSITION_EPS`, in m) get no detector.
+const MIN_LENGTH: f64 = 0.1;
+
+/// For every lane of the net (indexed like `Net::lanes`), the traffic lights
+/// it leads into (it is the from-lane of a link they control) or out of (the
+/// to-lane of one), ordered by (tl, side) without repeats.
+pub fn lane_roles(net: &Net) -> Vec<Vec<DetectorRole>> {
+    let mut roles: Vec<Vec<DetectorRole>> = vec![Vec::new(); net.lanes.len()];
+    for c in &net.connections {
+        let Some(tl) = c.tl else { continue };
+        let ends = [
+            (c.from_edge, c.from_lane, LaneSide::Incoming),
+            (c.to_edge, c.to_lane, LaneSide::Outgoing),
+        ];
+        for (edge, lane, side) in ends {
+            if let Some(&l) = net.edges[edge].lanes.get(lane as usize) {
+                roles[l].push(DetectorRole { tl, side });
+            }
+        }
+    }
+    for r in &mut roles {
+        r.sort();
+        r.dedup();
+    }
+    roles
+}
+
+/// Lane-area detectors for a scenario without any: on every incoming
+/// passenger lane of each controlled traffic light one that ends at the
+/// stop line and reaches `reach` m upstream, and on every outgoing passenger
+/// lane one that starts at the lane start and reaches `reach` m downstream;
+/// lanes shorter than `reach` are covered whole. Ids are `e2_in_<lane>` /
+/// `e2_out_<lane>`, in the order of the controlled traffic lights and, for
+/// each, of the network file's connections, incoming lanes first. A lane
+/// that is incoming to one controlled traffic light and outgoing from
+/// another gets one detector of each kind. Lanes that forbid passenger cars
+/// (bus lanes, sidewalks) and junction-internal lanes get none, as for the
+/// generated induction loops.
+pub fn generate_lane_area_detectors(
+    net: &Net,
+    controlled_tls: &[usize],
+    reach: f64,
+) -> Vec<LaneAreaDetector> {
+    let roles = lane_roles(net);
+    let passenger_road_lane = |edge: usize, lane: u32| -> Option<usize> {
+        let e = &net.edges[edge];
+        let l = *e.lanes.get(lane as usize)?;
+        (e.function == EdgeFunction::Normal && net.lanes[l].allows_passenger).then_some(l)
+    };
+    let mut seen = HashSet::new();
+    let mut out = Vec::new();
+    for &tl in controlled_tls {
+        let links: Vec<_> = net
+            .connections
+            .iter()
+            .filter(|c| c.tl == Some(tl))
+            .collect();
+        for side in [LaneSide::Incoming, LaneSide::Outgoing] {
+            for c in &links {
+                let lane = match side {
+                    LaneSide::Incoming => passenger_road_lane(c.from_edge, c.from_lane),
+                    LaneSide::Outgoing => passenger_road_lane(c.to_edge, c.to_lane),
+                };
+                let Some(l) = lane else { continue };
+                if !seen.insert((l, side)) {
+                    continue;
+                }
+                let len = net.lanes[l].length;
+                if len < MIN_LENGTH {
+                    // SUMO stretches a shorter detector to 0.1 m anyway.
+                    continue;
+                }
+                let (prefix, start, end) = match side {
+                    LaneSide::Incoming => ("e2_in_", (len - reach).max(0.0), len),
+                    LaneSide::Outgoing => ("e2_out_", 0.0, reach.min(len)),
+                };
+                let id = &net.lanes[l].id;
+                out.push(LaneAreaDetector {
+                    id: format!("{prefix}{id}"),
+                    lane: id.clone(),
+                    lane_index: l,
+                    start,
+                    end,
+                    period: None,
+                    speed_threshold: GENERATED_E2_SPEED_THRESHOLD,
+                    time_threshold: SUMO_E2_TIME_THRESHOLD,
+                    jam_threshold: SUMO_E2_JAM_THRESHOLD,
+                    roles: roles[l].clone(),
+                });
+            }
+        }
+    }
+    out
+}
