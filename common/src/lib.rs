@@ -1,5 +1,6 @@
 //! What both sides of greenwave need: the scenario model and its SUMO-format
-//! readers, the cycle-preserving phase adjustment, and the traffic measures.
+//! readers, the cycle-preserving phase adjustment (`splits` mode), the
+//! phase structure of the `phases` mode, and the traffic measures.
 //!
 //! Nothing here does network I/O or reads a clock; the readers only read the
 //! files they are pointed at.
@@ -10,6 +11,7 @@ pub mod lane_area;
 pub mod measures;
 pub mod model;
 pub mod phase;
+pub mod phases;
 pub mod policies;
 pub mod router;
 pub mod scenario;

@@ -1,0 +1,200 @@
+//! The `phases` mode's pure parts on a hand-written four-arm junction: the
+//! phase structure of its program and the timing guards.
+
+use common::model::Net;
+use common::phases::{PhaseTiming, ProgramPhases};
+use common::sumo::net::read_net;
+
+/// Junction C with four arms. Links: 0 north → south, 1 south → north
+/// (both straight), 2 east → west, 3 west → east (lane 0), 4 west → north
+/// (left, from lane 1), 5 a pedestrian crossing. Green NS (phase 0), its
+/// yellow and an all-red, green EW (phase 3), its yellow.
+const CROSS: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<net version="1.9">
+    <edge id=":C_c0" function="crossing" crossingEdges="e_in w_out">
+        <lane id=":C_c0_0" index="0" speed="1.00" length="8.00" shape="4,4 4,-4"/>
+    </edge>
+    <edge id=":C_w0" function="walkingarea">
+        <lane id=":C_w0_0" index="0" speed="1.00" length="2.00" shape="4,4 5,5"/>
+    </edge>
+    <edge id="n_in" from="N" to="C" priority="1">
+        <lane id="n_in_0" index="0" speed="13.89" length="200.00" shape="-2,200 -2,5"/>
+    </edge>
+    <edge id="n_out" from="C" to="N" priority="1">
+        <lane id="n_out_0" index="0" speed="13.89" length="150.00" shape="2,5 2,155"/>
+    </edge>
+    <edge id="s_in" from="S" to="C" priority="1">
+        <lane id="s_in_0" index="0" speed="13.89" length="200.00" shape="2,-200 2,-5"/>
+    </edge>
+    <edge id="s_out" from="C" to="S" priority="1">
+        <lane id="s_out_0" index="0" speed="13.89" length="150.00" shape="-2,-5 -2,-155"/>
+    </edge>
+    <edge id="e_in" from="E" to="C" priority="1">
+        <lane id="e_in_0" index="0" speed="13.89" length="60.00" shape="65,2 5,2"/>
+    </edge>
+    <edge id="e_out" from="C" to="E" priority="1">
+        <lane id="e_out_0" index="0" speed="13.89" length="150.00" shape="5,-2 155,-2"/>
+    </edge>
+    <edge id="w_in" from="W" to="C" priority="1">
+        <lane id="w_in_0" index="0" speed="13.89" length="200.00" shape="-200,-2 -5,-2"/>
+        <lane id="w_in_1" index="1" speed="13.89" length="200.00" shape="-200,1 -5,1"/>
+    </edge>
+    <edge id="w_out" from="C" to="W" priority="1">
+        <lane id="w_out_0" index="0" speed="13.89" length="150.00" shape="-5,2 -155,2"/>
+    </edge>
+    <tlLogic id="C" type="static" programID="0" offset="0">
+        <phase duration="30" state="GGrrrG"/>
+        <phase duration="3"  state="yyrrrr"/>
+        <phase duration="2"  state="rrrrrr"/>
+        <phase duration="25" state="rrGGgr"/>
+        <phase duration="3"  state="rryyyr"/>
+    </tlLogic>
+    <junction id="C" type="traffic_light" x="0" y="0" incLanes="n_in_0 s_in_0 e_in_0 w_in_0 w_in_1" intLanes=""/>
+    <junction id="N" type="dead_end" x="0" y="200" incLanes="n_out_0" intLanes=""/>
+    <junction id="S" type="dead_end" x="0" y="-200" incLanes="s_out_0" intLanes=""/>
+    <junction id="E" type="dead_end" x="65" y="0" incLanes="e_out_0" intLanes=""/>
+    <junction id="W" type="dead_end" x="-200" y="0" incLanes="w_out_0" intLanes=""/>
+    <connection from="n_in" to="s_out" fromLane="0" toLane="0" tl="C" linkIndex="0" dir="s" state="o"/>
+    <connection from="s_in" to="n_out" fromLane="0" toLane="0" tl="C" linkIndex="1" dir="s" state="o"/>
+    <connection from="e_in" to="w_out" fromLane="0" toLane="0" tl="C" linkIndex="2" dir="s" state="o"/>
+    <connection from="w_in" to="e_out" fromLane="0" toLane="0" tl="C" linkIndex="3" dir="s" state="o"/>
+    <connection from="w_in" to="n_out" fromLane="1" toLane="0" tl="C" linkIndex="4" dir="l" state="o"/>
+    <connection from=":C_w0" to=":C_c0" fromLane="0" toLane="0" tl="C" linkIndex="5" dir="s" state="o"/>
+</net>
+"#;
+
+fn read(text: &str) -> (tempfile::TempDir, Net) {
+    let tmp = tempfile::tempdir().unwrap();
+    let path = tmp.path().join("cross.net.xml");
+    std::fs::write(&path, text).unwrap();
+    let net = read_net(&path).unwrap_or_else(|e| panic!("{e}"));
+    (tmp, net)
+}
+
+fn lanes(net: &Net, ids: &[&str]) -> Vec<usize> {
+    ids.iter().map(|id| net.lane(id).unwrap()).collect()
+}
+
+#[test]
+fn green_phases_their_movements_and_inter_phases() {
+    let (_tmp, net) = read(CROSS);
+    let p = ProgramPhases::new(&net, 0);
+    assert_eq!(p.greens.iter().map(|g| g.phase).collect::<Vec<_>>(), [0, 3]);
+    let links =
+        |k: usize| -> Vec<u32> { p.greens[k].movements.iter().map(|m| m.link_index).collect() };
+    // The crossing (link 5) is green in NS but carries no vehicles.
+    assert_eq!(links(0), [0, 1]);
+    assert_eq!(links(1), [2, 3, 4]);
+    assert_eq!(p.greens[0].in_lanes, lanes(&net, &["n_in_0", "s_in_0"]));
+    assert_eq!(p.greens[0].out_lanes, lanes(&net, &["s_out_0", "n_out_0"]));
+    assert_eq!(
+        p.greens[1].in_lanes,
+        lanes(&net, &["e_in_0", "w_in_0", "w_in_1"])
+    );
+    assert_eq!(
+        p.greens[1].out_lanes,
+        lanes(&net, &["w_out_0", "e_out_0", "n_out_0"])
+    );
+    // NS → EW plays NS's yellow and the all-red; EW → NS wraps round the cycle.
+    assert_eq!(p.inter_phases(0, 1), [1, 2]);
+    assert_eq!(p.inter_phases(1, 0), [4]);
+    assert!(p.inter_phases(1, 1).is_empty());
+    let phases = &net.tl_logics[0].phases;
+    assert_eq!(p.inter_phase_time(phases, 0, 1), 5.0);
+    assert_eq!(p.inter_phase_time(phases, 1, 0), 3.0);
+    assert_eq!(p.green_of_phase(3), Some(1));
+    assert_eq!(p.green_of_phase(1), None);
+    assert!(p.abrupt_links(0, 1).is_empty());
+    assert!(p.abrupt_links(1, 0).is_empty());
+}
+
+/// Three greens, a 2 s green that belongs to the inter-phases, and a
+/// yellow that keeps link 1 green because the next green keeps it too.
+#[test]
+fn short_greens_are_inter_phases_and_skipping_a_green_can_be_abrupt() {
+    let program = r#"<tlLogic id="C" type="static" programID="0" offset="0">
+        <phase duration="30" state="GGrrrr"/>
+        <phase duration="3"  state="yGrrrr"/>
+        <phase duration="20" state="rGGrrr"/>
+        <phase duration="2"  state="rGrrrr"/>
+        <phase duration="3"  state="ryrrrr"/>
+        <phase duration="25" state="rrrGGr"/>
+        <phase duration="3"  state="rrryyr"/>
+    </tlLogic>"#;
+    let start = CROSS.find("<tlLogic").unwrap();
+    let end = CROSS.find("</tlLogic>").unwrap() + "</tlLogic>".len();
+    let text = format!("{}{program}{}", &CROSS[..start], &CROSS[end..]);
+    let (_tmp, net) = read(&text);
+    let p = ProgramPhases::new(&net, 0);
+    assert_eq!(
+        p.greens.iter().map(|g| g.phase).collect::<Vec<_>>(),
+        [0, 2, 5]
+    );
+    assert_eq!(p.inter_phases(0, 1), [1]);
+    assert_eq!(p.inter_phases(0, 2), [1]);
+    assert_eq!(p.inter_phases(1, 2), [3, 4]);
+    assert_eq!(p.inter_phases(2, 0), [6]);
+    // The program's yellow after green 0 keeps link 1 green for green 1;
+    // jumping to green 2 instead stops link 1 without a yellow.
+    assert!(p.abrupt_links(0, 1).is_empty());
+    assert_eq!(p.abrupt_links(0, 2), [1]);
+    assert!(p.abrupt_links(1, 0).is_empty());
+}
+
+#[test]
+fn timing_defaults_guards_and_validation() {
+    let t = PhaseTiming::default();
+    assert_eq!(
+        (t.decision_interval, t.min_green, t.max_green),
+        (10.0, 5.0, 60.0)
+    );
+    t.validate(0.75).unwrap();
+    assert_eq!(t.decision_steps(0.75), 13);
+    assert_eq!(t.decision_steps(1.0), 10);
+    // Before min green only the current green; from max green any other.
+    assert_eq!(t.allowed(1, 4.0, 3), [false, true, false]);
+    assert_eq!(t.allowed(1, 5.0, 3), [true, true, true]);
+    assert_eq!(t.allowed(1, 60.0, 3), [true, false, true]);
+    // A program with one green keeps it whatever max green says.
+    assert_eq!(t.allowed(0, 90.0, 1), [true]);
+    assert_eq!(t.guard(1, 4.0, 2, 3), 1);
+    assert_eq!(t.guard(1, 20.0, 2, 3), 2);
+    assert_eq!(t.guard(1, 61.0, 1, 3), 2);
+    assert_eq!(t.guard(2, 61.0, 2, 3), 0);
+    assert_eq!(t.guard(2, 61.0, 1, 3), 1);
+
+    let bad = |t: PhaseTiming| t.validate(1.0).unwrap_err();
+    let e = bad(PhaseTiming {
+        decision_interval: 0.5,
+        ..t
+    });
+    assert_eq!(e.setting, "decision_interval");
+    assert!(e.to_string().contains("0.5 s"), "{e}");
+    assert!(
+        e.to_string().contains("at least one simulation step"),
+        "{e}"
+    );
+    let e = bad(PhaseTiming {
+        min_green: -1.0,
+        ..t
+    });
+    assert_eq!(e.setting, "min_green");
+    let e = bad(PhaseTiming {
+        min_green: 30.0,
+        max_green: 20.0,
+        ..t
+    });
+    assert_eq!(e.setting, "max_green");
+    assert!(e.to_string().contains("at least min_green (30 s)"), "{e}");
+    let e = bad(PhaseTiming {
+        max_green: 8.0,
+        min_green: 0.0,
+        ..t
+    });
+    assert!(e.to_string().contains("decision interval"), "{e}");
+    let e = bad(PhaseTiming {
+        decision_interval: f64::NAN,
+        ..t
+    });
+    assert_eq!(e.setting, "decision_interval");
+}
