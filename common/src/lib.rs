@@ -1,11 +1,13 @@
 //! What both sides of greenwave need: the scenario model and its SUMO-format
 //! readers, the cycle-preserving phase adjustment (`splits` mode), the
-//! phase structure of the `phases` mode, and the traffic measures.
+//! phase structure and classical controllers of the `phases` mode, and the
+//! traffic measures.
 //!
 //! Nothing here does network I/O or reads a clock; the readers only read the
 //! files they are pointed at.
 
 pub mod actor;
+pub mod classic;
 pub mod error;
 pub mod lane_area;
 pub mod measures;

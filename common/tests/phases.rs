@@ -1,7 +1,15 @@
 //! The `phases` mode's pure parts on a hand-written four-arm junction: the
-//! phase structure of its program and the timing guards.
+//! phase structure of its program, the timing guards, and the classical
+//! controllers on hand-set detector readings.
 
-use common::model::Net;
+use std::collections::HashMap;
+
+use common::classic::{
+    best_allowed, greedy, max_pressure, pressures, waves, JunctionReadings, LaneReading,
+};
+use common::lane_area::generate_lane_area_detectors;
+use common::measures::LaneAreaStep;
+use common::model::{DetectorRole, LaneAreaDetector, LaneSide, Net};
 use common::phases::{PhaseTiming, ProgramPhases};
 use common::sumo::net::read_net;
 
@@ -197,4 +205,221 @@ fn timing_defaults_guards_and_validation() {
         ..t
     });
     assert_eq!(e.setting, "decision_interval");
+}
+
+/// Readings keyed by lane id: (halting, approaching).
+fn readings(
+    net: &Net,
+    incoming: &[(&str, u32, u32)],
+    outgoing: &[(&str, u32, u32)],
+) -> JunctionReadings {
+    let map = |v: &[(&str, u32, u32)]| -> HashMap<usize, LaneReading> {
+        v.iter()
+            .map(|&(id, halting, approaching)| {
+                (
+                    net.lane(id).unwrap(),
+                    LaneReading {
+                        halting,
+                        approaching,
+                    },
+                )
+            })
+            .collect()
+    };
+    JunctionReadings {
+        incoming: map(incoming),
+        outgoing: map(outgoing),
+    }
+}
+
+#[test]
+fn max_pressure_weighs_queues_in_against_queues_out() {
+    let (_tmp, net) = read(CROSS);
+    let p = ProgramPhases::new(&net, 0);
+    let all = [true, true];
+    let inn = [
+        ("n_in_0", 5, 0),
+        ("s_in_0", 3, 1),
+        ("e_in_0", 2, 9),
+        ("w_in_0", 1, 0),
+        ("w_in_1", 1, 0),
+    ];
+    let r = readings(&net, &inn, &[]);
+    assert_eq!(pressures(&p, &r), [8, 4]);
+    assert_eq!(max_pressure(&p, &r, &all), Some(0));
+    // A queue on the south exit holds NS back: 8 − 7 < 4.
+    let r = readings(&net, &inn, &[("s_out_0", 7, 0)]);
+    assert_eq!(pressures(&p, &r), [1, 4]);
+    assert_eq!(max_pressure(&p, &r, &all), Some(1));
+    // The north exit is downstream of both greens (NS straight, EW left):
+    // each lane counts once per phase.
+    let r = readings(&net, &inn, &[("n_out_0", 3, 0)]);
+    assert_eq!(pressures(&p, &r), [5, 1]);
+    // Only allowed greens are chosen; none allowed, no choice.
+    assert_eq!(max_pressure(&p, &r, &[false, true]), Some(1));
+    assert_eq!(max_pressure(&p, &r, &[false, false]), None);
+    assert_eq!(max_pressure(&p, &r, &[true]), Some(0));
+}
+
+#[test]
+fn ties_go_to_the_lowest_green_and_missing_detectors_read_empty() {
+    let (_tmp, net) = read(CROSS);
+    let p = ProgramPhases::new(&net, 0);
+    // w_in_1 and every exit have no detector: they count as empty.
+    let r = readings(
+        &net,
+        &[("n_in_0", 2, 0), ("e_in_0", 1, 0), ("w_in_0", 1, 0)],
+        &[],
+    );
+    assert_eq!(pressures(&p, &r), [2, 2]);
+    assert_eq!(max_pressure(&p, &r, &[true, true]), Some(0));
+    assert_eq!(best_allowed(&[3, 7, 7], &[true, true, true]), Some(1));
+    assert_eq!(best_allowed(&[-3, -7], &[true, true]), Some(0));
+    assert_eq!(best_allowed(&[], &[]), None);
+    let empty = JunctionReadings::default();
+    assert_eq!(pressures(&p, &empty), [0, 0]);
+    assert_eq!(greedy(&p, &empty, &[true, true]), Some(0));
+}
+
+#[test]
+fn greedy_counts_queued_and_approaching_vehicles() {
+    let (_tmp, net) = read(CROSS);
+    let p = ProgramPhases::new(&net, 0);
+    let r = readings(
+        &net,
+        &[
+            ("n_in_0", 5, 0),
+            ("s_in_0", 3, 1),
+            ("e_in_0", 2, 9),
+            ("w_in_0", 1, 0),
+            ("w_in_1", 1, 0),
+        ],
+        // Greedy does not look downstream.
+        &[("w_out_0", 50, 0)],
+    );
+    assert_eq!(waves(&p, &r), [9, 13]);
+    assert_eq!(greedy(&p, &r, &[true, true]), Some(1));
+    // Max-pressure, on halting vehicles only, disagrees.
+    assert_eq!(max_pressure(&p, &r, &[true, true]), Some(0));
+}
+
+#[test]
+fn readings_come_from_the_detectors_on_each_side() {
+    let (_tmp, net) = read(CROSS);
+    let p = ProgramPhases::new(&net, 0);
+    let dets = generate_lane_area_detectors(&net, &[0], 100.0);
+    let ids: Vec<&str> = dets.iter().map(|d| d.id.as_str()).collect();
+    assert_eq!(
+        ids,
+        [
+            "e2_in_n_in_0",
+            "e2_in_s_in_0",
+            "e2_in_e_in_0",
+            "e2_in_w_in_0",
+            "e2_in_w_in_1",
+            "e2_out_s_out_0",
+            "e2_out_n_out_0",
+            "e2_out_w_out_0",
+            "e2_out_e_out_0",
+        ]
+    );
+    let halting: HashMap<&str, u32> = [
+        ("e2_in_e_in_0", 4),
+        ("e2_out_s_out_0", 2),
+        ("e2_in_n_in_0", 1),
+    ]
+    .into_iter()
+    .collect();
+    let steps: Vec<LaneAreaStep> = dets
+        .iter()
+        .map(|d| {
+            let h = halting.get(d.id.as_str()).copied().unwrap_or(0);
+            LaneAreaStep {
+                vehicle_number: h + 1,
+                halting_number: h,
+                ..LaneAreaStep::default()
+            }
+        })
+        .collect();
+    let r = JunctionReadings::from_steps(0, &dets, &steps);
+    assert_eq!(r.incoming.len(), 5);
+    assert_eq!(r.outgoing.len(), 4);
+    let e_in = net.lane("e_in_0").unwrap();
+    assert_eq!(
+        r.incoming[&e_in],
+        LaneReading {
+            halting: 4,
+            approaching: 1
+        }
+    );
+    assert_eq!(pressures(&p, &r), [1 - 2, 4]);
+    assert_eq!(max_pressure(&p, &r, &[true, true]), Some(1));
+    // Another traffic light sees none of them.
+    assert!(JunctionReadings::from_steps(1, &dets, &steps)
+        .incoming
+        .is_empty());
+
+    // A second detector far up n_in_0 (say, from a file) does not add to
+    // the lane: the one at the stop line stands for it.
+    let mut upstream = dets[0].clone();
+    upstream.id = "far".into();
+    (upstream.start, upstream.end) = (0.0, 50.0);
+    let mut more = dets.clone();
+    more.insert(0, upstream);
+    let mut more_steps = steps.clone();
+    more_steps.insert(
+        0,
+        LaneAreaStep {
+            vehicle_number: 9,
+            halting_number: 9,
+            ..LaneAreaStep::default()
+        },
+    );
+    assert_eq!(JunctionReadings::from_steps(0, &more, &more_steps), r);
+}
+
+/// A lane from one controlled junction to the next carries an outgoing
+/// detector at its start and an incoming one at its end; each junction
+/// reads its own end.
+#[test]
+fn a_lane_between_two_junctions_gives_each_its_own_end() {
+    let (_tmp, net) = read(CROSS);
+    let lane = net.lane("n_in_0").unwrap();
+    let roles = vec![
+        DetectorRole {
+            tl: 0,
+            side: LaneSide::Incoming,
+        },
+        DetectorRole {
+            tl: 7,
+            side: LaneSide::Outgoing,
+        },
+    ];
+    let det = |id: &str, start: f64, end: f64| LaneAreaDetector {
+        id: id.into(),
+        lane: "n_in_0".into(),
+        lane_index: lane,
+        start,
+        end,
+        period: None,
+        speed_threshold: 0.1,
+        time_threshold: 1.0,
+        jam_threshold: 10.0,
+        roles: roles.clone(),
+    };
+    let dets = [
+        det("e2_out_n_in_0", 0.0, 100.0),
+        det("e2_in_n_in_0", 100.0, 200.0),
+    ];
+    let step = |h: u32| LaneAreaStep {
+        vehicle_number: h,
+        halting_number: h,
+        ..LaneAreaStep::default()
+    };
+    let steps = [step(2), step(6)];
+    let at = |tl: usize| JunctionReadings::from_steps(tl, &dets, &steps);
+    assert_eq!(at(0).incoming[&lane].halting, 6);
+    assert!(at(0).outgoing.is_empty());
+    assert_eq!(at(7).outgoing[&lane].halting, 2);
+    assert!(at(7).incoming.is_empty());
 }
