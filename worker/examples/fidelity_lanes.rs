@@ -12,12 +12,12 @@
 
 use std::collections::HashMap;
 use std::path::PathBuf;
-use std::process::Command;
 
 use worker::backend::Simulation;
 use worker::micro::MicroSim;
-use worker::sumo::backend::{scenario_files, sumo_home_for, unwrap_python_launcher};
-use worker::sumo::find_sumo;
+use worker::sumo::files::scenario_files;
+use worker::sumo::process::{run_args, QUIET_ARGS};
+use worker::sumo::SumoBinary;
 
 type Error = Box<dyn std::error::Error>;
 
@@ -112,7 +112,7 @@ fn run_micro(scenario: &common::model::Scenario, seed: u64) -> Result<LaneTimes,
 
 fn run_sumo(scenario: &common::model::Scenario, seed: u64) -> Result<LaneTimes, Error> {
     let cfg = &scenario.config;
-    let binary = unwrap_python_launcher(&find_sumo()?);
+    let sumo = SumoBinary::find()?;
     let work = tempfile::tempdir()?;
     let out = work.path().join("lanes.xml");
     let lane_data = work.path().join("lanes.add.xml");
@@ -129,20 +129,14 @@ fn run_sumo(scenario: &common::model::Scenario, seed: u64) -> Result<LaneTimes, 
         Some(i) => files[i + 1] = format!("{},{}", files[i + 1], lane_data.display()),
         None => files.extend(["-a".to_string(), lane_data.display().to_string()]),
     }
-    let mut cmd = Command::new(&binary);
-    if let Some(home) = sumo_home_for(&binary) {
-        cmd.env("SUMO_HOME", home);
-    }
-    let status = cmd
+    let status = sumo
+        .command()
         .args(&files)
-        .args(["--begin", &cfg.begin.to_string()])
-        .args(["--end", &cfg.end.to_string()])
-        .args(["--step-length", &cfg.step_length.to_string()])
-        .args(["--seed", &(seed % (1 << 31)).to_string()])
-        .args(["--no-step-log", "true", "--duration-log.disable", "true"])
+        .args(run_args(scenario, seed))
+        .args(QUIET_ARGS)
         .status()?;
     if !status.success() {
-        return Err(format!("{} exited with {status}", binary.display()).into());
+        return Err(format!("{} exited with {status}", sumo.path().display()).into());
     }
     let text = std::fs::read_to_string(&out)?;
     let doc = roxmltree::Document::parse(&text).map_err(|e| format!("{}: {e}", out.display()))?;

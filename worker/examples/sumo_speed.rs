@@ -27,7 +27,6 @@
 //! and loading the network, as one training episode pays it.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use std::time::Instant;
 
 use common::model::Scenario;
@@ -35,8 +34,9 @@ use common::phase::PhaseLayout;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use worker::backend::Simulation;
-use worker::sumo::backend::{scenario_files, sumo_home_for, unwrap_python_launcher};
-use worker::sumo::{find_sumo, StepMode, SumoOptions, SumoSim};
+use worker::sumo::files::scenario_files;
+use worker::sumo::process::{run_args, tripinfo_args, QUIET_ARGS};
+use worker::sumo::{StepMode, SumoBinary, SumoOptions, SumoSim};
 
 type Error = Box<dyn std::error::Error>;
 
@@ -190,24 +190,14 @@ fn resolve(spec: &str) -> Result<PathBuf, Error> {
 /// Wall seconds of one standalone SUMO run on the scenario's files, with
 /// the same outputs SumoSim asks for (tripinfo) and no TraCI port.
 fn run_standalone(scenario: &Scenario, seed: u64) -> Result<f64, Error> {
-    let cfg = &scenario.config;
-    let binary = unwrap_python_launcher(&find_sumo()?);
+    let sumo = SumoBinary::find()?;
     let work = tempfile::tempdir()?;
     let files = scenario_files(scenario, work.path())?;
-    let mut cmd = Command::new(&binary);
-    if let Some(home) = sumo_home_for(&binary) {
-        cmd.env("SUMO_HOME", home);
-    }
+    let mut cmd = sumo.command();
     cmd.args(&files)
-        .args(["--begin", &cfg.begin.to_string()])
-        .args(["--end", &cfg.end.to_string()])
-        .args(["--step-length", &cfg.step_length.to_string()])
-        .args(["--seed", &(seed % (1 << 31)).to_string()])
-        .args(["--no-step-log", "true", "--duration-log.disable", "true"])
-        .arg("--tripinfo-output")
-        .arg(work.path().join("standalone.tripinfo.xml"))
-        .args(["--tripinfo-output.write-unfinished", "true"])
-        .args(["--tripinfo-output.write-undeparted", "true"])
+        .args(run_args(scenario, seed))
+        .args(QUIET_ARGS)
+        .args(tripinfo_args(&work.path().join("standalone.tripinfo.xml")))
         .stdout(std::process::Stdio::null());
     let t = Instant::now();
     let out = cmd.stderr(std::process::Stdio::piped()).output()?;
@@ -215,7 +205,7 @@ fn run_standalone(scenario: &Scenario, seed: u64) -> Result<f64, Error> {
     if !out.status.success() {
         return Err(format!(
             "standalone SUMO ({}) failed with {}: {}",
-            binary.display(),
+            sumo.path().display(),
             out.status,
             String::from_utf8_lossy(&out.stderr)
         )

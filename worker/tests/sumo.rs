@@ -5,15 +5,15 @@
 use std::io::{Read, Write};
 use std::net::TcpListener;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use std::time::Duration;
 
 use common::measures::{detector_reward, speed_score, DetectorInterval, TripSummary};
 use common::model::Scenario;
 use common::phase::PhaseLayout;
+use common::sumo::tripinfo::read_tripinfo;
 use worker::backend::{BackendError, Simulation};
-use worker::sumo::backend::{sumo_home_for, unwrap_python_launcher, StepMode};
-use worker::sumo::{find_sumo, read_tripinfo, SumoOptions, SumoSim};
+use worker::sumo::process::tripinfo_args;
+use worker::sumo::{StepMode, SumoBinary, SumoOptions, SumoSim};
 
 fn scenario_dir(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -26,8 +26,8 @@ fn network_a() -> Scenario {
 }
 
 /// SUMO's binary, or `None` (with a message) when it is not installed.
-fn sumo_or_skip(test: &str) -> Option<PathBuf> {
-    match find_sumo() {
+fn sumo_or_skip(test: &str) -> Option<SumoBinary> {
+    match SumoBinary::find() {
         Ok(p) => Some(p),
         Err(e) if std::env::var("CI").as_deref() == Ok("true") => {
             panic!("{test}: SUMO is required when CI=true: {e}")
@@ -71,27 +71,27 @@ fn interval_mode_is_the_default() {
 
 #[test]
 fn per_step_run_matches_standalone_sumo() {
-    let Some(binary) = sumo_or_skip("per_step_run_matches_standalone_sumo") else {
+    let Some(sumo) = sumo_or_skip("per_step_run_matches_standalone_sumo") else {
         return;
     };
     let steps = (3600.0 / 0.75) as u64;
     // Two set-up round trips, one per simulation step, one to close.
-    matches_standalone_sumo(&binary, StepMode::PerStep, 2 + steps + 1);
+    matches_standalone_sumo(&sumo, StepMode::PerStep, 2 + steps + 1);
 }
 
 #[test]
 fn interval_run_matches_standalone_sumo() {
-    let Some(binary) = sumo_or_skip("interval_run_matches_standalone_sumo") else {
+    let Some(sumo) = sumo_or_skip("interval_run_matches_standalone_sumo") else {
         return;
     };
     // Handshake, first reads, programs; per episode step one simulationStep
     // to its end and one message of reads; close.
-    matches_standalone_sumo(&binary, StepMode::Interval, 3 + 2 * 30 + 1);
+    matches_standalone_sumo(&sumo, StepMode::Interval, 3 + 2 * 30 + 1);
 }
 
 /// An uncontrolled episode in `mode` gives standalone SUMO's trip measures
 /// and SUMO's own E1 counts and occupancies, in `round_trips` round trips.
-fn matches_standalone_sumo(binary: &Path, mode: StepMode, round_trips: u64) {
+fn matches_standalone_sumo(sumo: &SumoBinary, mode: StepMode, round_trips: u64) {
     // Interval mode's detector figures are compared with per-step mode's
     // in `interval_detectors_are_close_to_per_step`.
     let exact_e1 = mode == StepMode::PerStep;
@@ -106,24 +106,13 @@ fn matches_standalone_sumo(binary: &Path, mode: StepMode, round_trips: u64) {
 
     let dir = tempfile::tempdir().unwrap();
     let tripinfo = dir.path().join("standalone.tripinfo.xml");
-    let real = unwrap_python_launcher(binary);
-    let mut cmd = Command::new(&real);
-    if let Some(home) = sumo_home_for(&real) {
-        cmd.env("SUMO_HOME", home);
-    }
-    let status = cmd
+    let status = sumo
+        .command()
         .arg("-c")
         .arg(scenario_dir("network-a").join("network-a.sumocfg"))
-        .args(["--seed", &seed.to_string(), "--tripinfo-output"])
-        .arg(&tripinfo)
-        .args([
-            "--tripinfo-output.write-unfinished",
-            "true",
-            "--tripinfo-output.write-undeparted",
-            "true",
-            "--no-step-log",
-            "true",
-        ])
+        .args(["--seed", &seed.to_string()])
+        .args(tripinfo_args(&tripinfo))
+        .args(["--no-step-log", "true"])
         .status()
         .expect("run standalone SUMO");
     assert!(status.success(), "standalone SUMO failed: {status}");
@@ -143,7 +132,7 @@ fn matches_standalone_sumo(binary: &Path, mode: StepMode, round_trips: u64) {
 
     // The detectors count what SUMO's own E1 output counts: vehicles whose
     // front entered the loop during the interval.
-    let e1 = e1_intervals(binary, &scenario, seed, dir.path());
+    let e1 = e1_intervals(sumo, &scenario, seed, dir.path());
     for (step, ours) in intervals.iter().enumerate().filter(|_| exact_e1) {
         for (det, got) in ours.iter().enumerate() {
             let id = &scenario.detectors[det].id;
@@ -174,7 +163,7 @@ fn matches_standalone_sumo(binary: &Path, mode: StepMode, round_trips: u64) {
 /// Runs SUMO standalone with the scenario's loops writing SUMO's own E1
 /// output every episode step: (detector, step) → (nVehEntered, occupancy %, speed).
 fn e1_intervals(
-    binary: &Path,
+    sumo: &SumoBinary,
     scenario: &Scenario,
     seed: u64,
     dir: &Path,
@@ -194,11 +183,8 @@ fn e1_intervals(
     add += "</additional>\n";
     let add_file = dir.join("e1.add.xml");
     std::fs::write(&add_file, add).unwrap();
-    let mut cmd = Command::new(unwrap_python_launcher(binary));
-    if let Some(home) = sumo_home_for(&unwrap_python_launcher(binary)) {
-        cmd.env("SUMO_HOME", home);
-    }
-    let status = cmd
+    let status = sumo
+        .command()
         .arg("-c")
         .arg(scenario_dir("network-a").join("network-a.sumocfg"))
         .arg("-a")

@@ -1,5 +1,6 @@
 //! Readers (and one writer) for SUMO's file formats: `*.net.xml`, route files,
-//! additional files with induction loops, and `*.sumocfg`.
+//! additional files with induction loops, `*.sumocfg`, and the tripinfo
+//! output of a run.
 //!
 //! Every reader is strict where the input changes the traffic: an element or
 //! attribute greenwave does not understand is an error that names the file,
@@ -10,6 +11,7 @@ pub mod additional;
 pub mod net;
 pub mod routes;
 pub mod sumocfg;
+pub mod tripinfo;
 
 use std::path::Path;
 use std::str::FromStr;

@@ -1,14 +1,9 @@
-//! A TraCI connection to one SUMO process: starting SUMO, the handshake,
-//! one request/answer round trip at a time, and making sure the process
-//! never outlives its owner.
+//! A TraCI connection to one SUMO: connecting while SUMO starts, the
+//! handshake, one request/answer round trip at a time, time-outs. Starting
+//! the SUMO process is [`super::process`]'s.
 
-use std::fs::File;
 use std::io::{self, Read, Write};
 use std::net::{Ipv4Addr, SocketAddr, TcpListener, TcpStream};
-use std::path::{Path, PathBuf};
-use std::process::{Child, Command, ExitStatus, Stdio};
-use std::sync::mpsc;
-use std::sync::{Mutex, OnceLock};
 use std::thread;
 use std::time::{Duration, Instant};
 
@@ -203,117 +198,6 @@ impl Connection {
     }
 }
 
-/// A SUMO process started for one simulation. Killed when dropped.
-#[derive(Debug)]
-pub struct SumoProcess {
-    child: Option<Child>,
-    /// Where SUMO's stdout and stderr go, so error messages can quote its
-    /// last words (a pipe nobody reads would block SUMO once full).
-    log: PathBuf,
-    /// The command line, for error messages.
-    pub command_line: String,
-}
-
-impl SumoProcess {
-    /// Starts `binary` with `args`, output to `log`, with `SUMO_HOME` set to
-    /// `home` when given.
-    pub fn spawn(
-        binary: &Path,
-        args: &[String],
-        log: &Path,
-        home: Option<&Path>,
-    ) -> Result<SumoProcess, TraciError> {
-        let command_line = std::iter::once(binary.display().to_string())
-            .chain(args.iter().cloned())
-            .collect::<Vec<_>>()
-            .join(" ");
-        let out = File::create(log).map_err(|e| {
-            TraciError::Start(format!("cannot create SUMO's log {}: {e}", log.display()))
-        })?;
-        let err = out.try_clone().map_err(|e| {
-            TraciError::Start(format!("cannot share SUMO's log {}: {e}", log.display()))
-        })?;
-        let mut cmd = Command::new(binary);
-        cmd.args(args)
-            .stdin(Stdio::null())
-            .stdout(Stdio::from(out))
-            .stderr(Stdio::from(err));
-        if let Some(home) = home {
-            cmd.env("SUMO_HOME", home);
-        }
-        let child = spawn_tied(cmd).map_err(|e| {
-            TraciError::Start(format!(
-                "cannot run {} ({e}); set SUMO_BINARY or run scripts/setup-sumo",
-                binary.display()
-            ))
-        })?;
-        Ok(SumoProcess {
-            child: Some(child),
-            log: log.to_path_buf(),
-            command_line,
-        })
-    }
-
-    pub fn id(&self) -> Option<u32> {
-        self.child.as_ref().map(Child::id)
-    }
-
-    /// `Ok` while SUMO runs; its exit status and last output once it stopped.
-    pub fn check_alive(&mut self) -> Result<(), TraciError> {
-        match self.child.as_mut().map(Child::try_wait) {
-            Some(Ok(Some(status))) => Err(TraciError::Exited(self.describe_exit(status))),
-            _ => Ok(()),
-        }
-    }
-
-    /// Waits up to `limit` for SUMO to exit by itself, then kills it.
-    pub fn wait_or_kill(&mut self, limit: Duration) -> Option<ExitStatus> {
-        let child = self.child.as_mut()?;
-        let deadline = Instant::now() + limit;
-        while Instant::now() < deadline {
-            if let Ok(Some(status)) = child.try_wait() {
-                self.child = None;
-                return Some(status);
-            }
-            thread::sleep(Duration::from_millis(5));
-        }
-        self.kill();
-        None
-    }
-
-    /// Kills SUMO (if still running) and reaps it.
-    pub fn kill(&mut self) {
-        if let Some(mut child) = self.child.take() {
-            let _ = child.kill();
-            let _ = child.wait();
-        }
-    }
-
-    /// What SUMO's exit looked like: status and the tail of its output.
-    pub fn describe_exit(&self, status: ExitStatus) -> String {
-        format!(
-            "SUMO exited with {status}{}",
-            match self.log_tail() {
-                t if t.is_empty() => String::new(),
-                t => format!("; its last output:\n{t}"),
-            }
-        )
-    }
-
-    /// The last lines SUMO wrote.
-    pub fn log_tail(&self) -> String {
-        let text = std::fs::read_to_string(&self.log).unwrap_or_default();
-        let lines: Vec<&str> = text.lines().filter(|l| !l.trim().is_empty()).collect();
-        lines[lines.len().saturating_sub(8)..].join("\n")
-    }
-}
-
-impl Drop for SumoProcess {
-    fn drop(&mut self) {
-        self.kill();
-    }
-}
-
 /// A loopback port nobody listens on right now. Another process may take it
 /// before SUMO binds it; the caller retries with a new port when SUMO exits
 /// early.
@@ -323,61 +207,3 @@ pub fn free_port() -> Result<u16, TraciError> {
         .map(|a| a.port())
         .map_err(|e| TraciError::Start(format!("no free loopback port: {e}")))
 }
-
-/// Spawns `cmd` so that the child dies with this process.
-///
-/// On Linux the child asks the kernel for SIGKILL when its parent dies
-/// (`PR_SET_PDEATHSIG`). The kernel means the parent *thread*, so all SUMO
-/// processes are spawned from one thread that lives as long as the process:
-/// a worker that creates simulations on short-lived (e.g. blocking-pool)
-/// threads would otherwise see SUMO killed when such a thread retires.
-fn spawn_tied(cmd: Command) -> io::Result<Child> {
-    type Job = (Command, mpsc::Sender<io::Result<Child>>);
-    static SPAWNER: OnceLock<Option<Mutex<mpsc::Sender<Job>>>> = OnceLock::new();
-    let gone = || io::Error::other("the SUMO spawner thread could not be started or is gone");
-    let spawner = SPAWNER.get_or_init(|| {
-        let (tx, rx) = mpsc::channel::<Job>();
-        thread::Builder::new()
-            .name("sumo-spawner".into())
-            .spawn(move || {
-                for (mut cmd, reply) in rx {
-                    tie_to_parent(&mut cmd);
-                    let _ = reply.send(cmd.spawn());
-                }
-            })
-            .ok()
-            .map(|_| Mutex::new(tx))
-    });
-    let (tx, rx) = mpsc::channel();
-    spawner
-        .as_ref()
-        .ok_or_else(gone)?
-        .lock()
-        .map_err(|_| gone())?
-        .send((cmd, tx))
-        .map_err(|_| gone())?;
-    rx.recv().map_err(|_| gone())?
-}
-
-#[cfg(target_os = "linux")]
-fn tie_to_parent(cmd: &mut Command) {
-    use std::os::unix::process::CommandExt;
-    let parent = std::process::id();
-    // SAFETY: the closure runs in the forked child before exec and only
-    // calls async-signal-safe functions (prctl, getppid, _exit).
-    unsafe {
-        cmd.pre_exec(move || {
-            if libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL, 0, 0, 0) != 0 {
-                return Err(io::Error::last_os_error());
-            }
-            // The parent may have died between fork and prctl.
-            if libc::getppid() as u32 != parent {
-                libc::_exit(1);
-            }
-            Ok(())
-        });
-    }
-}
-
-#[cfg(not(target_os = "linux"))]
-fn tie_to_parent(_cmd: &mut Command) {}

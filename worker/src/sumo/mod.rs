@@ -2,14 +2,29 @@
 //! client.
 //!
 //! - [`codec`]: TraCI's framing and typed values, pure functions over bytes.
-//! - [`client`]: starting SUMO, the TCP connection, time-outs, and keeping
-//!   the SUMO process from outliving its owner.
-//! - [`backend`]: [`SumoSim`], the [`crate::backend::Simulation`] over SUMO,
-//!   with one TraCI round trip per episode step (interval mode, the
-//!   default) or per simulation step (the per-step reference).
+//! - [`client`]: the TCP connection to SUMO, one round trip at a time, with
+//!   time-outs.
+//! - [`process`]: finding and starting SUMO (for the backend, the tests and
+//!   the examples alike), keeping the process from outliving its owner.
+//! - [`files`]: the scenario's files as SUMO options, and the detector file
+//!   greenwave writes when the scenario has none.
+//! - [`options`]: [`SumoOptions`] and [`StepMode`].
+//! - `sim`: [`SumoSim`], the [`crate::backend::Simulation`] over SUMO, with
+//!   what both step modes share; `interval` (the default: a few round trips
+//!   per episode step) and `per_step` (one round trip per simulation step,
+//!   the reference) each step SUMO and fold its answers their own way;
+//!   `program` edits traffic-light programs for interval mode.
 
-pub mod backend;
 pub mod client;
 pub mod codec;
+pub mod files;
+mod interval;
+pub mod options;
+mod per_step;
+pub mod process;
+mod program;
+mod sim;
 
-pub use backend::{find_sumo, read_tripinfo, StepMode, SumoOptions, SumoSim, TripInfos};
+pub use options::{StepMode, SumoOptions};
+pub use process::{find_sumo, SumoBinary};
+pub use sim::SumoSim;

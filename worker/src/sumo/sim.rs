@@ -1,0 +1,632 @@
+//! `SumoSim`: Eclipse SUMO behind the [`Simulation`] trait, in one of two
+//! [`StepMode`]s. The [`Session`] is what both modes share (the connection
+//! and process, the clock, the watched traffic lights, the failure state);
+//! each mode's own stepping and folding of SUMO's answers lives in its file
+//! ([`super::interval`], [`super::per_step`]).
+
+use std::collections::HashMap;
+use std::fmt::Write as _;
+use std::net::{Ipv4Addr, SocketAddr};
+use std::path::PathBuf;
+use std::time::Duration;
+
+use common::measures::{DetectorInterval, TripSummary};
+use common::model::Scenario;
+use common::sumo::tripinfo::{read_tripinfo, TripInfos};
+
+use super::client::{self, Connection, TraciError};
+use super::codec::{id, Answer, Request, Value};
+use super::files::{check_detector_periods, scenario_files};
+use super::interval::Interval;
+use super::options::{StepMode, SumoOptions};
+use super::per_step::PerStep;
+use super::process::{run_args, tripinfo_args, SumoBinary, SumoProcess, QUIET_ARGS};
+use crate::backend::{BackendError, Simulation};
+
+/// Duration differences below SUMO's 1 ms clock resolution are no change;
+/// the phase adjustment's arithmetic leaves such residues.
+pub(super) const SAME_DURATION: f64 = 1e-4;
+
+/// Eclipse SUMO driven over TraCI.
+pub struct SumoSim {
+    session: Session,
+    mode: Mode,
+}
+
+/// The step mode with its own state: detectors, and whatever else it needs
+/// to fold SUMO's answers.
+#[derive(Debug)]
+enum Mode {
+    PerStep(PerStep),
+    Interval(Interval),
+}
+
+/// One SUMO run over one TraCI connection: what both step modes share.
+pub(super) struct Session {
+    conn: Option<Connection>,
+    process: Option<SumoProcess>,
+    /// SUMO's log, tripinfo and generated files; removed on drop unless kept.
+    work: Option<tempfile::TempDir>,
+    tripinfo: Option<PathBuf>,
+    pub(super) scenario_name: String,
+    pub(super) time: f64,
+    pub(super) step_length: f64,
+    pub(super) end: f64,
+    /// Watched traffic lights, by index into `Net::tl_logics`.
+    pub(super) tls: HashMap<usize, TlState>,
+    pub(super) tl_by_id: HashMap<String, usize>,
+    /// TraCI round trips so far: the cost measure of this backend.
+    round_trips: u64,
+    /// The final measures, read once SUMO closed at the scenario's end.
+    final_summary: Option<TripSummary>,
+    /// Set by the first failure: the simulation cannot go on after one.
+    failed: Option<String>,
+}
+
+/// A traffic light whose phases greenwave watches.
+#[derive(Debug, Clone)]
+pub(super) struct TlState {
+    pub(super) id: String,
+    /// The scenario's durations, to check SUMO runs the same program.
+    pub(super) own: Vec<f64>,
+    /// Durations phases get when they start; `None` leaves SUMO's program alone.
+    pub(super) desired: Option<Vec<f64>>,
+    /// Phase index seen after the previous step.
+    pub(super) phase: i32,
+}
+
+impl TlState {
+    fn new(id: String, own: Vec<f64>) -> TlState {
+        TlState {
+            id,
+            own,
+            desired: None,
+            phase: -1,
+        }
+    }
+}
+
+/// The simulation's vehicle counters, as per-step mode sums them.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct Counters {
+    pub(super) departed: u64,
+    pub(super) arrived: u64,
+    pub(super) loaded: u64,
+    pub(super) vehicle_steps: u64,
+}
+
+impl std::fmt::Debug for SumoSim {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SumoSim")
+            .field("scenario", &self.session.scenario_name)
+            .field("time", &self.session.time)
+            .field("pid", &self.pid())
+            .finish_non_exhaustive()
+    }
+}
+
+fn sumo_err(e: TraciError) -> BackendError {
+    BackendError::Sumo(e.to_string())
+}
+
+impl SumoSim {
+    /// Starts SUMO on `scenario` with `seed` (or connects to `opts.remote`),
+    /// subscribes every detector and controlled traffic light, and stands at
+    /// the scenario's begin time.
+    pub fn new(scenario: &Scenario, seed: u64, opts: SumoOptions) -> Result<SumoSim, BackendError> {
+        let cfg = &scenario.config;
+        let valid = cfg.step_length > 0.0 && cfg.end > cfg.begin;
+        if !valid {
+            return Err(BackendError::Invalid(format!(
+                "scenario {}: step_length {} and begin {} / end {} do not make a simulation",
+                scenario.dir.display(),
+                cfg.step_length,
+                cfg.begin,
+                cfg.end
+            )));
+        }
+        let mut session = Session {
+            conn: None,
+            process: None,
+            work: None,
+            tripinfo: opts.remote_tripinfo.clone(),
+            scenario_name: if cfg.name.is_empty() {
+                scenario.dir.display().to_string()
+            } else {
+                cfg.name.clone()
+            },
+            time: cfg.begin,
+            step_length: cfg.step_length,
+            end: cfg.end,
+            tls: HashMap::new(),
+            tl_by_id: HashMap::new(),
+            round_trips: 0,
+            final_summary: None,
+            failed: None,
+        };
+        let conn = match opts.remote {
+            Some(addr) => Connection::connect(addr, opts.start_timeout, opts.io_timeout, || Ok(()))
+                .map_err(sumo_err)?,
+            None => session.start(scenario, seed, &opts)?,
+        };
+        session.conn = Some(conn);
+        let mode = match opts.mode {
+            StepMode::PerStep => Mode::PerStep(PerStep::new(scenario)),
+            StepMode::Interval => Mode::Interval(Interval::new(scenario)),
+        };
+        let mut sim = SumoSim { session, mode };
+        sim.setup(scenario)?;
+        Ok(sim)
+    }
+
+    /// Handshake, then the step mode's first reads.
+    fn setup(&mut self, scenario: &Scenario) -> Result<(), BackendError> {
+        let s = &mut self.session;
+        let context = format!("scenario {}", s.scenario_name);
+        let result = s.conn_mut()?.handshake();
+        s.round_trips += 1;
+        let (_api, _name) = result.map_err(|e| s.fail(e))?;
+
+        for &tl in &scenario.controlled_tls {
+            let logic = scenario.net.tl_logics.get(tl).ok_or_else(|| {
+                BackendError::Invalid(format!(
+                    "{context}: controlled traffic light index {tl} is not in the network's {} tlLogics",
+                    scenario.net.tl_logics.len()
+                ))
+            })?;
+            let own = logic.phases.iter().map(|p| p.duration).collect();
+            s.tls.insert(tl, TlState::new(logic.id.clone(), own));
+            s.tl_by_id.insert(logic.id.clone(), tl);
+        }
+        match &mut self.mode {
+            Mode::PerStep(m) => m.setup(s),
+            Mode::Interval(m) => m.setup(s),
+        }
+    }
+
+    /// Round trips so far (a test and benchmark figure).
+    pub fn round_trips(&self) -> u64 {
+        self.session.round_trips
+    }
+
+    /// SUMO's process id, while it runs (tests kill it to check recovery).
+    pub fn pid(&self) -> Option<u32> {
+        self.session.process.as_ref().and_then(SumoProcess::id)
+    }
+
+    /// Watches traffic light `tl` (index into `Net::tl_logics`) so that
+    /// [`Simulation::set_phase_durations`] works for it though the scenario
+    /// does not control it.
+    pub fn watch_tl(&mut self, scenario: &Scenario, tl: usize) -> Result<(), BackendError> {
+        let s = &mut self.session;
+        if s.tls.contains_key(&tl) {
+            return Ok(());
+        }
+        let logic = scenario.net.tl_logics.get(tl).ok_or_else(|| {
+            BackendError::Invalid(format!(
+                "traffic light index {tl} is not in the network's {} tlLogics",
+                scenario.net.tl_logics.len()
+            ))
+        })?;
+        let own = logic.phases.iter().map(|p| p.duration).collect();
+        s.tls.insert(tl, TlState::new(logic.id.clone(), own));
+        s.tl_by_id.insert(logic.id.clone(), tl);
+        match &mut self.mode {
+            Mode::PerStep(m) => m.watch(s, &logic.id),
+            Mode::Interval(m) => m.watch(s, tl),
+        }
+    }
+
+    /// At the scenario's end: asks for the vehicles still waiting, closes
+    /// SUMO so it completes the tripinfo file, and reads the trip measures.
+    fn finish(&mut self) -> Result<(), BackendError> {
+        let counters = self.counters();
+        let s = &mut self.session;
+        let mut req = Request::new();
+        req.get_var(id::CMD_GET_SIM_VARIABLE, id::VAR_PENDING_VEHICLES, "");
+        req.close();
+        let answers = s.exchange(&req, "closing SUMO at the scenario's end")?;
+        let waiting = match answers.first() {
+            Some(Answer::Value(Value::StringList(l))) => l.len() as u64,
+            _ => 0,
+        };
+        s.conn = None;
+        if let Some(p) = s.process.as_mut() {
+            p.wait_or_kill(Duration::from_secs(10));
+        }
+        let mut summary = s.counter_summary(waiting, &counters);
+        if let Some(path) = &s.tripinfo {
+            let trips = read_tripinfo(path).map_err(BackendError::Sumo)?;
+            fill_final(&trips, &mut summary);
+            if let Mode::Interval(_) = self.mode {
+                summary.vehicle_steps = (trips.driven_seconds / s.step_length).round() as u64;
+            }
+        }
+        s.final_summary = Some(summary);
+        Ok(())
+    }
+
+    /// Per-step mode's counters; interval mode has none (SUMO's tripinfo
+    /// gives its trips).
+    fn counters(&self) -> Counters {
+        match &self.mode {
+            Mode::PerStep(m) => m.counters,
+            Mode::Interval(_) => Counters::default(),
+        }
+    }
+}
+
+impl Session {
+    /// Starts a SUMO process and connects; retries with another port when
+    /// SUMO dies before accepting (the port may have been taken meanwhile).
+    fn start(
+        &mut self,
+        scenario: &Scenario,
+        seed: u64,
+        opts: &SumoOptions,
+    ) -> Result<Connection, BackendError> {
+        let sumo = SumoBinary::given_or_found(opts.binary.as_deref())?;
+        let mut builder = tempfile::Builder::new();
+        builder.prefix("greenwave-sumo-");
+        let work = builder.tempdir().map_err(|e| {
+            BackendError::Sumo(format!("cannot create a work folder for SUMO: {e}"))
+        })?;
+        let files = scenario_files(scenario, work.path())?;
+        if opts.mode == StepMode::Interval {
+            check_detector_periods(scenario, &files)?;
+        }
+        let tripinfo = work.path().join("tripinfo.xml");
+        let log = work.path().join("sumo.log");
+        let mut last = None;
+        for _attempt in 0..3 {
+            let port = client::free_port().map_err(sumo_err)?;
+            let mut args = files.clone();
+            args.extend(run_args(scenario, seed));
+            args.extend(["--remote-port".to_string(), port.to_string()]);
+            args.extend(tripinfo_args(&tripinfo));
+            args.extend(QUIET_ARGS.map(String::from));
+            args.extend(opts.extra_args.iter().cloned());
+            let mut process = sumo.spawn(&args, &log).map_err(sumo_err)?;
+            let addr = SocketAddr::from((Ipv4Addr::LOCALHOST, port));
+            match Connection::connect(addr, opts.start_timeout, opts.io_timeout, || {
+                process.check_alive()
+            }) {
+                Ok(conn) => {
+                    self.process = Some(process);
+                    self.tripinfo = Some(tripinfo);
+                    if opts.keep_files {
+                        let kept = work.keep();
+                        eprintln!("greenwave: keeping SUMO's files in {}", kept.display());
+                    } else {
+                        self.work = Some(work);
+                    }
+                    return Ok(conn);
+                }
+                Err(e @ TraciError::Exited(_)) => {
+                    let tail = process.log_tail();
+                    // Only a lost port race is worth another try.
+                    if !tail.contains("ddress already in use") {
+                        return Err(BackendError::Sumo(format!(
+                            "{e}\ncommand: {}",
+                            process.command_line
+                        )));
+                    }
+                    last = Some(e);
+                }
+                Err(e) => {
+                    return Err(BackendError::Sumo(format!(
+                        "{e}\ncommand: {}",
+                        process.command_line
+                    )))
+                }
+            }
+        }
+        Err(sumo_err(last.unwrap_or_else(|| {
+            TraciError::Start("no port could be bound after 3 attempts".into())
+        })))
+    }
+
+    pub(super) fn sorted_tls(&self) -> Vec<usize> {
+        let mut tls: Vec<usize> = self.tls.keys().copied().collect();
+        tls.sort_unstable();
+        tls
+    }
+
+    fn conn_mut(&mut self) -> Result<&mut Connection, BackendError> {
+        if let Some(m) = &self.failed {
+            return Err(BackendError::Sumo(m.clone()));
+        }
+        self.conn.as_mut().ok_or_else(|| {
+            BackendError::Sumo("the TraCI connection is closed (the simulation ended)".into())
+        })
+    }
+
+    /// Records a failure, adds SUMO's own last words, and kills SUMO: a
+    /// simulation that failed once cannot be trusted to continue.
+    pub(super) fn fail(&mut self, e: TraciError) -> BackendError {
+        let mut message = format!("{} (scenario {}, t={})", e, self.scenario_name, self.time);
+        if let Some(p) = self.process.as_mut() {
+            match p.check_alive() {
+                Err(exited) => {
+                    let _ = write!(message, "; {exited}");
+                }
+                Ok(()) => {
+                    let tail = p.log_tail();
+                    if !tail.is_empty() {
+                        let _ = write!(message, "; SUMO's last output:\n{tail}");
+                    }
+                }
+            }
+            p.kill();
+        }
+        self.conn = None;
+        self.failed = Some(message.clone());
+        BackendError::Sumo(message)
+    }
+
+    pub(super) fn exchange(
+        &mut self,
+        req: &Request,
+        during: &str,
+    ) -> Result<Vec<Answer>, BackendError> {
+        let result = self.conn_mut()?.exchange(req, during);
+        self.round_trips += 1;
+        result.map_err(|e| self.fail(e))
+    }
+
+    /// The step mode's first exchange, which asks SUMO for every detector
+    /// and traffic light: a failure asks whether SUMO loaded them.
+    pub(super) fn exchange_setup(&mut self, req: &Request) -> Result<Vec<Answer>, BackendError> {
+        let context = format!("scenario {}", self.scenario_name);
+        self.exchange(req, &format!("reading the detectors of {context}"))
+            .map_err(|e| match e {
+                BackendError::Sumo(m) => BackendError::Sumo(format!(
+                    "{m} (does SUMO load the detectors and traffic lights of {context}?)"
+                )),
+                other => other,
+            })
+    }
+
+    fn counter_summary(&self, waiting: u64, c: &Counters) -> TripSummary {
+        TripSummary {
+            sim_seconds: self.time,
+            vehicles_inserted: c.departed,
+            vehicles_arrived: c.arrived,
+            vehicles_unfinished: c.departed.saturating_sub(c.arrived),
+            vehicles_waiting: waiting,
+            mean_travel_time_s: 0.0,
+            mean_delay_s: 0.0,
+            vehicle_steps: c.vehicle_steps,
+        }
+    }
+}
+
+/// The means of a summary from a tripinfo file, complete or not.
+fn fill_means(trips: &TripInfos, s: &mut TripSummary) {
+    s.mean_travel_time_s = trips.mean_travel_time();
+    s.mean_delay_s = trips.mean_delay();
+}
+
+/// Completes a summary at the scenario's end: the file then holds every
+/// vehicle, unfinished and undeparted ones included.
+fn fill_final(trips: &TripInfos, s: &mut TripSummary) {
+    fill_means(trips, s);
+    s.vehicles_arrived = trips.arrived;
+    s.vehicles_unfinished = trips.unfinished;
+    s.vehicles_inserted = trips.departed;
+    s.vehicles_waiting = s.vehicles_waiting.max(trips.undeparted);
+}
+
+impl Simulation for SumoSim {
+    fn time(&self) -> f64 {
+        self.session.time
+    }
+
+    fn step_length(&self) -> f64 {
+        self.session.step_length
+    }
+
+    fn advance_to(&mut self, until: f64) -> Result<(), BackendError> {
+        if !until.is_finite() {
+            return Err(BackendError::Invalid(format!(
+                "advance_to({until}): expected a finite time"
+            )));
+        }
+        let s = &mut self.session;
+        let target = until.min(s.end);
+        match &mut self.mode {
+            Mode::PerStep(m) => m.advance_to(s, target)?,
+            Mode::Interval(m) => m.advance_to(s, target)?,
+        }
+        if self.finished() && self.session.final_summary.is_none() && self.session.conn.is_some() {
+            self.finish()?;
+        }
+        Ok(())
+    }
+
+    fn finished(&self) -> bool {
+        self.session.time >= self.session.end - 5e-4
+    }
+
+    fn take_detector_intervals(&mut self) -> Result<Vec<DetectorInterval>, BackendError> {
+        if let Some(m) = &self.session.failed {
+            return Err(BackendError::Sumo(m.clone()));
+        }
+        Ok(match &mut self.mode {
+            Mode::PerStep(m) => m.take_detector_intervals(),
+            Mode::Interval(m) => m.take_detector_intervals(),
+        })
+    }
+
+    fn set_phase_durations(&mut self, tl: usize, durations: &[f64]) -> Result<(), BackendError> {
+        if let Some(bad) = durations.iter().find(|d| !(d.is_finite() && **d > 0.0)) {
+            return Err(BackendError::Invalid(format!(
+                "traffic light {tl}: phase duration {bad} is not a positive number of seconds"
+            )));
+        }
+        let Some(t) = self.session.tls.get_mut(&tl) else {
+            return Err(BackendError::Invalid(format!(
+                "traffic light index {tl} is not watched in scenario {}; SumoSim watches the scenario's controlled traffic lights (use SumoSim::watch_tl for others)",
+                self.session.scenario_name
+            )));
+        };
+        if durations.len() != t.own.len() {
+            return Err(BackendError::Invalid(format!(
+                "traffic light {}: {} durations given, its program has {} phases",
+                t.id,
+                durations.len(),
+                t.own.len()
+            )));
+        }
+        t.desired = Some(durations.to_vec());
+        Ok(())
+    }
+
+    fn summary(&mut self) -> Result<TripSummary, BackendError> {
+        if let Some(s) = &self.session.final_summary {
+            return Ok(s.clone());
+        }
+        let interval = matches!(self.mode, Mode::Interval(_));
+        let mut req = Request::new();
+        req.get_var(id::CMD_GET_SIM_VARIABLE, id::VAR_PENDING_VEHICLES, "");
+        if interval {
+            // Interval mode has no per-step counters to sum.
+            req.get_var(id::CMD_GET_VEHICLE_VARIABLE, id::ID_COUNT, "");
+        }
+        let counters = self.counters();
+        let s = &mut self.session;
+        let answers = s.exchange(&req, "asking for the vehicles waiting to depart")?;
+        let waiting = match answers.first() {
+            Some(Answer::Value(Value::StringList(l))) => l.len() as u64,
+            _ => 0,
+        };
+        let running = match answers.get(1) {
+            Some(Answer::Value(Value::Int(n))) if interval => Some((*n).max(0) as u64),
+            _ => None,
+        };
+        let mut summary = s.counter_summary(waiting, &counters);
+        if let Some(path) = &s.tripinfo {
+            // Only the vehicles that arrived so far are in the file (as far
+            // as SUMO has flushed it).
+            if let Ok(trips) = read_tripinfo(path) {
+                fill_means(&trips, &mut summary);
+                if let Some(running) = running {
+                    summary.vehicles_arrived = trips.arrived;
+                    summary.vehicles_unfinished = running;
+                    summary.vehicles_inserted = trips.arrived + running;
+                }
+            }
+        }
+        Ok(summary)
+    }
+}
+
+impl Drop for SumoSim {
+    fn drop(&mut self) {
+        let s = &mut self.session;
+        if let Some(conn) = s.conn.as_mut() {
+            // A polite close lets SUMO finish its files; the process is
+            // killed below regardless.
+            let mut req = Request::new();
+            req.close();
+            let _ = conn.exchange(&req, "closing SUMO");
+        }
+        if let Some(p) = s.process.as_mut() {
+            p.wait_or_kill(Duration::from_millis(200));
+        }
+    }
+}
+
+/// One vehicle in a detector's last-step data.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct LoopVehicle {
+    pub(super) id: String,
+    pub(super) length: f64,
+    pub(super) entry: f64,
+    /// -1 while the vehicle is still on the loop.
+    pub(super) leave: f64,
+}
+
+/// A detector's last simulation step.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct LoopStep {
+    pub(super) vehicles: Vec<LoopVehicle>,
+    /// Mean speed of the vehicles on the loop in m/s, -1 when none.
+    pub(super) mean_speed: f64,
+}
+
+/// Reads a detector's `LAST_STEP_VEHICLE_DATA` (compound: int n, then per
+/// vehicle id, length, entry time, leave time, type) and
+/// `LAST_STEP_MEAN_SPEED`.
+pub(super) fn read_loop_step(
+    vehicle_data: Option<&Value>,
+    mean_speed: Option<&Value>,
+) -> Result<LoopStep, String> {
+    let mean_speed = mean_speed.and_then(Value::as_f64).ok_or("no mean speed")?;
+    let Some(Value::Compound(items)) = vehicle_data else {
+        return Err(format!("vehicle data is not a compound: {vehicle_data:?}"));
+    };
+    let n = items
+        .first()
+        .and_then(Value::as_i32)
+        .ok_or("vehicle data does not start with a count")?;
+    if n < 0 || items.len() != 1 + 5 * n as usize {
+        return Err(format!(
+            "vehicle data announces {n} vehicles in {} items; expected 1 + 5 per vehicle",
+            items.len()
+        ));
+    }
+    let vehicles = items[1..]
+        .chunks_exact(5)
+        .map(|c| match c {
+            [Value::String(id), Value::Double(length), Value::Double(entry), Value::Double(leave), Value::String(_)] => {
+                Ok(LoopVehicle {
+                    id: id.clone(),
+                    length: *length,
+                    entry: *entry,
+                    leave: *leave,
+                })
+            }
+            other => Err(format!(
+                "vehicle data entry {other:?} is not (id, length, entry, leave, type)"
+            )),
+        })
+        .collect::<Result<_, _>>()?;
+    Ok(LoopStep {
+        vehicles,
+        mean_speed,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn data(vehicles: &[(&str, f64, f64)]) -> Value {
+        let mut items = vec![Value::Int(vehicles.len() as i32)];
+        for (id, entry, leave) in vehicles {
+            items.extend([
+                Value::String(id.to_string()),
+                Value::Double(5.0),
+                Value::Double(*entry),
+                Value::Double(*leave),
+                Value::String("car".into()),
+            ]);
+        }
+        Value::Compound(items)
+    }
+
+    #[test]
+    fn reads_detector_step() {
+        let vehicles = data(&[("a", 1.0, -1.0)]);
+        let speed = Value::Double(12.5);
+        let s = read_loop_step(Some(&vehicles), Some(&speed)).unwrap();
+        assert_eq!(s.vehicles.len(), 1);
+        assert_eq!(s.vehicles[0].id, "a");
+        assert_eq!(s.mean_speed, 12.5);
+
+        let bad = Value::Compound(vec![Value::Int(2)]);
+        assert!(read_loop_step(Some(&bad), Some(&speed)).is_err());
+        assert!(read_loop_step(Some(&vehicles), None).is_err());
+    }
+}
