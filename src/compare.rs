@@ -9,7 +9,8 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 use serde_json::{json, Map, Value};
 
-use crate::simulate::{Backend, Controller};
+use crate::simulate::Controller;
+use worker::backend::BackendKind;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -82,7 +83,11 @@ pub fn run(args: Args) -> Result<()> {
     let seeds: Vec<u64> = (1..=args.seeds).collect();
     let mut per_seed: [Vec<Value>; 2] = [Vec::new(), Vec::new()];
     for (i, &seed) in seeds.iter().enumerate() {
-        for (slot, backend, name) in [(0, Backend::Micro, "micro"), (1, Backend::Sumo, "sumo")] {
+        for (slot, backend) in [BackendKind::Micro, BackendKind::Sumo]
+            .into_iter()
+            .enumerate()
+        {
+            let name = backend.name();
             let started = Instant::now();
             let report = crate::simulate::run_once(&scenario, backend, &Controller::Fixed, seed)
                 .with_context(|| format!("{}: seed {seed} on {name}", scenario.config.name))?;

@@ -9,6 +9,7 @@ use learner::run::LearnerConfig;
 use proto::learner_client::LearnerClient;
 use proto::StatusRequest;
 use tokio_stream::StreamExt;
+use worker::backend::BackendKind;
 
 use crate::catalog;
 
@@ -67,7 +68,7 @@ impl RunFlags {
                 learner::run::ALGOS.join(", ")
             );
         }
-        if !["micro", "sumo"].contains(&cfg.backend.as_str()) {
+        if cfg.backend.parse::<BackendKind>().is_err() {
             anyhow::bail!("--backend {}: expected micro or sumo", cfg.backend);
         }
         Ok(cfg)

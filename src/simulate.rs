@@ -6,23 +6,24 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use clap::ValueEnum;
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
 use common::model::Scenario;
 use common::phase::PhaseLayout;
-use worker::backend::Simulation;
-use worker::micro::MicroSim;
-use worker::sumo::{SumoOptions, SumoSim};
+use worker::backend::{self, BackendKind};
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Backend {
-    /// The built-in engine.
-    Micro,
-    /// Eclipse SUMO over TraCI.
-    Sumo,
+/// `--backend`: one of [`BackendKind::ALL`], listed with its help in `--help`.
+pub fn backend_parser() -> impl TypedValueParser<Value = BackendKind> {
+    PossibleValuesParser::new(
+        BackendKind::ALL.map(|k| PossibleValue::new(k.name()).help(k.about())),
+    )
+    .map(|name| {
+        name.parse::<BackendKind>()
+            .expect("PossibleValuesParser passes only the backends' names")
+    })
 }
 
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -63,8 +64,8 @@ pub struct Args {
     #[arg(long)]
     pub scenario: String,
     /// Simulation backend.
-    #[arg(long, value_enum, default_value = "micro")]
-    pub backend: Backend,
+    #[arg(long, value_parser = backend_parser(), default_value = "micro")]
+    pub backend: BackendKind,
     /// Who sets the phase durations: fixed, random, policy:STATE_DIR (a
     /// trained run's policy, reported against the scenario's own timings) or
     /// policy-best:STATE_DIR (the policy it kept for its best evaluations).
@@ -109,18 +110,6 @@ pub(crate) struct Report {
     detectors: Vec<DetectorTotal>,
 }
 
-/// Starts the chosen backend on a loaded scenario.
-pub fn open_backend(
-    backend: Backend,
-    scenario: &Scenario,
-    seed: u64,
-) -> Result<Box<dyn Simulation>> {
-    Ok(match backend {
-        Backend::Micro => Box::new(MicroSim::new(scenario, seed)?),
-        Backend::Sumo => Box::new(SumoSim::new(scenario, seed, SumoOptions::default())?),
-    })
-}
-
 pub fn run(args: Args) -> Result<()> {
     let dir = crate::catalog::resolve(&args.scenario)?;
     let scenario = common::scenario::load(&dir)
@@ -148,12 +137,12 @@ pub fn run(args: Args) -> Result<()> {
 /// controller (a policy controller is handled by `run_policy`).
 pub(crate) fn run_once(
     scenario: &Scenario,
-    backend: Backend,
+    backend: BackendKind,
     controller: &Controller,
     seed: u64,
 ) -> Result<Report> {
     let started = Instant::now();
-    let mut sim = open_backend(backend, scenario, seed)?;
+    let mut sim = backend::open(backend, scenario, seed)?;
     let layout = PhaseLayout::from_scenario(scenario);
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5EED_C0A7_7011_E500);
 
@@ -180,10 +169,7 @@ pub(crate) fn run_once(
 
     let report = Report {
         scenario: scenario.config.name.clone(),
-        backend: match backend {
-            Backend::Micro => "micro",
-            Backend::Sumo => "sumo",
-        },
+        backend: backend.name(),
         controller: match controller {
             Controller::Fixed => "fixed",
             Controller::Random => "random",
@@ -312,8 +298,8 @@ fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) ->
     .map_err(|e| anyhow::anyhow!("{}: the trained policy: {e}", state_dir.display()))?;
     let mut controller = worker::policy::PolicyController::fixed_policy(layout.clone(), policy);
     let started = Instant::now();
-    let mut agent = open_backend(args.backend, scenario, args.seed)?;
-    let mut baseline = open_backend(args.backend, scenario, args.seed)?;
+    let mut agent = backend::open(args.backend, scenario, args.seed)?;
+    let mut baseline = backend::open(args.backend, scenario, args.seed)?;
     let outcome = worker::episode::run_paired(
         scenario,
         &layout,
@@ -326,10 +312,7 @@ fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) ->
     )?;
     let report = PolicyReport {
         scenario: scenario.config.name.clone(),
-        backend: match args.backend {
-            Backend::Micro => "micro",
-            Backend::Sumo => "sumo",
-        },
+        backend: args.backend.name(),
         controller: format!(
             "{}:{}",
             if best { "policy-best" } else { "policy" },

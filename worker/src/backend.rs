@@ -1,11 +1,13 @@
-//! The control surface every simulation backend offers the episode runner.
+//! The control surface every simulation backend offers the episode runner,
+//! the backends' names, and opening one.
 
 use common::measures::{DetectorInterval, TripSummary};
+use common::model::Scenario;
 
 /// A running simulation of one scenario with one seed.
 ///
-/// Traffic lights are addressed by their position in `Scenario::controlled_tls`
-/// order is not required: `tl` is an index into `Net::tl_logics`.
+/// Traffic lights are addressed by `tl`, an index into `Net::tl_logics`
+/// (not a position in `Scenario::controlled_tls`).
 pub trait Simulation {
     /// Current simulated time in s.
     fn time(&self) -> f64;
@@ -32,4 +34,87 @@ pub enum BackendError {
     Invalid(String),
     #[error("SUMO: {0}")]
     Sumo(String),
+}
+
+/// A simulation backend, by the name the command line, the learner's
+/// configuration and the worker protocol give it (`micro`, `sumo`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum BackendKind {
+    /// The built-in engine.
+    Micro,
+    /// Eclipse SUMO over TraCI.
+    Sumo,
+}
+
+impl BackendKind {
+    /// Every backend, in the order help texts list them.
+    pub const ALL: [BackendKind; 2] = [BackendKind::Micro, BackendKind::Sumo];
+
+    /// The backend's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            BackendKind::Micro => "micro",
+            BackendKind::Sumo => "sumo",
+        }
+    }
+
+    /// One line on what the backend is, for help texts.
+    pub fn about(self) -> &'static str {
+        match self {
+            BackendKind::Micro => "The built-in engine",
+            BackendKind::Sumo => "Eclipse SUMO over TraCI",
+        }
+    }
+}
+
+impl std::fmt::Display for BackendKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for BackendKind {
+    type Err = BackendError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        BackendKind::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| {
+                BackendError::Invalid(format!(
+                    "--backend {s}: unknown backend, expected micro or sumo"
+                ))
+            })
+    }
+}
+
+/// Opens a simulation of `scenario` with `seed` on backend `kind`, SUMO with
+/// its default options.
+pub fn open(
+    kind: BackendKind,
+    scenario: &Scenario,
+    seed: u64,
+) -> Result<Box<dyn Simulation + Send>, BackendError> {
+    Ok(match kind {
+        BackendKind::Micro => Box::new(crate::micro::MicroSim::new(scenario, seed)?),
+        BackendKind::Sumo => Box::new(crate::sumo::SumoSim::new(
+            scenario,
+            seed,
+            crate::sumo::SumoOptions::default(),
+        )?),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_parse_back() {
+        for k in BackendKind::ALL {
+            assert_eq!(k.name().parse::<BackendKind>().unwrap(), k);
+            assert_eq!(k.to_string(), k.name());
+        }
+        let e = "sumo-gui".parse::<BackendKind>().unwrap_err().to_string();
+        assert!(e.contains("sumo-gui") && e.contains("micro or sumo"), "{e}");
+    }
 }

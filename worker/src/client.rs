@@ -33,7 +33,8 @@ const EPISODE_ATTEMPTS: u32 = 3;
 /// A learner client that sends the run's bearer token with every call.
 pub type Client = LearnerClient<InterceptedService<Channel, proto::auth::SendToken>>;
 
-use crate::episode::{open_backend, run_paired, Step};
+use crate::backend::{self, BackendKind};
+use crate::episode::{run_paired, Step};
 use crate::policy::{decode, LoadedPolicy, PolicyController};
 
 #[derive(Debug, Clone)]
@@ -384,14 +385,15 @@ async fn episodes(
             attempt += 1;
             let scenario = session.scenario.clone();
             let layout = session.layout.clone();
-            let backend = session.config.backend.clone();
+            let backend_name = session.config.backend.clone();
             let worker_id = session.worker_id;
             let batch_n = session.config.batch_transitions.max(1) as usize;
             let ob = outbox.clone();
             let mut controller = PolicyController::new(layout.clone(), policy_rx.clone(), noise);
             let attempt_result = tokio::task::spawn_blocking(move || -> Result<_> {
-                let mut agent = open_backend(&backend, &scenario, seed)?;
-                let mut baseline = open_backend(&backend, &scenario, seed)?;
+                let kind: BackendKind = backend_name.parse()?;
+                let mut agent = backend::open(kind, &scenario, seed)?;
+                let mut baseline = backend::open(kind, &scenario, seed)?;
                 let mut pending: Vec<Transition> = Vec::with_capacity(batch_n);
                 let mut pending_version = 0u64;
                 let mut last_seq = 0u64;

@@ -186,25 +186,6 @@ impl Controller for FixedController {
     }
 }
 
-/// Opens a simulation of `scenario` on the named backend.
-pub fn open_backend(
-    kind: &str,
-    scenario: &Scenario,
-    seed: u64,
-) -> Result<Box<dyn Simulation + Send>, BackendError> {
-    match kind {
-        "micro" => Ok(Box::new(crate::micro::MicroSim::new(scenario, seed)?)),
-        "sumo" => Ok(Box::new(crate::sumo::SumoSim::new(
-            scenario,
-            seed,
-            crate::sumo::SumoOptions::default(),
-        )?)),
-        other => Err(BackendError::Invalid(format!(
-            "--backend {other}: unknown backend, expected micro or sumo"
-        ))),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use std::path::Path;
@@ -212,6 +193,7 @@ mod tests {
     use common::policies::BaselinePolicy;
 
     use super::*;
+    use crate::backend::{open, BackendKind};
     use crate::policy::{decode, PolicyController};
 
     fn network_a() -> Option<Scenario> {
@@ -232,8 +214,8 @@ mod tests {
         };
         let p = decode(algo, 1, &serde_json::to_vec(policy).unwrap(), &layout).unwrap();
         let mut c = PolicyController::fixed_policy(layout.clone(), p);
-        let mut agent = open_backend("micro", sc, seed).unwrap();
-        let mut baseline = open_backend("micro", sc, seed).unwrap();
+        let mut agent = open(BackendKind::Micro, sc, seed).unwrap();
+        let mut baseline = open(BackendKind::Micro, sc, seed).unwrap();
         let mut steps = Vec::new();
         let out = run_paired(
             sc,

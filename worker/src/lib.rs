@@ -1,5 +1,6 @@
 //! The worker side of greenwave: simulation backends (the built-in engine
-//! `micro`, SUMO over TraCI) behind one `Simulation` trait, and the paired
+//! `micro`, SUMO over TraCI) behind one `Simulation` trait, named by
+//! `backend::BackendKind` and opened by `backend::open`, and the paired
 //! agent+baseline episode runner.
 
 pub mod backend;
