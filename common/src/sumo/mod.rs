@@ -12,6 +12,7 @@ pub mod net;
 pub mod routes;
 pub mod sumocfg;
 pub mod tripinfo;
+pub(crate) mod vtype;
 
 use std::path::Path;
 use std::str::FromStr;
