@@ -1,11 +1,13 @@
 //! The files a SUMO run of a scenario reads: the scenario's own network,
-//! routes and additional files, and a detector file greenwave writes when
-//! none of those defines the scenario's induction loops.
+//! routes and additional files, and the detector files greenwave writes when
+//! none of those defines the scenario's induction loops or lane-area
+//! detectors.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use common::model::Scenario;
+use common::sumo::additional::write_lane_area_detectors_with_period;
 
 use super::process::fmt_num;
 use crate::backend::BackendError;
@@ -59,6 +61,25 @@ pub fn scenario_files(scenario: &Scenario, work: &Path) -> Result<Vec<String>, B
     if !defines_loops && !scenario.detectors.is_empty() {
         let path = work.join("greenwave.det.add.xml");
         write_detectors(&path, scenario)?;
+        additionals.push(path);
+    }
+    let defines_areas = additionals.iter().any(|f| {
+        std::fs::read_to_string(f)
+            .map(|t| t.contains("<laneAreaDetector") || t.contains("<e2Detector"))
+            .unwrap_or(false)
+    });
+    if !defines_areas && !scenario.lane_area_detectors.is_empty() {
+        // The generated lane-area detectors (`e2_in_<lane>`, `e2_out_<lane>`),
+        // so that SUMO measures exactly `Scenario::lane_area_detectors`.
+        let path = work.join("greenwave.e2.add.xml");
+        let period = scenario.config.episode_step.max(1.0);
+        write_lane_area_detectors_with_period(&scenario.lane_area_detectors, &path, period)
+            .map_err(|e| {
+                BackendError::Sumo(format!(
+                    "cannot write the lane-area detector file {}: {e}",
+                    path.display()
+                ))
+            })?;
         additionals.push(path);
     }
     let join = |v: &[PathBuf]| {

@@ -22,6 +22,8 @@ pub mod id {
     pub const CMD_SUBSCRIBE_TL_VARIABLE: u8 = 0xd2;
     pub const RESPONSE_SUBSCRIBE_TL_VARIABLE: u8 = 0xe2;
     pub const CMD_GET_VEHICLE_VARIABLE: u8 = 0xa4;
+    /// Lane-area detectors (E2).
+    pub const CMD_GET_LANEAREA_VARIABLE: u8 = 0xad;
     pub const CMD_GET_SIM_VARIABLE: u8 = 0xab;
     pub const CMD_SUBSCRIBE_SIM_VARIABLE: u8 = 0xdb;
     pub const RESPONSE_SUBSCRIBE_SIM_VARIABLE: u8 = 0xeb;
@@ -31,12 +33,18 @@ pub mod id {
     pub const LAST_STEP_VEHICLE_NUMBER: u8 = 0x10;
     pub const LAST_STEP_MEAN_SPEED: u8 = 0x11;
     pub const LAST_STEP_OCCUPANCY: u8 = 0x13;
+    pub const LAST_STEP_VEHICLE_HALTING_NUMBER: u8 = 0x14;
     pub const LAST_STEP_VEHICLE_DATA: u8 = 0x17;
+    pub const JAM_LENGTH_VEHICLE: u8 = 0x18;
+    pub const JAM_LENGTH_METERS: u8 = 0x19;
     /// E1 aggregates of the last completed detector interval (`period`).
     pub const VAR_LAST_INTERVAL_OCCUPANCY: u8 = 0x27;
     pub const VAR_LAST_INTERVAL_SPEED: u8 = 0x28;
     pub const VAR_LAST_INTERVAL_NUMBER: u8 = 0x29;
 
+    /// Set: the phase to show now, for its program duration.
+    pub const TL_PHASE_INDEX: u8 = 0x22;
+    /// Set: the remaining duration of the phase shown now.
     pub const TL_PHASE_DURATION: u8 = 0x24;
     pub const TL_CURRENT_PHASE: u8 = 0x28;
     pub const TL_CURRENT_PROGRAM: u8 = 0x29;
@@ -60,6 +68,10 @@ pub mod id {
 pub enum Expect {
     /// Status only (set, close, setOrder).
     Status,
+    /// Nothing: a command in front of a `simulationStep` that runs more
+    /// than one step, whose status SUMO discards (it resets its output
+    /// after every step but the last; the command itself runs).
+    Unanswered,
     /// `getVersion`: a response command with the API version and a name.
     Version,
     /// `simulationStep`: a count, then one subscription result per object.
@@ -175,6 +187,21 @@ impl Request {
         self.push(cmd, &c, Expect::Status)
     }
 
+    /// A set command put in front of a `simulationStep` that runs more than
+    /// one step: SUMO runs it but discards its status ([`Expect::Unanswered`]).
+    pub fn set_var_unanswered(
+        &mut self,
+        cmd: u8,
+        var: u8,
+        object: &str,
+        value: &Value,
+    ) -> &mut Self {
+        let mut c = vec![var];
+        put_string(&mut c, object);
+        value.encode(&mut c);
+        self.push(cmd, &c, Expect::Unanswered)
+    }
+
     /// Subscribes `object` to `vars` for [begin, end] (SUMO's time range).
     pub fn subscribe(
         &mut self,
@@ -212,6 +239,10 @@ pub fn decode_answers(body: &[u8], expects: &[(u8, Expect)]) -> Result<Vec<Answe
     let mut r = Reader::at(body, 4);
     let mut out = Vec::with_capacity(expects.len());
     for &(cmd, expect) in expects {
+        if expect == Expect::Unanswered {
+            out.push(Answer::Done);
+            continue;
+        }
         let raw = r.command()?;
         let status = Status::decode(&raw)?;
         if raw.id != cmd {
@@ -227,7 +258,7 @@ pub fn decode_answers(body: &[u8], expects: &[(u8, Expect)]) -> Result<Vec<Answe
             return Err(AnswerError::Refused(status));
         }
         out.push(match expect {
-            Expect::Status => Answer::Done,
+            Expect::Status | Expect::Unanswered => Answer::Done,
             Expect::Version => {
                 let resp = r.command()?;
                 expect_id(&resp, id::CMD_GETVERSION)?;
