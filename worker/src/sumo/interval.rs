@@ -16,6 +16,7 @@ use common::model::Scenario;
 
 use super::client::TraciError;
 use super::codec::{id, Answer, Request, Value};
+use super::phases::Selector;
 use super::program::{find_program, program_durations, with_durations};
 use super::sim::{read_loop_step, Session, SAME_DURATION};
 use crate::backend::BackendError;
@@ -34,6 +35,8 @@ pub(super) struct Interval {
     /// The program each watched traffic light runs, by index into
     /// `Net::tl_logics`; durations change by resending it.
     programs: HashMap<usize, Program>,
+    /// The phases the watched lights show, and the greens chosen for them.
+    pub(super) selector: Selector,
 }
 
 /// One detector's aggregation since the last `take_detector_intervals`.
@@ -132,6 +135,7 @@ impl Interval {
             period: cfg.episode_step.max(1.0),
             interval_begin: cfg.begin,
             programs: HashMap::new(),
+            selector: Selector::new(scenario),
         }
     }
 
@@ -153,6 +157,17 @@ impl Interval {
     /// the phase it runs now.
     pub(super) fn watch(&mut self, s: &mut Session, tl: usize) -> Result<(), BackendError> {
         self.fetch_programs(s, &[tl])
+    }
+
+    /// Chooses green `phase` for traffic light `tl` from the next step on.
+    pub(super) fn select_green(
+        &mut self,
+        s: &Session,
+        tl: usize,
+        phase: usize,
+    ) -> Result<(), BackendError> {
+        let program = self.programs.get(&tl).map(|p| &p.logic);
+        self.selector.select(s, tl, phase, program)
     }
 
     pub(super) fn advance_to(&mut self, s: &mut Session, target: f64) -> Result<(), BackendError> {
@@ -217,6 +232,7 @@ impl Interval {
         }
         for (tl, value) in tls.into_iter().zip(tl_values) {
             read_phase(s, tl, value)?;
+            self.selector.observe(tl, s.tls[&tl].phase as usize, s.time);
         }
         Ok(())
     }
@@ -357,6 +373,9 @@ impl Interval {
             let Some(want) = t.desired.as_ref() else {
                 continue;
             };
+            if self.selector.selecting(tl) {
+                continue;
+            }
             let Some(program) = self.programs.get_mut(&tl) else {
                 continue;
             };
@@ -389,10 +408,13 @@ impl Interval {
         // SUMO's clock counts milliseconds: ask for the millisecond it
         // reaches, not a float residue just below it.
         let target = (target * 1000.0).round() / 1000.0;
+        // Chosen greens go in front of the step, in the same message.
+        let steps = ((target - s.time) / s.step_length).round();
+        self.selector.push_commands(s, &mut req, steps > 1.0)?;
         req.simulation_step(target);
         let during = format!("stepping from t={} to t={target}", s.time);
         let answers = s.exchange(&req, &during)?;
-        if !matches!(answers.first(), Some(Answer::Step(_))) {
+        if !matches!(answers.last(), Some(Answer::Step(_))) {
             let e = TraciError::Framing {
                 during,
                 message: "the answer is not a simulation step".into(),

@@ -13,7 +13,8 @@
 //!   what both step modes share; `interval` (the default: a few round trips
 //!   per episode step) and `per_step` (one round trip per simulation step,
 //!   the reference) each step SUMO and fold its answers their own way;
-//!   `program` edits traffic-light programs for interval mode.
+//!   `program` edits traffic-light programs for interval mode; `phases`
+//!   holds chosen greens (interval mode) and reads lane-area detectors.
 
 pub mod client;
 pub mod codec;
@@ -21,6 +22,7 @@ pub mod files;
 mod interval;
 pub mod options;
 mod per_step;
+mod phases;
 pub mod process;
 mod program;
 mod sim;

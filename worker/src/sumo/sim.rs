@@ -10,7 +10,7 @@ use std::net::{Ipv4Addr, SocketAddr};
 use std::path::PathBuf;
 use std::time::Duration;
 
-use common::measures::{DetectorInterval, TripSummary};
+use common::measures::{DetectorInterval, LaneAreaStep, TripSummary};
 use common::model::Scenario;
 use common::sumo::tripinfo::{read_tripinfo, TripInfos};
 
@@ -61,6 +61,8 @@ pub(super) struct Session {
     final_summary: Option<TripSummary>,
     /// Set by the first failure: the simulation cannot go on after one.
     failed: Option<String>,
+    /// `Scenario::lane_area_detectors`' ids, in order.
+    lane_areas: Vec<String>,
 }
 
 /// A traffic light whose phases greenwave watches.
@@ -143,6 +145,11 @@ impl SumoSim {
             round_trips: 0,
             final_summary: None,
             failed: None,
+            lane_areas: scenario
+                .lane_area_detectors
+                .iter()
+                .map(|d| d.id.clone())
+                .collect(),
         };
         let conn = match opts.remote {
             Some(addr) => Connection::connect(addr, opts.start_timeout, opts.io_timeout, || Ok(()))
@@ -213,7 +220,10 @@ impl SumoSim {
         s.tl_by_id.insert(logic.id.clone(), tl);
         match &mut self.mode {
             Mode::PerStep(m) => m.watch(s, &logic.id),
-            Mode::Interval(m) => m.watch(s, tl),
+            Mode::Interval(m) => {
+                m.selector.watch(&scenario.net, tl);
+                m.watch(s, tl)
+            }
         }
     }
 
@@ -478,8 +488,48 @@ impl Simulation for SumoSim {
                 t.own.len()
             )));
         }
+        if let Mode::Interval(m) = &self.mode {
+            if m.selector.selecting(tl) {
+                return Err(BackendError::Invalid(format!(
+                    "traffic light {}: phase durations cannot be set once a green was selected",
+                    t.id
+                )));
+            }
+        }
         t.desired = Some(durations.to_vec());
         Ok(())
+    }
+
+    fn select_green(&mut self, tl: usize, phase: usize) -> Result<(), BackendError> {
+        match &mut self.mode {
+            Mode::Interval(m) => m.select_green(&self.session, tl, phase),
+            Mode::PerStep(_) => Err(BackendError::Invalid(format!(
+                "traffic light {tl}: SUMO's per-step mode does not support phase selection (use interval mode)"
+            ))),
+        }
+    }
+
+    fn current_phase(&self, tl: usize) -> Result<(usize, f64), BackendError> {
+        let s = &self.session;
+        let unknown = || {
+            BackendError::Invalid(format!(
+                "traffic light index {tl} is not watched in scenario {}",
+                s.scenario_name
+            ))
+        };
+        match &self.mode {
+            Mode::Interval(m) => m.selector.current(tl, s.time).ok_or_else(unknown),
+            Mode::PerStep(_) => Err(BackendError::Invalid(format!(
+                "traffic light {tl}: SUMO's per-step mode does not report phase times (use interval mode)"
+            ))),
+        }
+    }
+
+    fn lane_area_steps(&mut self) -> Result<Vec<LaneAreaStep>, BackendError> {
+        let ids = std::mem::take(&mut self.session.lane_areas);
+        let result = super::phases::read_lane_areas(&mut self.session, &ids);
+        self.session.lane_areas = ids;
+        result
     }
 
     fn summary(&mut self) -> Result<TripSummary, BackendError> {
