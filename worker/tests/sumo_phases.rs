@@ -204,7 +204,7 @@ fn sumo_lane_area_readings_are_plausible() {
             // vehicle that left during the step gives one with none on it,
             // one that just entered none.
             assert!(
-                v.mean_speed.map_or(true, |m| (0.0..60.0).contains(&m)),
+                v.mean_speed.is_none_or(|m| (0.0..60.0).contains(&m)),
                 "{} {v:?}",
                 d.id
             );
