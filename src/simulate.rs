@@ -174,6 +174,9 @@ pub(crate) fn run_once(
             }
         }
     }
+    // The simulated duration: the backends' own `sim_seconds` differ (SUMO
+    // gives its clock, which starts at `begin`).
+    let sim_seconds = sim.time() - scenario.config.begin;
     let summary = sim.summary()?;
     let wall = started.elapsed().as_secs_f64();
     drop(sim);
@@ -192,7 +195,7 @@ pub(crate) fn run_once(
         },
         seed,
         step_s: scenario.config.step_length,
-        sim_seconds: summary.sim_seconds,
+        sim_seconds,
         wall_seconds: wall,
         vehicles_inserted: summary.vehicles_inserted,
         vehicles_arrived: summary.vehicles_arrived,

@@ -89,6 +89,8 @@ fn network_a_report_structure_and_fidelity() {
                 "{backend}.{field}: {mean} is not the mean {expected}"
             );
         }
+        // Both report the simulated duration (not SUMO's end time).
+        assert_eq!(num(&r, &format!("/{backend}/sim_seconds")), 3600.0);
         assert_eq!(r[backend]["backend"], backend);
         assert!(r[backend]["detectors"].is_array());
         assert!(num(&r, &format!("/{backend}/vehicles_arrived")) > 0.0);
