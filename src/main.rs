@@ -9,6 +9,7 @@ mod report;
 mod scenario_cmd;
 mod serve;
 mod simulate;
+mod sumo_options;
 mod train;
 mod trained;
 

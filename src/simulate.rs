@@ -15,7 +15,7 @@ use common::model::Scenario;
 use common::phase::PhaseLayout;
 use worker::backend::Simulation;
 use worker::micro::MicroSim;
-use worker::sumo::{SumoOptions, SumoSim};
+use worker::sumo::SumoSim;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Backend {
@@ -117,7 +117,11 @@ pub fn open_backend(
 ) -> Result<Box<dyn Simulation>> {
     Ok(match backend {
         Backend::Micro => Box::new(MicroSim::new(scenario, seed)?),
-        Backend::Sumo => Box::new(SumoSim::new(scenario, seed, SumoOptions::default())?),
+        Backend::Sumo => Box::new(SumoSim::new(
+            scenario,
+            seed,
+            crate::sumo_options::for_scenario(scenario),
+        )?),
     })
 }
 

@@ -306,6 +306,10 @@ pub struct ScenarioConfig {
     pub route_files: Vec<String>,
     /// Additional files with detectors (found when empty; generated when none exist).
     pub additional_files: Vec<String>,
+    /// SUMO's `--time-to-teleport` in s (negative: never); none leaves SUMO's
+    /// default. The built-in engine never teleports.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time_to_teleport: Option<f64>,
 }
 
 impl Default for ScenarioConfig {
@@ -320,6 +324,7 @@ impl Default for ScenarioConfig {
             net_file: String::new(),
             route_files: Vec::new(),
             additional_files: Vec::new(),
+            time_to_teleport: None,
         }
     }
 }

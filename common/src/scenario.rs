@@ -106,6 +106,11 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
         config.episode_step = from_toml.episode_step;
     }
     config.controlled = from_toml.controlled.clone();
+    config.time_to_teleport = if has("time_to_teleport") {
+        from_toml.time_to_teleport
+    } else {
+        cfg_ref.and_then(|c| c.time_to_teleport)
+    };
 
     let source_error = |key: &str, cfg_key: &str, from: Origin, msg: String| match from {
         Origin::Toml => toml.as_ref().expect("toml origin").error(key, msg),

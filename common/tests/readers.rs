@@ -476,13 +476,15 @@ fn precedence_toml_over_sumocfg_over_defaults() {
         tmp.path(),
         "t.sumocfg",
         r#"<configuration><input><net-file value="t.net.xml"/><route-files value="t.rou.xml"/></input>
-           <time><begin value="100"/><end value="1000"/><step-length value="1"/></time></configuration>"#,
+           <time><begin value="100"/><end value="1000"/><step-length value="1"/></time>
+           <processing><time-to-teleport value="-1"/></processing></configuration>"#,
     );
     let s = load(tmp.path()).unwrap();
     assert_eq!(
         (s.config.begin, s.config.end, s.config.step_length),
         (100.0, 1000.0, 1.0)
     );
+    assert_eq!(s.config.time_to_teleport, Some(-1.0));
     write(
         tmp.path(),
         "scenario.toml",
@@ -493,6 +495,21 @@ fn precedence_toml_over_sumocfg_over_defaults() {
     assert_eq!(
         (s.config.begin, s.config.end, s.config.step_length),
         (0.0, 1000.0, 1.0)
+    );
+    assert_eq!(s.config.time_to_teleport, Some(-1.0), "from the .sumocfg");
+    write(
+        tmp.path(),
+        "scenario.toml",
+        "name = \"small\"\nbegin = 0.0\ncontrolled = [\"J1\"]\ntime_to_teleport = 120.0\n",
+    );
+    assert_eq!(
+        load(tmp.path()).unwrap().config.time_to_teleport,
+        Some(120.0)
+    );
+    write(
+        tmp.path(),
+        "scenario.toml",
+        "name = \"small\"\nbegin = 0.0\ncontrolled = [\"J1\"]\n",
     );
     assert_eq!(
         s.files(),

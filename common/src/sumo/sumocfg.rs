@@ -26,6 +26,8 @@ pub struct SumoConfig {
     pub end: Option<f64>,
     /// `step-length` in s.
     pub step_length: Option<f64>,
+    /// `time-to-teleport` in s (negative: never teleport).
+    pub time_to_teleport: Option<f64>,
 }
 
 impl SumoConfig {
@@ -82,6 +84,7 @@ pub fn read_sumocfg(path: &Path) -> Result<SumoConfig, ScenarioError> {
                 }
                 cfg.step_length = Some(v);
             }
+            "time-to-teleport" => cfg.time_to_teleport = Some(time("time-to-teleport")?),
             _ => {}
         }
     }
