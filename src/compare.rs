@@ -9,34 +9,38 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 use serde_json::{json, Map, Value};
 
+use common::model::Scenario;
+
 use crate::simulate::{Backend, Controller};
 
 #[derive(clap::Args)]
 pub struct Args {
     /// Built-in name, cached name (resco/cologne8) or folder.
-    #[arg(long)]
-    pub scenario: String,
+    #[arg(long, required_unless_present = "corpus", conflicts_with = "corpus")]
+    pub scenario: Option<String>,
     /// Number of seeds; runs seeds 1..=K on each backend.
     #[arg(long, default_value_t = 5)]
     pub seeds: u64,
     /// Print one JSON object instead of the readable table.
     #[arg(long)]
     pub json: bool,
+    #[command(flatten)]
+    pub corpus: crate::corpus::CorpusArgs,
 }
 
 /// One compared measure: the field of the simulate report it reads, the
 /// name it has in `rel_diff`, and the largest relative difference that
 /// still counts as agreement.
-struct Target {
-    field: &'static str,
-    name: &'static str,
+pub(crate) struct Target {
+    pub(crate) field: &'static str,
+    pub(crate) name: &'static str,
     /// Largest |(micro − sumo) / sumo| that counts as agreement. Travel
     /// time and delay drive the rewards, so 15 % keeps learned policies
     /// transferable; arrivals measure throughput and must agree closer.
-    tolerance: f64,
+    pub(crate) tolerance: f64,
 }
 
-const TARGETS: [Target; 3] = [
+pub(crate) const TARGETS: [Target; 3] = [
     Target {
         field: "mean_travel_time_s",
         name: "mean_travel_time",
@@ -75,32 +79,29 @@ pub fn run(args: Args) -> Result<()> {
     worker::sumo::find_sumo()
         .map_err(|e| anyhow::anyhow!("{e}"))
         .context("greenwave compare needs Eclipse SUMO; install it with scripts/setup-sumo")?;
-    let dir = crate::catalog::resolve(&args.scenario)?;
-    let scenario = common::scenario::load(&dir)
-        .with_context(|| format!("loading scenario '{}'", args.scenario))?;
-
     let seeds: Vec<u64> = (1..=args.seeds).collect();
-    let mut per_seed: [Vec<Value>; 2] = [Vec::new(), Vec::new()];
-    for (i, &seed) in seeds.iter().enumerate() {
-        for (slot, backend, name) in [(0, Backend::Micro, "micro"), (1, Backend::Sumo, "sumo")] {
-            let started = Instant::now();
-            let report = crate::simulate::run_once(&scenario, backend, &Controller::Fixed, seed)
-                .with_context(|| format!("{}: seed {seed} on {name}", scenario.config.name))?;
-            let value = serde_json::to_value(&report)?;
-            eprintln!(
-                "compare {}: seed {seed} ({}/{}) on {name}: {} arrived, mean travel time {:.1} s, {:.2} s wall",
-                scenario.config.name,
-                i + 1,
-                seeds.len(),
-                value["vehicles_arrived"],
-                value["mean_travel_time_s"].as_f64().unwrap_or(f64::NAN),
-                started.elapsed().as_secs_f64()
-            );
-            per_seed[slot].push(value);
-        }
+    if let Some(cases) = args.corpus.corpus {
+        return crate::corpus::run(&args.corpus, cases, &seeds, args.json);
     }
-    let [micro_runs, sumo_runs] = per_seed;
-    let result = summarize(&seeds, micro_runs, sumo_runs)?;
+    let spec = args
+        .scenario
+        .as_deref()
+        .context("--scenario or --corpus is required")?;
+    let dir = crate::catalog::resolve(spec)?;
+    let scenario =
+        common::scenario::load(&dir).with_context(|| format!("loading scenario '{spec}'"))?;
+    let unsupported = crate::engine_support::check(&scenario);
+    for u in &unsupported {
+        eprintln!(
+            "compare {}: warning: the built-in engine does not model {u}; expect a mismatch",
+            scenario.config.name
+        );
+    }
+    let mut result = compare_scenario(&scenario, &seeds, true)?;
+    result["unsupported"] = unsupported
+        .iter()
+        .map(|u| json!({"kind": u.kind, "detail": u.detail}))
+        .collect();
 
     use std::io::Write;
     let mut out = std::io::stdout().lock();
@@ -110,6 +111,64 @@ pub fn run(args: Args) -> Result<()> {
         print_readable(&mut out, &result)?;
     }
     Ok(())
+}
+
+/// A run of one backend that failed, as the context of its error, so that
+/// a caller can tell which backend it was.
+#[derive(Debug)]
+pub(crate) struct RunFailed {
+    pub scenario: String,
+    pub seed: u64,
+    pub backend: &'static str,
+}
+
+impl std::fmt::Display for RunFailed {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{}: seed {} on {}",
+            self.scenario, self.seed, self.backend
+        )
+    }
+}
+
+/// Runs `scenario` with every seed on both backends under its own signal
+/// programs and builds the compare report ([`summarize`]) with the SUMO
+/// options used. `progress` prints a line per run to stderr.
+pub(crate) fn compare_scenario(
+    scenario: &Scenario,
+    seeds: &[u64],
+    progress: bool,
+) -> Result<Value> {
+    let mut per_seed: [Vec<Value>; 2] = [Vec::new(), Vec::new()];
+    for (i, &seed) in seeds.iter().enumerate() {
+        for (slot, backend, name) in [(0, Backend::Micro, "micro"), (1, Backend::Sumo, "sumo")] {
+            let started = Instant::now();
+            let report = crate::simulate::run_once(scenario, backend, &Controller::Fixed, seed)
+                .context(RunFailed {
+                    scenario: scenario.config.name.clone(),
+                    seed,
+                    backend: name,
+                })?;
+            let value = serde_json::to_value(&report)?;
+            if progress {
+                eprintln!(
+                    "compare {}: seed {seed} ({}/{}) on {name}: {} arrived, mean travel time {:.1} s, {:.2} s wall",
+                    scenario.config.name,
+                    i + 1,
+                    seeds.len(),
+                    value["vehicles_arrived"],
+                    value["mean_travel_time_s"].as_f64().unwrap_or(f64::NAN),
+                    started.elapsed().as_secs_f64()
+                );
+            }
+            per_seed[slot].push(value);
+        }
+    }
+    let [micro_runs, sumo_runs] = per_seed;
+    let mut result = summarize(seeds, micro_runs, sumo_runs)?;
+    result["sumo_options"] = crate::sumo_options::describe(scenario);
+    Ok(result)
 }
 
 /// Builds the compare report from each backend's per-seed simulate reports
@@ -233,6 +292,11 @@ fn print_readable(out: &mut impl std::io::Write, r: &Value) -> std::io::Result<(
     )?;
     writeln!(
         out,
+        "  {}",
+        crate::sumo_options::summary_line(&r["sumo_options"])
+    )?;
+    writeln!(
+        out,
         "  {:<22} {:>12} {:>12} {:>9}  target",
         "measure", "micro", "sumo", "rel diff"
     )?;
@@ -258,6 +322,14 @@ fn print_readable(out: &mut impl std::io::Write, r: &Value) -> std::io::Result<(
             None => String::new(),
         };
         writeln!(out, "  {field:<22} {m:>12.2} {s:>12.2} {d_text:>9}  {mark}")?;
+    }
+    for u in r["unsupported"].as_array().into_iter().flatten() {
+        writeln!(
+            out,
+            "  not modelled by the built-in engine: {} ({})",
+            u["kind"].as_str().unwrap_or("?"),
+            u["detail"].as_str().unwrap_or("")
+        )?;
     }
     writeln!(
         out,

@@ -3,6 +3,8 @@
 
 mod catalog;
 mod compare;
+mod corpus;
+mod engine_support;
 mod experiment;
 mod export;
 mod report;

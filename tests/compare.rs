@@ -119,6 +119,118 @@ fn network_a_report_structure_and_fidelity() {
         );
     }
     assert_eq!(r["all_within_target"], true);
+    // network-a's files set no time-to-teleport: SUMO runs with its default.
+    assert_eq!(r["sumo_options"]["time_to_teleport_s"], 300.0);
+    assert_eq!(r["sumo_options"]["time_to_teleport_from"], "SUMO's default");
+    assert_eq!(r["unsupported"], serde_json::json!([]));
+}
+
+/// A corpus of one generated network: made by SUMO's tools, loaded,
+/// compared on both backends and reported, its folder kept.
+#[test]
+fn generated_corpus_case_end_to_end() {
+    if !sumo_present() {
+        return;
+    }
+    let keep = tempfile::tempdir().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_greenwave"))
+        .args([
+            "compare",
+            "--corpus",
+            "1",
+            "--seed",
+            CORPUS_SEED,
+            "--seeds",
+            "1",
+        ])
+        .args(["--horizon", "900", "--json", "--keep"])
+        .arg(keep.path())
+        .output()
+        .expect("greenwave runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "compare --corpus failed: {stderr}");
+    assert_eq!(
+        stderr
+            .lines()
+            .filter(|l| l.starts_with("corpus case "))
+            .count(),
+        1,
+        "one progress line per case: {stderr}"
+    );
+    let r: Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    assert_eq!(r["corpus"]["seed"], CORPUS_SEED.parse::<u64>().unwrap());
+    assert_eq!(r["corpus"]["horizon_s"], 900.0);
+    let case = &r["cases"][0];
+    assert_eq!(case["status"], "compared", "{case}");
+
+    // The folder is a scenario of SUMO's files with its parameters beside.
+    let kept: Value =
+        serde_json::from_str(&std::fs::read_to_string(keep.path().join("report.json")).unwrap())
+            .unwrap();
+    assert_eq!(kept, r, "the kept report.json is what --json printed");
+    let dir = keep.path().join("case-00");
+    for f in [
+        "scenario.toml",
+        "case.net.xml",
+        "case.rou.xml",
+        "params.json",
+    ] {
+        assert!(dir.join(f).is_file(), "{f} missing in {}", dir.display());
+    }
+    let recorded: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("params.json")).unwrap()).unwrap();
+    assert_eq!(recorded["params"], case["params"]);
+    assert!(recorded["commands"]["netgenerate"]
+        .as_str()
+        .unwrap()
+        .contains("netgenerate"));
+
+    for backend in ["micro", "sumo"] {
+        assert_eq!(num(case, &format!("/{backend}/sim_seconds")), 900.0);
+        assert!(
+            num(case, &format!("/{backend}/vehicles_arrived")) > 0.0,
+            "{case}"
+        );
+    }
+    for name in ["mean_travel_time", "mean_delay", "vehicles_arrived"] {
+        let m = num(case, &format!("/micro/{}", field_of(name)));
+        let s = num(case, &format!("/sumo/{}", field_of(name)));
+        let d = num(case, &format!("/rel_diff/{name}"));
+        assert!((d - (m - s) / s).abs() < 1e-12, "{name}: {d} vs {m}/{s}");
+    }
+    let ratio = num(case, "/speed_ratio");
+    let per_hour = |b: &str| num(case, &format!("/wall_seconds_per_sim_hour/{b}"));
+    assert!((ratio - per_hour("sumo") / per_hour("micro")).abs() < 1e-9 * ratio);
+    assert_eq!(r["distribution"]["cases"], 1);
+    assert_eq!(r["distribution"]["worst_by_delay"], serde_json::json!([0]));
+    assert_eq!(
+        num(&r, "/distribution/median_abs_delay_diff"),
+        num(case, "/rel_diff/mean_delay").abs()
+    );
+    assert_eq!(r["errors"]["cases"], 0);
+}
+
+/// A seed whose case 0 is a small network: a 2×2 grid of traffic lights,
+/// two lanes, 99 vehicles per hour and lane-km.
+const CORPUS_SEED: &str = "287";
+
+fn field_of(name: &str) -> &'static str {
+    match name {
+        "mean_travel_time" => "mean_travel_time_s",
+        "mean_delay" => "mean_delay_s",
+        _ => "vehicles_arrived",
+    }
+}
+
+#[test]
+fn corpus_needs_a_seed() {
+    let out = Command::new(env!("CARGO_BIN_EXE_greenwave"))
+        .args(["compare", "--corpus", "3"])
+        .output()
+        .expect("greenwave runs");
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("--seed"), "{stderr}");
 }
 
 #[test]
