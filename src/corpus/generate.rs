@@ -206,7 +206,7 @@ impl CaseParams {
             String::new()
         };
         format!(
-            "{shape}, {} lane{}{turn}, {signals}, {:.0} veh/h/km",
+            "{shape}, {} lane{}{turn}, {signals}, {:.0} veh/h/lane-km",
             self.lanes,
             if self.lanes == 1 { "" } else { "s" },
             self.insertion_density

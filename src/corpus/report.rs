@@ -304,7 +304,7 @@ pub fn print_readable(
     }
     writeln!(
         out,
-        "  {:>4}  {:<52} {:>9} {:>9} {:>9} {:>8} {:>8} {:>7}  status",
+        "  {:>4}  {:<64} {:>9} {:>9} {:>9} {:>8} {:>8} {:>7}  status",
         "case", "network and demand", "trav.time", "delay", "arrived", "micro s", "sumo s", "speed"
     )?;
     for c in cases {
@@ -312,7 +312,7 @@ pub fn print_readable(
         match &c.outcome {
             Outcome::Compared(f) => writeln!(
                 out,
-                "  {:>4}  {:<52} {:>9} {:>9} {:>9} {:>8.2} {:>8.2} {:>6.1}x  {}",
+                "  {:>4}  {:<64} {:>9} {:>9} {:>9} {:>8.2} {:>8.2} {:>6.1}x  {}",
                 c.params.case,
                 label,
                 fmt_pct(f.travel_time),
@@ -334,7 +334,7 @@ pub fn print_readable(
             )?,
             Outcome::Unsupported(us) => writeln!(
                 out,
-                "  {:>4}  {label:<52} error: not modelled: {}",
+                "  {:>4}  {label:<64} error: not modelled: {}",
                 c.params.case,
                 us.iter()
                     .map(|u| u.to_string())
@@ -343,7 +343,7 @@ pub fn print_readable(
             )?,
             Outcome::Error { message, .. } => writeln!(
                 out,
-                "  {:>4}  {label:<52} error: {}",
+                "  {:>4}  {label:<64} error: {}",
                 c.params.case,
                 message.lines().next().unwrap_or("")
             )?,
