@@ -409,8 +409,8 @@ impl Tools {
         text.push_str(&String::from_utf8_lossy(&out.stderr));
         std::fs::write(log, &text).with_context(|| format!("writing {}", log.display()))?;
         if !out.status.success() {
-            let tail: Vec<&str> = text.lines().rev().take(6).collect();
-            let tail: Vec<&str> = tail.into_iter().rev().collect();
+            let lines: Vec<&str> = text.lines().collect();
+            let tail = &lines[lines.len().saturating_sub(6)..];
             bail!(
                 "{} failed ({}): {}\n  command: {} {}",
                 program.file_name().unwrap_or_default().to_string_lossy(),
@@ -556,9 +556,6 @@ fn write_road_classes(params: &CaseParams, raw: &Path, out: &Path) -> Result<()>
         .iter()
         .map(|j| (j.id.as_str(), (j.x, j.y)))
         .collect();
-    let mut rng = ChaCha8Rng::seed_from_u64(u64::from(params.net_seed));
-    let mut class: HashMap<(i64, i64), bool> = HashMap::new();
-    let mut xml = String::from("<edges>\n");
     let mut keys: Vec<((i64, i64), &str)> = Vec::new();
     for e in net
         .edges
@@ -577,9 +574,12 @@ fn write_road_classes(params: &CaseParams, raw: &Path, out: &Path) -> Result<()>
     let mut lines: Vec<(i64, i64)> = keys.iter().map(|(k, _)| *k).collect();
     lines.sort_unstable();
     lines.dedup();
-    for line in lines {
-        class.insert(line, rng.gen_bool(params.arterial_share));
-    }
+    let mut rng = ChaCha8Rng::seed_from_u64(u64::from(params.net_seed));
+    let class: HashMap<(i64, i64), bool> = lines
+        .into_iter()
+        .map(|line| (line, rng.gen_bool(params.arterial_share)))
+        .collect();
+    let mut xml = String::from("<edges>\n");
     for (key, id) in keys {
         let (speed, priority) = if class[&key] {
             (params.arterial_speed, params.arterial_priority)
