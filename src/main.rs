@@ -3,12 +3,15 @@
 
 mod catalog;
 mod compare;
+mod corpus;
+mod engine_support;
 mod experiment;
 mod export;
 mod report;
 mod scenario_cmd;
 mod serve;
 mod simulate;
+mod sumo_options;
 mod train;
 mod trained;
 

@@ -132,7 +132,7 @@ pub fn open(
         BackendKind::Sumo => Box::new(crate::sumo::SumoSim::new(
             scenario,
             seed,
-            crate::sumo::SumoOptions::default(),
+            crate::sumo::SumoOptions::for_scenario(scenario),
         )?),
     })
 }

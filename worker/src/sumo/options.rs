@@ -65,3 +65,22 @@ impl Default for SumoOptions {
         }
     }
 }
+
+impl SumoOptions {
+    /// The options for `scenario`: SUMO's `--time-to-teleport` as its
+    /// `time_to_teleport` (scenario.toml or the `.sumocfg`) says, else
+    /// SUMO's own default, so that every SUMO run of a scenario (simulate,
+    /// compare, training) treats a stuck vehicle the same way.
+    pub fn for_scenario(scenario: &common::model::Scenario) -> SumoOptions {
+        let mut options = SumoOptions::default();
+        if let Some(t) = scenario.config.time_to_teleport {
+            let t = if t.fract() == 0.0 {
+                format!("{t:.0}")
+            } else {
+                t.to_string()
+            };
+            options.extra_args = vec!["--time-to-teleport".into(), t];
+        }
+        options
+    }
+}
