@@ -1,10 +1,12 @@
 //! What both sides of greenwave need: the scenario model and its SUMO-format
-//! readers, the cycle-preserving phase adjustment, and the traffic measures.
+//! readers, the cycle-preserving phase adjustment, the traffic measures, and
+//! the algorithms by name.
 //!
 //! Nothing here does network I/O or reads a clock; the readers only read the
 //! files they are pointed at.
 
 pub mod actor;
+pub mod algo;
 pub mod error;
 pub mod measures;
 pub mod model;
