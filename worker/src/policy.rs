@@ -11,6 +11,7 @@
 use std::sync::Arc;
 
 use common::actor::{adjusted_durations, NoiseConfig, NoiseState, PolicyActor};
+use common::algo::Algo;
 use common::phase::PhaseLayout;
 use common::policies::{
     q_greedy, q_state_key, webster_weights, BaselinePolicy, QTables, WebsterPlan, Q_RATIOS,
@@ -20,9 +21,6 @@ use rand_chacha::ChaCha8Rng;
 use tokio::sync::watch;
 
 use crate::episode::{Action, Controller, StepInput};
-
-/// The `--algo` names a worker can run.
-pub const KNOWN_ALGOS: &[&str] = &["ddpg", "qlearning", "random", "fixed", "webster"];
 
 /// A decoded policy of one version.
 #[derive(Debug, Clone)]
@@ -41,8 +39,9 @@ pub struct LoadedPolicy {
     pub model: PolicyModel,
 }
 
-/// Decodes the bytes of a `WatchPolicy` version for `algo`, checking their
-/// dimensions against the scenario's phase layout.
+/// Decodes the bytes of a `WatchPolicy` version for `algo` (its name, as
+/// the wire carries it), checking their dimensions against the scenario's
+/// phase layout.
 pub fn decode(
     algo: &str,
     version: u64,
@@ -50,9 +49,15 @@ pub fn decode(
     layout: &PhaseLayout,
 ) -> Result<LoadedPolicy, String> {
     let n_act = layout.n_actions();
+    let Ok(algo) = algo.parse::<Algo>() else {
+        return Err(format!(
+            "policy for algorithm '{algo}': this worker knows {}",
+            Algo::names()
+        ));
+    };
     let model = match algo {
-        "ddpg" => PolicyModel::Actor(Box::new(PolicyActor::from_safetensors(bytes, layout)?)),
-        "qlearning" => {
+        Algo::Ddpg => PolicyModel::Actor(Box::new(PolicyActor::from_safetensors(bytes, layout)?)),
+        Algo::QLearning => {
             let t = QTables::from_bytes(bytes)?;
             if t.agents.len() != n_act {
                 return Err(format!(
@@ -62,12 +67,12 @@ pub fn decode(
             }
             PolicyModel::QTables(t)
         }
-        "random" | "fixed" | "webster" => {
+        Algo::Random | Algo::Fixed | Algo::Webster => {
             let p: BaselinePolicy = serde_json::from_slice(bytes)
                 .map_err(|e| format!("policy for algorithm '{algo}': {e}"))?;
             let named = match &p {
-                BaselinePolicy::Random => "random",
-                BaselinePolicy::Fixed => "fixed",
+                BaselinePolicy::Random => Algo::Random,
+                BaselinePolicy::Fixed => Algo::Fixed,
                 BaselinePolicy::Webster(plan) => {
                     if plan.phases.len() != n_act {
                         return Err(format!(
@@ -81,7 +86,7 @@ pub fn decode(
                             plan.saturation_flow_veh_h, plan.interval_s
                         ));
                     }
-                    "webster"
+                    Algo::Webster
                 }
             };
             if named != algo {
@@ -90,12 +95,6 @@ pub fn decode(
                 ));
             }
             PolicyModel::Baseline(p)
-        }
-        other => {
-            return Err(format!(
-                "policy for algorithm '{other}': this worker knows {}",
-                KNOWN_ALGOS.join(", ")
-            ))
         }
     };
     Ok(LoadedPolicy { version, model })
@@ -282,9 +281,9 @@ mod tests {
         }
     }
 
-    fn controller(algo: &str, bytes: &[u8]) -> PolicyController {
+    fn controller(algo: Algo, bytes: &[u8]) -> PolicyController {
         let l = layout();
-        let p = decode(algo, 3, bytes, &l).unwrap();
+        let p = decode(algo.name(), 3, bytes, &l).unwrap();
         PolicyController::fixed_policy(l, p)
     }
 
@@ -300,8 +299,8 @@ mod tests {
     fn random_factors_keep_cycles_and_are_seeded() {
         let bytes = serde_json::to_vec(&BaselinePolicy::Random).unwrap();
         let l = layout();
-        let mut c = controller("random", &bytes);
-        let mut d = controller("random", &bytes);
+        let mut c = controller(Algo::Random, &bytes);
+        let mut d = controller(Algo::Random, &bytes);
         c.begin_episode(9, true);
         d.begin_episode(9, true);
         let mut seen = Vec::new();
@@ -327,7 +326,7 @@ mod tests {
             seen.iter().any(|v| (v - seen[0]).abs() > 1e-3),
             "factors vary"
         );
-        let mut e = controller("random", &bytes);
+        let mut e = controller(Algo::Random, &bytes);
         e.begin_episode(10, true);
         assert_ne!(e.act(&input(&[], &[], &[])).values, seen[..1].to_vec());
     }
@@ -335,7 +334,7 @@ mod tests {
     #[test]
     fn fixed_leaves_timings_alone() {
         let bytes = serde_json::to_vec(&BaselinePolicy::Fixed).unwrap();
-        let mut c = controller("fixed", &bytes);
+        let mut c = controller(Algo::Fixed, &bytes);
         c.begin_episode(1, true);
         let a = c.act(&input(&[], &[], &[]));
         assert_eq!(a.durations, None);
@@ -365,7 +364,7 @@ mod tests {
             ],
         };
         let bytes = serde_json::to_vec(&BaselinePolicy::Webster(plan)).unwrap();
-        let mut c = controller("webster", &bytes);
+        let mut c = controller(Algo::Webster, &bytes);
         c.begin_episode(1, false);
         let iv = |n| DetectorInterval {
             count: n,
@@ -399,7 +398,7 @@ mod tests {
             epsilon: 1.0,
             agents,
         };
-        let mut c = controller("qlearning", &t.to_bytes());
+        let mut c = controller(Algo::QLearning, &t.to_bytes());
         c.begin_episode(4, false);
         let a = c.act(&input(&[0.3], &[0.8], &[]));
         assert_eq!(a.values, vec![3.5, 1.0, 1.0, 1.0, 1.0]);
@@ -429,10 +428,16 @@ mod tests {
     #[test]
     fn decode_checks_dimensions_and_names() {
         let l = layout();
-        let e = decode("qlearning", 1, &QTables::default().to_bytes(), &l).unwrap_err();
+        let e = decode(
+            Algo::QLearning.name(),
+            1,
+            &QTables::default().to_bytes(),
+            &l,
+        )
+        .unwrap_err();
         assert!(e.contains("0 agents") && e.contains("5 controlled"), "{e}");
         let fixed = serde_json::to_vec(&BaselinePolicy::Fixed).unwrap();
-        let e = decode("random", 1, &fixed, &l).unwrap_err();
+        let e = decode(Algo::Random.name(), 1, &fixed, &l).unwrap_err();
         assert!(e.contains("'fixed'") && e.contains("'random'"), "{e}");
         assert!(decode("sarsa", 1, &[], &l).unwrap_err().contains("sarsa"));
     }
