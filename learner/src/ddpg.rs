@@ -71,13 +71,6 @@ fn sizes(params: &[Param]) -> Vec<usize> {
     params.iter().map(|p| p.data.len()).collect()
 }
 
-/// θ' ← τθ + (1−τ)θ'
-fn soft_update(target: &mut [f32], online: &[f32], tau: f32) {
-    for (t, o) in target.iter_mut().zip(online) {
-        *t = tau * o + (1.0 - tau) * *t;
-    }
-}
-
 impl Ddpg {
     /// Fresh networks for a scenario with `n_det` detectors and `layout`'s
     /// controlled phases; the targets start as copies (Algorithm 1).
@@ -207,29 +200,9 @@ impl Ddpg {
             clip_factor(actor_grad_norm, self.cfg.clip_norm),
         );
 
-        // θ' ← τθ + (1−τ)θ' for both networks (running statistics included,
-        // so the target actor normalises like the actor it trails).
-        for (t, o) in self
-            .critic_target
-            .params
-            .iter_mut()
-            .zip(&self.critic.params)
-        {
-            soft_update(&mut t.data, &o.data, tau);
-        }
-        for (t, o) in self.actor_target.params.iter_mut().zip(&self.actor.params) {
-            soft_update(&mut t.data, &o.data, tau);
-        }
-        soft_update(
-            &mut self.actor_target.running_mean,
-            &self.actor.running_mean,
-            tau,
-        );
-        soft_update(
-            &mut self.actor_target.running_var,
-            &self.actor.running_var,
-            tau,
-        );
+        // θ' ← τθ + (1−τ)θ' for both networks.
+        self.critic_target.soft_update(&self.critic, tau);
+        self.actor_target.soft_update(&self.actor, tau);
 
         self.updates += 1;
         Ok(UpdateStats {

@@ -389,6 +389,15 @@ impl ActorNet {
         (sums, ratios)
     }
 
+    /// Moves this (target) actor toward `online` by `tau`: every parameter
+    /// and the running statistics too, so that the target normalises like
+    /// the actor it trails.
+    pub fn soft_update(&mut self, online: &ActorNet, tau: f32) {
+        soft_update_params(&mut self.params, &online.params, tau);
+        soft_update(&mut self.running_mean, &online.running_mean, tau);
+        soft_update(&mut self.running_var, &online.running_var, tau);
+    }
+
     /// Gradients of every parameter, in `params` order, from the gradient of
     /// the loss with respect to the ratios, written into `grads`: one buffer
     /// per parameter, sized like it (see `zero_grads`), whose contents are
@@ -485,6 +494,20 @@ pub fn zero_grads(params: &[Param]) -> Vec<Vec<f32>> {
     params.iter().map(|p| vec![0.0; p.data.len()]).collect()
 }
 
+/// θ' ← τθ + (1−τ)θ' over one buffer.
+fn soft_update(target: &mut [f32], online: &[f32], tau: f32) {
+    for (t, o) in target.iter_mut().zip(online) {
+        *t = tau * o + (1.0 - tau) * *t;
+    }
+}
+
+/// θ' ← τθ + (1−τ)θ' over every parameter, in `params` order.
+fn soft_update_params(target: &mut [Param], online: &[Param], tau: f32) {
+    for (t, o) in target.iter_mut().zip(online) {
+        soft_update(&mut t.data, &o.data, tau);
+    }
+}
+
 /// Per-feature mean and biased variance of a `[batch, n]` array.
 fn batch_stats(x: &[f32], batch: usize, n: usize) -> (Vec<f32>, Vec<f32>) {
     let mut mean = vec![0.0f32; n];
@@ -550,6 +573,11 @@ impl CriticNet {
 
     fn n_layers(&self) -> usize {
         self.params.len() / 2
+    }
+
+    /// Moves this (target) critic toward `online` by `tau`.
+    pub fn soft_update(&mut self, online: &CriticNet, tau: f32) {
+        soft_update_params(&mut self.params, &online.params, tau);
     }
 
     pub fn forward(&self, states: &[f32], actions: &[f32], batch: usize) -> CriticTape {
