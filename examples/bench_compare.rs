@@ -16,6 +16,7 @@ use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 use clap::Parser;
+use common::algo::Algo;
 use serde_json::Value;
 
 #[derive(Parser)]
@@ -177,7 +178,7 @@ fn yes(b: bool) -> &'static str {
 fn main() -> Result<()> {
     let args = Args::parse();
     let algos: Vec<String> = if args.algos.is_empty() {
-        learner::run::ALGOS.iter().map(|s| s.to_string()).collect()
+        Algo::ALL.map(|a| a.name().to_string()).to_vec()
     } else {
         args.algos.clone()
     };

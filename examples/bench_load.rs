@@ -196,11 +196,13 @@ fn main() {
     });
     again.kill().expect("kill learner");
     again.wait().expect("wait learner");
-    let store = learner::store::Store::open(&state).expect("open the store");
+    let store = learner::server::store::Store::open(&state).expect("open the store");
     let stored_total = store
         .transitions_acknowledged()
         .expect("acknowledged count");
-    let capacity = learner::run::LearnerConfig::default().ddpg.replay_capacity as u64;
+    let capacity = learner::server::config::LearnerConfig::default()
+        .ddpg
+        .replay_capacity as u64;
     let stored_records = store
         .load_transitions(capacity as usize)
         .expect("stored transitions")

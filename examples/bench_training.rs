@@ -72,7 +72,7 @@ struct Run {
 /// when the evaluations first improved and where they ended.
 fn learning(label: &str, episodes: u64, config: Option<&Path>, dir: &Path) -> Run {
     let (wall, status) = train("network-a", 2, episodes, config, dir);
-    let history = learner::store::read_history(dir).expect("history");
+    let history = learner::server::store::read_history(dir).expect("history");
     let evals: Vec<_> = history.iter().filter(|r| !r.explore).collect();
     println!(
         "learning ({label}): DDPG on network-a, {episodes} episodes, 2 workers: {wall:.1} s wall"
@@ -339,20 +339,32 @@ fn final_policy(
     sc: &common::model::Scenario,
     layout: &common::phase::PhaseLayout,
 ) -> worker::policy::PolicyController {
-    let store = learner::store::Store::open(dir).expect("the run's state directory");
-    let settings: learner::run::LearnerConfig = store
+    let store = learner::server::store::Store::open(dir).expect("the run's state directory");
+    let settings: learner::server::config::LearnerConfig = store
         .learner_config()
         .expect("the run's settings")
         .unwrap_or_default();
-    let mut algo = learner::run::make_algorithm(&settings, sc, layout).expect("the algorithm");
+    let mut algo = learner::algo::make(
+        settings.algo,
+        sc,
+        layout,
+        &settings.ddpg,
+        &settings.qlearning,
+    )
+    .expect("the algorithm");
     let ck = store
         .load_checkpoint()
         .expect("checkpoint")
         .expect("a checkpoint");
     algo.load_state(&ck.algo_state).expect("the run's networks");
     let bytes = algo.policy_bytes().expect("policy bytes");
-    let policy = worker::policy::decode(&settings.algo, ck.counters.policy_version, &bytes, layout)
-        .expect("the final policy");
+    let policy = worker::policy::decode(
+        settings.algo.name(),
+        ck.counters.policy_version,
+        &bytes,
+        layout,
+    )
+    .expect("the final policy");
     worker::policy::PolicyController::fixed_policy(layout.clone(), policy)
 }
 
@@ -361,11 +373,14 @@ fn final_policy(
 fn best_policy(
     dir: &Path,
     layout: &common::phase::PhaseLayout,
-) -> Option<(worker::policy::PolicyController, learner::store::BestInfo)> {
-    let store = learner::store::Store::open(dir).expect("the run's state directory");
+) -> Option<(
+    worker::policy::PolicyController,
+    learner::server::store::BestInfo,
+)> {
+    let store = learner::server::store::Store::open(dir).expect("the run's state directory");
     let best = store.load_best_policy().expect("the best policy record")?;
     let algo = store.identity().expect("identity").expect("a run").algo;
-    let policy = worker::policy::decode(&algo, best.info.policy_version, &best.bytes, layout)
+    let policy = worker::policy::decode(algo.name(), best.info.policy_version, &best.bytes, layout)
         .expect("the best policy");
     Some((
         worker::policy::PolicyController::fixed_policy(layout.clone(), policy),
@@ -469,7 +484,7 @@ fn builtin(scenario: &str) -> (common::model::Scenario, common::phase::PhaseLayo
 }
 
 /// The evaluation seeds that occur in a run's history.
-fn eval_seeds(evals: &[&learner::store::EpisodeRecord]) -> Vec<u64> {
+fn eval_seeds(evals: &[&learner::server::store::EpisodeRecord]) -> Vec<u64> {
     let mut seeds: Vec<u64> = evals.iter().map(|r| r.seed).collect();
     seeds.sort_unstable();
     seeds.dedup();

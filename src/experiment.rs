@@ -12,6 +12,7 @@ use std::process::Command;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
+use common::algo::Algo;
 
 use crate::report::{self, ReportOptions};
 
@@ -21,6 +22,7 @@ pub struct Args {
     #[arg(long)]
     pub scenario: String,
     /// Algorithms to compare, comma-separated.
+    // The default is every algorithm (`Algo::ALL`, checked by a test).
     #[arg(
         long,
         value_delimiter = ',',
@@ -55,26 +57,27 @@ pub struct Args {
 
 /// One trial to run: which algorithm, which repeat, where.
 struct Trial {
-    algo: String,
+    algo: Algo,
     repeat: u64,
     seed: u64,
     dir: PathBuf,
 }
 
-fn check(args: &Args) -> Result<()> {
+/// The algorithms to compare, once the arguments are known to make sense.
+fn check(args: &Args) -> Result<Vec<Algo>> {
     if args.algos.is_empty() {
         bail!("--algos: name at least one algorithm");
     }
-    for a in &args.algos {
-        if !learner::run::ALGOS.contains(&a.as_str()) {
-            bail!(
-                "--algos {a}: unknown algorithm, expected one of {}",
-                learner::run::ALGOS.join(", ")
-            );
-        }
-    }
+    let algos = args
+        .algos
+        .iter()
+        .map(|a| {
+            a.parse::<Algo>()
+                .map_err(|e| anyhow::anyhow!("--algos {e}"))
+        })
+        .collect::<Result<Vec<Algo>>>()?;
     let mut seen = Vec::new();
-    for a in &args.algos {
+    for a in &algos {
         if seen.contains(&a) {
             bail!("--algos names {a} twice; use --repeats for more trials");
         }
@@ -95,7 +98,7 @@ fn check(args: &Args) -> Result<()> {
             args.last_fraction
         );
     }
-    Ok(())
+    Ok(algos)
 }
 
 /// Episodes a trial directory already holds, or None when it holds no run yet.
@@ -103,23 +106,22 @@ fn recorded(dir: &Path) -> Result<Option<usize>> {
     if !dir.join("greenwave.sled").exists() {
         return Ok(None);
     }
-    Ok(Some(learner::store::read_history(dir)?.len()))
+    Ok(Some(learner::server::store::read_history(dir)?.len()))
 }
 
 pub fn run(args: Args) -> Result<()> {
-    check(&args)?;
+    let algos = check(&args)?;
     let exe = std::env::current_exe().context("locating the greenwave binary")?;
     let runs_dir = args.out.join("runs");
     std::fs::create_dir_all(&runs_dir)
         .with_context(|| format!("creating {}", runs_dir.display()))?;
 
-    let trials: Vec<Trial> = args
-        .algos
+    let trials: Vec<Trial> = algos
         .iter()
-        .flat_map(|a| {
+        .flat_map(|&a| {
             let runs_dir = &runs_dir;
             (0..args.repeats).map(move |r| Trial {
-                algo: a.clone(),
+                algo: a,
                 repeat: r,
                 seed: r + 1,
                 dir: runs_dir.join(format!("{a}-{r}")),
@@ -212,7 +214,7 @@ fn train(exe: &Path, args: &Args, t: &Trial) -> Result<serde_json::Value> {
     let mut cmd = Command::new(exe);
     cmd.arg("train")
         .args(["--scenario", &args.scenario])
-        .args(["--algo", &t.algo])
+        .args(["--algo", t.algo.name()])
         .args(["--episodes", &args.episodes.to_string()])
         .args(["--workers", &args.workers.to_string()])
         .args(["--seed", &t.seed.to_string()])
@@ -304,5 +306,20 @@ mod tests {
         ] {
             assert!(check(&bad).is_err());
         }
+    }
+
+    /// `--algos`' default is written out for the help text; it must stay
+    /// every algorithm there is.
+    #[test]
+    fn the_default_compares_every_algorithm() {
+        #[derive(clap::Parser)]
+        struct Cli {
+            #[command(flatten)]
+            args: Args,
+        }
+        let cli =
+            <Cli as clap::Parser>::try_parse_from(["greenwave", "--scenario", "a", "--out", "o"])
+                .unwrap();
+        assert_eq!(check(&cli.args).unwrap(), Algo::ALL);
     }
 }

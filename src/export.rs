@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
 use common::actor;
+use common::algo::Algo;
 use common::model::Scenario;
 use common::phase::PhaseLayout;
 use serde::Serialize;
@@ -117,7 +118,7 @@ pub fn describe(scenario: &Scenario) -> (Vec<Input>, Vec<Output>) {
 /// Writes the weights and the sidecar; returns the sidecar's path.
 pub fn export(state_dir: &Path, out: &Path, scenario: Option<&str>, best: bool) -> Result<PathBuf> {
     let id = trained::identity(state_dir)?;
-    if id.algo != "ddpg" {
+    if id.algo != Algo::Ddpg {
         bail!(
             "{}: holds a {} run; export writes DDPG actors",
             state_dir.display(),
@@ -142,7 +143,7 @@ pub fn export(state_dir: &Path, out: &Path, scenario: Option<&str>, best: bool) 
     let (inputs, outputs) = describe(&scenario);
     let meta = Sidecar {
         format: "greenwave-ddpg-actor/1".into(),
-        algo: run.identity.algo.clone(),
+        algo: run.identity.algo.to_string(),
         scenario: scenario.config.name.clone(),
         policy_version: run.policy_version,
         learner_steps: run.learner_steps,
@@ -212,8 +213,8 @@ pub fn run(args: Args) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use learner::run::LearnerConfig;
-    use learner::store::{BestInfo, BestPolicy, Checkpoint, Counters, RunIdentity, Store};
+    use learner::server::config::LearnerConfig;
+    use learner::server::store::{BestInfo, BestPolicy, Checkpoint, Counters, RunIdentity, Store};
 
     #[test]
     fn exported_actor_loads_back_and_acts_the_same() {
@@ -221,13 +222,13 @@ mod tests {
         let sc = common::scenario::load(&crate::catalog::resolve("network-a").unwrap()).unwrap();
         let layout = PhaseLayout::from_scenario(&sc);
         let cfg = LearnerConfig::default();
-        let algo = learner::run::make_algorithm(&cfg, &sc, &layout).unwrap();
+        let algo = learner::algo::make(cfg.algo, &sc, &layout, &cfg.ddpg, &cfg.qlearning).unwrap();
         {
             let store = Store::open(dir.path()).unwrap();
             store
                 .check_identity(&RunIdentity {
                     scenario: sc.config.name.clone(),
-                    algo: "ddpg".into(),
+                    algo: Algo::Ddpg,
                     n_detectors: sc.detectors.len(),
                     n_actions: layout.n_actions(),
                 })

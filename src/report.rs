@@ -14,7 +14,7 @@ mod summary;
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
-use learner::store::EpisodeRecord;
+use learner::server::store::EpisodeRecord;
 
 pub use summary::summarize;
 
@@ -153,7 +153,7 @@ pub fn expand_dirs(given: &[PathBuf]) -> Result<Vec<(PathBuf, Option<u64>)>> {
 pub fn load_runs(dirs: &[(PathBuf, Option<u64>)]) -> Result<Vec<Run>> {
     let mut runs: Vec<Run> = Vec::new();
     for (dir, seed) in dirs {
-        let mut episodes = learner::store::read_history(dir).with_context(|| {
+        let mut episodes = learner::server::store::read_history(dir).with_context(|| {
             format!(
                 "reading the episode history of {} (is its learner still running?)",
                 dir.display()

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use anyhow::{Context, Result};
-use learner::run::LearnerConfig;
+use learner::server::config::LearnerConfig;
 use proto::learner_client::LearnerClient;
 use proto::StatusRequest;
 use tokio_stream::StreamExt;
@@ -46,7 +46,7 @@ impl RunFlags {
             None => LearnerConfig::default(),
         };
         if let Some(a) = &self.algo {
-            cfg.algo = a.clone();
+            cfg.algo = a.parse().map_err(|e| anyhow::anyhow!("--algo {e}"))?;
         }
         if let Some(b) = &self.backend {
             cfg.backend = b.clone();
@@ -59,13 +59,6 @@ impl RunFlags {
         }
         if let Some(e) = self.eval_every {
             cfg.eval_every = e;
-        }
-        if !learner::run::ALGOS.contains(&cfg.algo.as_str()) {
-            anyhow::bail!(
-                "--algo {}: unknown algorithm, expected one of {}",
-                cfg.algo,
-                learner::run::ALGOS.join(", ")
-            );
         }
         if !["micro", "sumo"].contains(&cfg.backend.as_str()) {
             anyhow::bail!("--backend {}: expected micro or sumo", cfg.backend);
@@ -138,7 +131,12 @@ pub fn learner(args: LearnerArgs) -> Result<()> {
     }
     let dir = catalog::resolve(&args.run.scenario)?;
     let (shutdown, _) = tokio::sync::watch::channel(false);
-    runtime()?.block_on(learner::run::run(cfg, &dir, &args.state_dir, shutdown))
+    runtime()?.block_on(learner::server::run::run(
+        cfg,
+        &dir,
+        &args.state_dir,
+        shutdown,
+    ))
 }
 
 #[derive(clap::Args)]
@@ -205,7 +203,7 @@ pub struct StatusArgs {
 }
 
 pub fn status_json(s: &proto::Status) -> serde_json::Value {
-    learner::http::status_json(s)
+    learner::server::http::status_json(s)
 }
 
 pub fn status_text(s: &proto::Status) -> String {

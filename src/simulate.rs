@@ -11,6 +11,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
+use common::algo::Algo;
 use common::model::Scenario;
 use common::phase::PhaseLayout;
 use worker::backend::Simulation;
@@ -285,7 +286,7 @@ struct PolicyReport {
     scenario: String,
     backend: &'static str,
     controller: String,
-    algo: String,
+    algo: Algo,
     policy_version: u64,
     seed: u64,
     steps: u32,
@@ -304,7 +305,7 @@ fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) ->
     let trained = crate::trained::load_policy(state_dir, scenario, best)?;
     let layout = PhaseLayout::from_scenario(scenario);
     let policy = worker::policy::decode(
-        &trained.identity.algo,
+        trained.identity.algo.name(),
         trained.policy_version,
         &trained.policy_bytes,
         &layout,
@@ -335,7 +336,7 @@ fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) ->
             if best { "policy-best" } else { "policy" },
             state_dir.display()
         ),
-        algo: trained.identity.algo.clone(),
+        algo: trained.identity.algo,
         policy_version: trained.policy_version,
         seed: args.seed,
         steps: outcome.steps,

@@ -89,10 +89,9 @@ pub fn run(mut args: Args) -> Result<()> {
         args.run.episodes = Some(DEFAULT_EPISODES);
     }
     let cfg = args.run.config()?;
-    let state_dir = args
-        .state_dir
-        .clone()
-        .unwrap_or_else(|| learner::run::default_state_dir(&args.run.scenario, &cfg.algo));
+    let state_dir = args.state_dir.clone().unwrap_or_else(|| {
+        learner::server::config::default_state_dir(&args.run.scenario, cfg.algo)
+    });
     let logs = state_dir.join("logs");
     let exe = std::env::current_exe().context("locating the greenwave binary")?;
 
@@ -109,7 +108,7 @@ pub fn run(mut args: Args) -> Result<()> {
         .arg("--state-dir")
         .arg(&state_dir)
         .arg("--algo")
-        .arg(&cfg.algo)
+        .arg(cfg.algo.name())
         .arg("--backend")
         .arg(&cfg.backend)
         .arg("--episodes")

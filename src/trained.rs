@@ -12,8 +12,8 @@ use std::path::Path;
 use anyhow::{bail, Context, Result};
 use common::model::Scenario;
 use common::phase::PhaseLayout;
-use learner::run::LearnerConfig;
-use learner::store::{RunIdentity, Store};
+use learner::server::config::LearnerConfig;
+use learner::server::store::{RunIdentity, Store};
 
 pub struct Trained {
     pub identity: RunIdentity,
@@ -91,9 +91,15 @@ pub fn load(dir: &Path, scenario: &Scenario) -> Result<Trained> {
     // The configuration the learner recorded (defaults for a directory
     // that recorded none): the networks' widths come from it.
     let mut config: LearnerConfig = store.learner_config()?.unwrap_or_default();
-    config.algo = identity.algo.clone();
+    config.algo = identity.algo;
     let layout = PhaseLayout::from_scenario(scenario);
-    let mut algo = learner::run::make_algorithm(&config, scenario, &layout)?;
+    let mut algo = learner::algo::make(
+        config.algo,
+        scenario,
+        &layout,
+        &config.ddpg,
+        &config.qlearning,
+    )?;
     let (mut policy_version, mut learner_steps) = (0, 0);
     if let Some(ck) = store.load_checkpoint()? {
         algo.load_state(&ck.algo_state).with_context(|| {
@@ -129,7 +135,7 @@ pub fn load_best(dir: &Path, scenario: &Scenario) -> Result<Trained> {
             "{}: no best policy kept yet; the learner keeps one once a full window of \
              {} evaluation episodes has completed",
             dir.display(),
-            learner::core::RECENT_EVALS
+            learner::server::state::RECENT_EVALS
         )
     })?;
     Ok(Trained {

@@ -5,23 +5,25 @@
 use std::path::Path;
 use std::process::Command;
 
+use learner::algo::Algo;
+
 fn exe() -> &'static str {
     env!("CARGO_BIN_EXE_greenwave")
 }
 
 /// `greenwave train --json` on network-a; returns the final status.
-fn train(algo: &str, state: &Path, episodes: u64) -> serde_json::Value {
+fn train(algo: Algo, state: &Path, episodes: u64) -> serde_json::Value {
     train_with(algo, state, episodes, &[])
 }
 
-fn train_with(algo: &str, state: &Path, episodes: u64, extra: &[&str]) -> serde_json::Value {
+fn train_with(algo: Algo, state: &Path, episodes: u64, extra: &[&str]) -> serde_json::Value {
     let out = Command::new(exe())
         .args([
             "train",
             "--scenario",
             "network-a",
             "--algo",
-            algo,
+            algo.name(),
             "--workers",
             "1",
         ])
@@ -92,17 +94,17 @@ fn export(state: &Path, out: &Path, extra: &[&str]) -> serde_json::Value {
 #[test]
 fn every_algorithm_trains_through_learner_and_workers() {
     let dir = tempfile::tempdir().unwrap();
-    for algo in ["qlearning", "random", "fixed", "webster"] {
-        let state = dir.path().join(algo);
+    for algo in Algo::ALL.into_iter().filter(|a| *a != Algo::Ddpg) {
+        let state = dir.path().join(algo.name());
         let s = train(algo, &state, 6);
-        assert_eq!(s["algo"], algo);
+        assert_eq!(s["algo"], algo.name());
         assert_eq!(s["finished"], true, "{s}");
         assert_eq!(u(&s, "episodes_completed"), 6, "{s}");
         assert_eq!(u(&s, "transitions_received"), 6 * 30, "{s}");
         assert_eq!(u(&s, "transitions_rejected"), 0, "{s}");
         match algo {
             // Every transition learned from exactly once.
-            "qlearning" => {
+            Algo::QLearning => {
                 assert_eq!(u(&s, "learner_steps"), 180, "{s}");
                 assert!(
                     u(&s, "policy_version") > 1,
@@ -113,10 +115,10 @@ fn every_algorithm_trains_through_learner_and_workers() {
         }
         let reward = s["recent_avg_reward"].as_f64().unwrap();
         let delay = s["recent_delay_change_pct"].as_f64().unwrap();
-        if algo == "fixed" {
+        if algo == Algo::Fixed {
             assert_eq!(reward, 0.0, "{s}");
             assert_eq!(delay, 0.0, "{s}");
-        } else if algo != "qlearning" {
+        } else if algo != Algo::QLearning {
             // They change the timings on evaluation episodes too (a barely
             // trained Q-table may still choose ratio 1.0 everywhere).
             assert_ne!(delay, 0.0, "{algo}: {s}");
@@ -124,10 +126,10 @@ fn every_algorithm_trains_through_learner_and_workers() {
         // The trained run replays outside training, deterministically per seed.
         let a = simulate_policy(&state, 1_000_000);
         let b = simulate_policy(&state, 1_000_000);
-        assert_eq!(a["algo"], algo);
+        assert_eq!(a["algo"], algo.name());
         assert_eq!(a["steps"], 30);
         assert_eq!(a["agent"], b["agent"]);
-        if algo == "fixed" {
+        if algo == Algo::Fixed {
             assert_eq!(a["agent"], a["baseline"]);
             assert_eq!(a["delay_change_pct"], 0.0);
             assert_eq!(a["avg_reward"], 0.0);
@@ -139,7 +141,7 @@ fn every_algorithm_trains_through_learner_and_workers() {
 fn a_ddpg_run_exports_and_replays() {
     let dir = tempfile::tempdir().unwrap();
     let state = dir.path().join("ddpg");
-    let s = train("ddpg", &state, 2);
+    let s = train(Algo::Ddpg, &state, 2);
     assert_eq!(s["finished"], true, "{s}");
     let out = dir.path().join("actor.safetensors");
     let meta = export(&state, &out, &[]);
@@ -148,10 +150,10 @@ fn a_ddpg_run_exports_and_replays() {
     assert_eq!(meta["outputs"][1]["tl"], "C");
     assert!(std::fs::metadata(&out).unwrap().len() > 100);
     let r = simulate_policy(&state, 3);
-    assert_eq!(r["algo"], "ddpg");
+    assert_eq!(r["algo"], Algo::Ddpg.name());
     // Export refuses what it cannot write.
     let other = dir.path().join("fixed");
-    train("fixed", &other, 1);
+    train(Algo::Fixed, &other, 1);
     let run = Command::new(exe())
         .args(["export", "--state-dir"])
         .arg(&other)
@@ -169,7 +171,7 @@ fn the_learner_keeps_the_policy_of_the_best_evaluation_window() {
     let dir = tempfile::tempdir().unwrap();
     let state = dir.path().join("ddpg");
     // Too few evaluations for a full window: nothing kept, and policy-best says why.
-    let s = train_with("ddpg", &state, 6, &["--eval-every", "2"]);
+    let s = train_with(Algo::Ddpg, &state, 6, &["--eval-every", "2"]);
     assert!(s["best"].is_null(), "{s}");
     let out = Command::new(exe())
         .args(["simulate", "--scenario", "network-a", "--controller"])
@@ -181,7 +183,7 @@ fn the_learner_keeps_the_policy_of_the_best_evaluation_window() {
     assert!(err.contains("no best policy kept yet"), "{err}");
 
     // Continued to 30 episodes: 15 evaluations, so windows of 10 complete.
-    let s = train_with("ddpg", &state, 30, &["--eval-every", "2"]);
+    let s = train_with(Algo::Ddpg, &state, 30, &["--eval-every", "2"]);
     let best = &s["best"];
     let version = u(best, "policy_version");
     let at = u(best, "at_episode");
@@ -201,7 +203,7 @@ fn the_learner_keeps_the_policy_of_the_best_evaluation_window() {
     assert_eq!(r["controller"], format!("policy-best:{}", state.display()));
 
     // A resumed run starts from the kept best: it only ever improves.
-    let s2 = train_with("ddpg", &state, 40, &["--eval-every", "2"]);
+    let s2 = train_with(Algo::Ddpg, &state, 40, &["--eval-every", "2"]);
     let delay2 = s2["best"]["delay_change_pct"].as_f64().unwrap();
     assert!(delay2 <= delay + 1e-9, "{s} then {s2}");
     if u(&s2["best"], "policy_version") == version {

@@ -83,7 +83,9 @@ fn kill_9_at_random_moments_loses_nothing_acknowledged() {
             .iter()
             .all(|n| worker_named(s, n).is_some_and(|w| w["episodes"].as_u64() >= Some(1)))
     });
-    let capacity = learner::run::LearnerConfig::default().ddpg.replay_capacity as u64;
+    let capacity = learner::server::config::LearnerConfig::default()
+        .ddpg
+        .replay_capacity as u64;
     let rt = tokio::runtime::Runtime::new().unwrap();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0x6b11);
     let mut seen = Seen::default();

@@ -11,6 +11,7 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 
 use common::{chromium_or_skip, dump_dom};
+use learner::algo::Algo;
 
 const FIGURES: [&str; 4] = ["reward", "delay_change", "gamma", "actor_grad_norm"];
 const EPISODES: usize = 6;
@@ -18,7 +19,7 @@ const REPEATS: usize = 2;
 
 /// Runs the experiment once for the whole file; its output is the subject of every check.
 fn experiment(out: &Path) {
-    let algos = learner::run::ALGOS.join(",");
+    let algos = Algo::ALL.map(Algo::name).join(",");
     let status = Command::new(env!("CARGO_BIN_EXE_greenwave"))
         .args(["experiment", "--scenario", "network-a", "--algos", &algos])
         .args(["--episodes", &EPISODES.to_string()])
@@ -86,7 +87,7 @@ fn experiment_writes_every_file_and_every_figure_renders_in_chromium() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("exp");
     experiment(&out);
-    let algos = learner::run::ALGOS;
+    let algos: &[&str] = &Algo::ALL.map(Algo::name);
 
     for name in [
         "results.csv",
@@ -144,8 +145,11 @@ fn experiment_writes_every_file_and_every_figure_renders_in_chromium() {
         assert_eq!(s["basis"], "evaluation");
         assert_eq!(s["measured_episodes"], 2 * REPEATS);
     }
-    if algos.contains(&"fixed") {
-        let fixed = summary.iter().find(|s| s["algo"] == "fixed").unwrap();
+    if algos.contains(&Algo::Fixed.name()) {
+        let fixed = summary
+            .iter()
+            .find(|s| s["algo"] == Algo::Fixed.name())
+            .unwrap();
         assert_eq!(fixed["best_trial_avg_reward"], 0.0);
         assert_eq!(fixed["delay_change_mean_pct"], 0.0);
     }

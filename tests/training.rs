@@ -5,6 +5,7 @@ mod common;
 use std::time::Duration;
 
 use common::*;
+use learner::algo::Algo;
 
 const T: Duration = Duration::from_secs(120);
 
@@ -16,7 +17,7 @@ fn two_workers_stream_transitions_and_receive_new_policies() {
     let url = learner.url();
     let first = wait_for(&url, T, "the learner to answer", |_| true);
     let v0 = u(&first, "policy_version");
-    assert_eq!(first["algo"], "ddpg");
+    assert_eq!(first["algo"], Algo::Ddpg.name());
     assert_eq!(first["scenario"], "network-a");
     let _w1 = start_worker(&url, "w1", dir.path().join("w1.log"));
     let _w2 = start_worker(&url, "w2", dir.path().join("w2.log"));

@@ -15,10 +15,10 @@ use std::time::{Duration, Instant};
 
 use candle_core::{Device, Tensor};
 use common::phase::{PhaseLayout, TlPhases};
-use learner::autograd::{grads_of, CandleActor, CandleCritic};
-use learner::config::DdpgConfig;
-use learner::ddpg::Ddpg;
-use learner::replay::{ReplayBuffer, Transition};
+use learner::algo::autograd::{grads_of, CandleActor, CandleCritic};
+use learner::algo::config::DdpgConfig;
+use learner::algo::ddpg::Ddpg;
+use learner::algo::replay::{ReplayBuffer, Transition};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 

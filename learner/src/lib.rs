@@ -1,16 +1,5 @@
-//! The learner side of greenwave.
-pub mod adam;
+//! The learner side of greenwave, in two halves: `algo`, the algorithms and
+//! their maths (no I/O), and `server`, the process that feeds them
+//! transitions from workers and publishes their policies.
 pub mod algo;
-pub mod autograd;
-pub mod baselines;
-pub mod config;
-pub mod core;
-pub mod ddpg;
-pub mod gamma;
-pub mod http;
-pub mod nets;
-pub mod qlearning;
-pub mod replay;
-pub mod run;
-pub mod service;
-pub mod store;
+pub mod server;

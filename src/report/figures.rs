@@ -6,11 +6,12 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use anyhow::{anyhow, Context, Result};
+use common::algo::Algo;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::Run;
-use learner::store::EpisodeRecord;
+use learner::server::store::EpisodeRecord;
 
 const SIZE: (u32, u32) = (960, 540);
 /// Room right of the plot for the legend, so that it never hides a line.
@@ -51,15 +52,16 @@ struct Figure {
     y_range: Option<(f64, f64)>,
 }
 
-/// The same colour for an algorithm on every figure.
+/// The same colour for an algorithm on every figure; runs of other names
+/// (a report reads whatever histories it is given) take the others in turn.
 fn color_of(algo: &str, index: usize) -> RGBColor {
-    match algo {
-        "ddpg" => RGBColor(31, 119, 180),
-        "qlearning" => RGBColor(255, 127, 14),
-        "random" => RGBColor(127, 127, 127),
-        "fixed" => RGBColor(20, 20, 20),
-        "webster" => RGBColor(44, 160, 44),
-        _ => {
+    match algo.parse::<Algo>() {
+        Ok(Algo::Ddpg) => RGBColor(31, 119, 180),
+        Ok(Algo::QLearning) => RGBColor(255, 127, 14),
+        Ok(Algo::Random) => RGBColor(127, 127, 127),
+        Ok(Algo::Fixed) => RGBColor(20, 20, 20),
+        Ok(Algo::Webster) => RGBColor(44, 160, 44),
+        Err(_) => {
             const OTHERS: [RGBColor; 5] = [
                 RGBColor(214, 39, 40),
                 RGBColor(148, 103, 189),

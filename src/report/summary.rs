@@ -127,8 +127,8 @@ pub fn std_dev(xs: &[f64]) -> f64 {
 struct TrialWindow<'a> {
     start: u64,
     basis: Basis,
-    measured: Vec<&'a learner::store::EpisodeRecord>,
-    window_all: Vec<&'a learner::store::EpisodeRecord>,
+    measured: Vec<&'a learner::server::store::EpisodeRecord>,
+    window_all: Vec<&'a learner::server::store::EpisodeRecord>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -194,9 +194,10 @@ pub fn summarize(runs: &[Run], last_fraction: f64) -> Vec<AlgoSummary> {
                 .iter()
                 .map(|r| trial_window(r, last_fraction))
                 .collect();
-            let of = |w: &TrialWindow, f: &dyn Fn(&learner::store::EpisodeRecord) -> f64| {
-                mean(&w.measured.iter().map(|e| f(e)).collect::<Vec<_>>())
-            };
+            let of =
+                |w: &TrialWindow, f: &dyn Fn(&learner::server::store::EpisodeRecord) -> f64| {
+                    mean(&w.measured.iter().map(|e| f(e)).collect::<Vec<_>>())
+                };
             let rewards: Vec<f64> = windows.iter().map(|w| of(w, &|e| e.avg_reward)).collect();
             let (best_repeat, best) = rewards
                 .iter()
@@ -224,7 +225,7 @@ pub fn summarize(runs: &[Run], last_fraction: f64) -> Vec<AlgoSummary> {
                     )
                 })
                 .collect();
-            let per_trial = |f: &dyn Fn(&learner::store::EpisodeRecord) -> f64| {
+            let per_trial = |f: &dyn Fn(&learner::server::store::EpisodeRecord) -> f64| {
                 mean(&windows.iter().map(|w| of(w, f)).collect::<Vec<_>>())
             };
             let longest = windows.iter().map(|w| w.start).max().unwrap_or(0);
@@ -417,7 +418,7 @@ pub fn summary_md(s: &[AlgoSummary], opts: &ReportOptions) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use learner::store::{EpisodeRecord, SimRecord};
+    use learner::server::store::{EpisodeRecord, SimRecord};
     use std::path::PathBuf;
 
     fn ep(id: u64, explore: bool, reward: f64, delay: f64) -> EpisodeRecord {

@@ -5,7 +5,7 @@ use std::path::Path;
 use common::actor::NoiseConfig;
 use serde::{Deserialize, Serialize};
 
-use crate::gamma::GammaSchedule;
+use crate::algo::gamma::GammaSchedule;
 
 /// Everything that shapes DDPG training. Every field has a default, so a
 /// TOML file names only what it changes.

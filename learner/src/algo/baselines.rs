@@ -12,8 +12,8 @@ use common::model::Scenario;
 use common::phase::PhaseLayout;
 use common::policies::{BaselinePolicy, WebsterLane, WebsterPlan};
 
-use crate::algo::{Algorithm, StepStats};
-use crate::replay::Batch;
+use crate::algo::replay::Batch;
+use crate::algo::{Algo, Algorithm, StepStats};
 
 /// Saturation flow of one lane in vehicles per hour of green (the usual
 /// planning value for a through lane).
@@ -95,12 +95,14 @@ pub struct Baseline {
 
 impl Baseline {
     /// The baseline `algo` names, set up for `scenario`.
-    pub fn new(algo: &str, scenario: &Scenario, layout: &PhaseLayout) -> Result<Baseline> {
+    pub fn new(algo: Algo, scenario: &Scenario, layout: &PhaseLayout) -> Result<Baseline> {
         let policy = match algo {
-            "random" => BaselinePolicy::Random,
-            "fixed" => BaselinePolicy::Fixed,
-            "webster" => BaselinePolicy::Webster(webster_plan(scenario, layout)),
-            other => bail!("'{other}' is not a baseline; expected random, fixed or webster"),
+            Algo::Random => BaselinePolicy::Random,
+            Algo::Fixed => BaselinePolicy::Fixed,
+            Algo::Webster => BaselinePolicy::Webster(webster_plan(scenario, layout)),
+            Algo::Ddpg | Algo::QLearning => {
+                bail!("'{algo}' is not a baseline; expected random, fixed or webster")
+            }
         };
         Ok(Baseline { policy })
     }
@@ -111,11 +113,11 @@ impl Baseline {
 }
 
 impl Algorithm for Baseline {
-    fn name(&self) -> &'static str {
+    fn algo(&self) -> Algo {
         match self.policy {
-            BaselinePolicy::Random => "random",
-            BaselinePolicy::Fixed => "fixed",
-            BaselinePolicy::Webster(_) => "webster",
+            BaselinePolicy::Random => Algo::Random,
+            BaselinePolicy::Fixed => Algo::Fixed,
+            BaselinePolicy::Webster(_) => Algo::Webster,
         }
     }
     fn learns(&self) -> bool {
@@ -176,12 +178,12 @@ mod tests {
                 assert!(all.insert(d), "a detector in two phases");
             }
         }
-        let b = Baseline::new("webster", &sc, &layout).unwrap();
-        assert_eq!(b.name(), "webster");
+        let b = Baseline::new(Algo::Webster, &sc, &layout).unwrap();
+        assert_eq!(b.algo(), Algo::Webster);
         let back: BaselinePolicy = serde_json::from_slice(&b.policy_bytes().unwrap()).unwrap();
         assert_eq!(&back, b.policy());
-        assert!(!Baseline::new("fixed", &sc, &layout).unwrap().learns());
-        assert!(Baseline::new("ddpg", &sc, &layout).is_err());
+        assert!(!Baseline::new(Algo::Fixed, &sc, &layout).unwrap().learns());
+        assert!(Baseline::new(Algo::Ddpg, &sc, &layout).is_err());
     }
 
     #[test]

@@ -28,8 +28,8 @@ use common::phase::PhaseLayout;
 use common::policies::{q_state_key, QAgent, QTables, Q_MAX_DETECTORS, Q_RATIOS};
 use serde::{Deserialize, Serialize};
 
-use crate::algo::{Algorithm, Observation, StepStats};
-use crate::replay::Batch;
+use crate::algo::replay::Batch;
+use crate::algo::{Algo, Algorithm, Observation, StepStats};
 
 /// Q-learning's settings (`[qlearning]` in the learner's TOML file).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -263,8 +263,8 @@ impl QLearning {
 }
 
 impl Algorithm for QLearning {
-    fn name(&self) -> &'static str {
-        "qlearning"
+    fn algo(&self) -> Algo {
+        Algo::QLearning
     }
     fn learns(&self) -> bool {
         true
@@ -337,7 +337,7 @@ impl Algorithm for QLearning {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::replay::Transition;
+    use crate::algo::replay::Transition;
 
     fn obs(
         state: Vec<f32>,

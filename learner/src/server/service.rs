@@ -17,9 +17,11 @@ use proto::{
 use tokio_stream::{Stream, StreamExt};
 use tonic::{Request, Response, Status, Streaming};
 
-use crate::core::{Shared, State};
-use crate::replay::Transition;
-use crate::store::{BestInfo, BestPolicy, EpisodeRecord, SimRecord};
+use crate::algo::replay::Transition;
+use crate::algo::Observation;
+use crate::server::shared::Shared;
+use crate::server::state::State;
+use crate::server::store::{BestInfo, BestPolicy, EpisodeRecord, SimRecord};
 
 /// Policy bytes per `PolicyChunk`, well under the message limit.
 pub const POLICY_CHUNK_BYTES: usize = 1 << 20;
@@ -150,7 +152,7 @@ impl LearnerService {
         if s.run.observes {
             let mut q = s.observed.lock().unwrap_or_else(|e| e.into_inner());
             for (t, (b, bn)) in ts.iter().zip(baselines) {
-                q.push(crate::algo::Observation {
+                q.push(Observation {
                     transition: t.clone(),
                     baseline_state: b,
                     baseline_next_state: bn,
@@ -185,7 +187,7 @@ impl LearnerService {
         let (recent_reward, recent_delay) = st.recent_means();
         let now = std::time::Instant::now();
         proto::Status {
-            algo: s.run.algo.clone(),
+            algo: s.run.algo.to_string(),
             scenario: s.run.scenario.clone(),
             episodes_completed: st.episodes_completed,
             episodes_target: s.schedule.episodes,
@@ -235,7 +237,7 @@ impl Learner for LearnerService {
         Ok(Response::new(JoinReply {
             worker_id: id,
             config: Some(RunConfig {
-                algo: s.run.algo.clone(),
+                algo: s.run.algo.to_string(),
                 scenario: s.run.scenario.clone(),
                 backend: s.run.backend.clone(),
                 n_detectors: s.run.n_detectors as u32,
@@ -355,7 +357,7 @@ impl Learner for LearnerService {
                     for (i, c) in chunks.into_iter().enumerate() {
                         let chunk = PolicyChunk {
                             version: p.version,
-                            algo: p.algo.clone(),
+                            algo: p.algo.to_string(),
                             chunk_index: i as u32,
                             chunk_count: n,
                             data: c.to_vec(),
@@ -401,7 +403,7 @@ impl Learner for LearnerService {
             let a = st.complete(r.worker_id, r.episode_id)?;
             EpisodeRecord {
                 episode_id: r.episode_id,
-                algo: s.run.algo.clone(),
+                algo: s.run.algo.to_string(),
                 seed: a.seed,
                 explore: a.explore,
                 worker_id: r.worker_id,

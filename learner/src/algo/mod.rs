@@ -1,10 +1,30 @@
 //! The algorithms a learner can train, behind one trait, so that every
 //! comparison goes through the same pipeline (same workers, seeds, scenario
-//! and phase adjustment).
+//! and phase adjustment), and the maths they are built from. Nothing here
+//! does I/O: `crate::server` feeds them and publishes what they learn.
+
+pub mod adam;
+pub mod autograd;
+pub mod baselines;
+pub mod config;
+pub mod ddpg;
+pub mod gamma;
+pub mod nets;
+pub mod qlearning;
+pub mod replay;
 
 use anyhow::Result;
+use common::model::Scenario;
+use common::phase::PhaseLayout;
 
-use crate::replay::{Batch, Transition};
+/// The one list of algorithms, shared with the worker and the command line.
+pub use common::algo::{Algo, UnknownAlgo};
+
+use self::baselines::Baseline;
+use self::config::DdpgConfig;
+use self::ddpg::Ddpg;
+use self::qlearning::{QLearning, QLearningConfig};
+use self::replay::{Batch, Transition};
 
 /// A transition as ingested, with what only some algorithms need beside
 /// it: the baseline simulation's speed scores at the step's start and end
@@ -26,8 +46,8 @@ pub struct StepStats {
 
 /// A learning (or non-learning) controller as the learner holds it.
 pub trait Algorithm: Send {
-    /// The `--algo` name, also sent with every policy.
-    fn name(&self) -> &'static str;
+    /// Which algorithm this is; its name is sent with every policy.
+    fn algo(&self) -> Algo;
     /// Whether the learner should run updates at all.
     fn learns(&self) -> bool;
     /// Transitions per update.
@@ -58,37 +78,21 @@ pub trait Algorithm: Send {
     fn set_episodes_completed(&mut self, _episodes: u64) {}
 }
 
-impl Algorithm for crate::ddpg::Ddpg {
-    fn name(&self) -> &'static str {
-        "ddpg"
-    }
-    fn learns(&self) -> bool {
-        true
-    }
-    fn batch_size(&self) -> usize {
-        self.config().batch_size
-    }
-    fn warmup(&self) -> usize {
-        self.config().warmup_transitions
-    }
-    fn updates_per_policy(&self) -> u64 {
-        self.config().updates_per_policy
-    }
-    fn update(&mut self, batch: &Batch, gamma: f64) -> Result<StepStats> {
-        let s = crate::ddpg::Ddpg::update(self, batch, gamma)?;
-        Ok(StepStats {
-            critic_loss: s.critic_loss,
-            actor_grad_norm: s.actor_grad_norm,
-        })
-    }
-    fn policy_bytes(&self) -> Result<Vec<u8>> {
-        // Workers act with the target actor (DESIGN.md: the learner pushes target-actor weights).
-        Ok(self.actor_weights_safetensors(true))
-    }
-    fn save_state(&self) -> Result<Vec<u8>> {
-        Ok(crate::ddpg::Ddpg::save_state(self))
-    }
-    fn load_state(&mut self, bytes: &[u8]) -> Result<()> {
-        Ok(crate::ddpg::Ddpg::load_state(self, bytes)?)
-    }
+/// A fresh `algo` for a scenario and its phase layout; the learning ones
+/// take their settings from `ddpg` and `qlearning`.
+pub fn make(
+    algo: Algo,
+    scenario: &Scenario,
+    layout: &PhaseLayout,
+    ddpg: &DdpgConfig,
+    qlearning: &QLearningConfig,
+) -> Result<Box<dyn Algorithm>> {
+    let n_det = scenario.detectors.len();
+    Ok(match algo {
+        Algo::Ddpg => Box::new(Ddpg::new(n_det, layout, ddpg)?),
+        Algo::QLearning => Box::new(QLearning::new(scenario, layout, qlearning)?),
+        Algo::Random | Algo::Fixed | Algo::Webster => {
+            Box::new(Baseline::new(algo, scenario, layout)?)
+        }
+    })
 }

@@ -9,7 +9,7 @@ use candle_core::{DType, Device, Result, Tensor, Var};
 use common::actor::{FACTOR_MAX, FACTOR_MIN};
 use common::phase::MIN_SHARE;
 
-use crate::nets::{ActorNet, CriticNet, Param};
+use crate::algo::nets::{ActorNet, CriticNet, Param};
 
 fn var(p: &Param, device: &Device) -> Result<Var> {
     Var::from_vec(p.data.clone(), p.shape.clone(), device)
@@ -144,7 +144,7 @@ pub fn grads_of(loss: &Tensor, vars: &[Var]) -> Result<Vec<Vec<f32>>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::nets::Mode;
+    use crate::algo::nets::Mode;
     use common::actor::{PhaseAdjustment, PolicyActor, FACTOR_MIN};
     use common::phase::{PhaseLayout, TlPhases};
     use rand::{Rng, SeedableRng};
@@ -211,7 +211,7 @@ mod tests {
             .collect();
         // Through buffers left over from another step, as the learner
         // reuses them: every entry must be overwritten.
-        let mut grads = crate::nets::zero_grads(&critic.params);
+        let mut grads = crate::algo::nets::zero_grads(&critic.params);
         grads.iter_mut().flatten().for_each(|g| *g = 7.0);
         critic.backward(&tape, &dq, Some(&mut grads), false);
 
@@ -244,7 +244,7 @@ mod tests {
         let q = critic.forward(&s, &pi.ratios, b);
         let n_q = (b * 6) as f32;
         let da = critic.backward(&q, &vec![-1.0 / n_q; b * 6], None, true);
-        let mut grads = crate::nets::zero_grads(&actor.params);
+        let mut grads = crate::algo::nets::zero_grads(&actor.params);
         grads.iter_mut().flatten().for_each(|g| *g = -3.0);
         actor.backward(&pi, &da.unwrap(), &mut grads);
 
@@ -297,7 +297,7 @@ mod tests {
         for row in 0..b {
             d_ratios[row * n_act] = -1.0;
         }
-        let mut grads = crate::nets::zero_grads(&actor.params);
+        let mut grads = crate::algo::nets::zero_grads(&actor.params);
         actor.backward(&pi, &d_ratios, &mut grads);
         let db = &grads[out_bias];
         assert!(db[0] < 0.0, "a descent step raises factor 0: {db:?}");
@@ -323,8 +323,8 @@ mod tests {
         }
         let dev = Device::Cpu;
         let ca = CandleActor::from_net(&actor, &dev).unwrap();
-        let cfg = crate::config::DdpgConfig::default();
-        let mut ddpg = crate::ddpg::Ddpg::new(6, &layout(), &cfg).unwrap();
+        let cfg = crate::algo::config::DdpgConfig::default();
+        let mut ddpg = crate::algo::ddpg::Ddpg::new(6, &layout(), &cfg).unwrap();
         ddpg.set_actor_for_tests(actor.clone());
         let worker =
             PolicyActor::from_safetensors(&ddpg.actor_weights_safetensors(false), &layout())

@@ -20,8 +20,8 @@ use axum::routing::get;
 use axum::Router;
 use serde_json::json;
 
-use crate::core::Shared;
-use crate::service::LearnerService;
+use crate::server::service::LearnerService;
+use crate::server::shared::Shared;
 
 /// Seconds of history the `*_per_second` rates are computed over.
 pub const RATE_WINDOW_S: f64 = 10.0;

@@ -12,7 +12,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use serde::{Deserialize, Serialize};
 
-use crate::replay::Transition;
+use crate::algo::replay::Transition;
+use crate::algo::Algo;
 
 /// Counters that only ever grow, persisted with every checkpoint.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -69,7 +70,7 @@ pub struct EpisodeRecord {
 }
 
 /// The run's best stretch of evaluations so far: the lowest mean delay
-/// change over `core::RECENT_EVALS` consecutive evaluation episodes, and the
+/// change over `state::RECENT_EVALS` consecutive evaluation episodes, and the
 /// policy that was published when that stretch ended. Kept beside the last
 /// checkpoint so that a late slip in training does not cost the best policy.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -94,7 +95,7 @@ pub struct BestPolicy {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunIdentity {
     pub scenario: String,
-    pub algo: String,
+    pub algo: Algo,
     pub n_detectors: usize,
     pub n_actions: usize,
 }
@@ -521,14 +522,14 @@ mod tests {
         assert_eq!(back.algo_state, c.algo_state);
         let id = RunIdentity {
             scenario: "a".into(),
-            algo: "ddpg".into(),
+            algo: Algo::Ddpg,
             n_detectors: 8,
             n_actions: 2,
         };
         s.check_identity(&id).unwrap();
         s.check_identity(&id).unwrap();
         let other = RunIdentity {
-            algo: "random".into(),
+            algo: Algo::Random,
             ..id
         };
         let e = s.check_identity(&other).unwrap_err().to_string();
