@@ -330,6 +330,19 @@ impl LaneAreaCollector {
         out
     }
 
+    /// Starts a new interval without computing the old one's aggregate,
+    /// keeping the memory it used (for callers that only read last steps:
+    /// the set of vehicles seen would otherwise grow for the whole run).
+    pub fn clear_interval(&mut self) {
+        let seen = &mut self.interval.seen;
+        seen.clear();
+        let seen = std::mem::take(seen);
+        self.interval = IntervalSums {
+            seen,
+            ..IntervalSums::default()
+        };
+    }
+
     /// The aggregate since the last call (or since the start), which starts
     /// a new interval. Halting times carry over, as in SUMO.
     pub fn take_interval(&mut self) -> LaneAreaInterval {

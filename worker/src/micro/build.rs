@@ -7,6 +7,7 @@ use std::collections::VecDeque;
 use common::model::{Departure, Scenario};
 
 use super::krauss::Krauss;
+use super::lane_area::LaneAreas;
 use super::movement::DetectorAcc;
 use super::network::Network;
 use super::signals::TlState;
@@ -141,6 +142,7 @@ impl MicroSim {
             }
         }
 
+        let lane_area = LaneAreas::new(scenario, &net)?;
         let n_lanes = net.lanes.len();
         let n_edges = net.edge_lanes.len();
         Ok(MicroSim {
@@ -166,6 +168,7 @@ impl MicroSim {
             scratch_gain: Vec::new(),
             detectors: vec![DetectorAcc::default(); scenario.detectors.len()],
             det_interval_start: cfg.begin,
+            lane_area,
             seed,
             begin: cfg.begin,
             end: cfg.end,

@@ -27,6 +27,7 @@ mod build;
 mod insertion;
 mod inspect;
 mod krauss;
+mod lane_area;
 mod lane_change;
 mod lane_choice;
 mod movement;
@@ -38,13 +39,14 @@ mod vehicle;
 
 use std::collections::VecDeque;
 
-use common::measures::{DetectorInterval, TripSummary};
+use common::measures::{DetectorInterval, LaneAreaStep, TripSummary};
 use common::model::{DepartLane, DepartSpeed, Departure};
 
 use crate::backend::{BackendError, Simulation};
 use build::VehicleType;
 pub use inspect::Crossings;
 pub use krauss::Krauss;
+use lane_area::LaneAreas;
 use movement::DetectorAcc;
 use network::Network;
 use signals::TlState;
@@ -95,6 +97,8 @@ pub struct MicroSim {
     scratch_gain: Vec<u32>,
     detectors: Vec<DetectorAcc>,
     det_interval_start: f64,
+    /// Lane-area detectors, measured once someone asks for them.
+    lane_area: LaneAreas,
     seed: u64,
     begin: f64,
     end: f64,
@@ -124,6 +128,9 @@ impl MicroSim {
         self.plan();
         self.execute();
         self.insert(now_ms as f64 / 1000.0);
+        if self.lane_area.enabled {
+            self.measure_lane_areas(now_ms as f64 / 1000.0);
+        }
         self.steps += 1;
     }
 
@@ -157,6 +164,22 @@ impl MicroSim {
                 b &= b - 1;
             }
         }
+    }
+}
+
+impl MicroSim {
+    fn no_tl(&self, tl: usize) -> BackendError {
+        BackendError::Invalid(format!(
+            "traffic light #{tl} does not exist (the network has {})",
+            self.tls.len()
+        ))
+    }
+
+    fn tl_mut(&mut self, tl: usize) -> Result<&mut TlState, BackendError> {
+        if tl >= self.tls.len() {
+            return Err(self.no_tl(tl));
+        }
+        Ok(&mut self.tls[tl])
     }
 }
 
@@ -236,6 +259,48 @@ impl Simulation for MicroSim {
             *slot = to_ms(*d);
         }
         Ok(())
+    }
+
+    fn select_green(&mut self, tl: usize, phase: usize) -> Result<(), BackendError> {
+        let now_ms = self.begin_ms + self.steps as i64 * self.dt_ms;
+        let state = self.tl_mut(tl)?;
+        let n = state.states.len();
+        if phase >= n {
+            return Err(BackendError::Invalid(format!(
+                "traffic light '{}': phase {phase} does not exist, its program has {n} phases (0 to {})",
+                state.id,
+                n - 1
+            )));
+        }
+        if !state.selectable[phase] {
+            let greens: Vec<String> = (0..n)
+                .filter(|&p| state.selectable[p])
+                .map(|p| p.to_string())
+                .collect();
+            return Err(BackendError::Invalid(format!(
+                "traffic light '{}': phase {phase} ('{}') is not a green phase; its green phases are [{}]",
+                state.id,
+                String::from_utf8_lossy(&state.states[phase]),
+                greens.join(", ")
+            )));
+        }
+        state.select(phase, now_ms);
+        Ok(())
+    }
+
+    fn current_phase(&self, tl: usize) -> Result<(usize, f64), BackendError> {
+        let now_ms = self.begin_ms + self.steps as i64 * self.dt_ms;
+        let Some(state) = self.tls.get(tl) else {
+            return Err(self.no_tl(tl));
+        };
+        Ok((
+            state.current,
+            (now_ms - state.phase_start_ms) as f64 / 1000.0,
+        ))
+    }
+
+    fn lane_area_steps(&mut self) -> Result<Vec<LaneAreaStep>, BackendError> {
+        Ok(self.last_lane_area_steps())
     }
 
     fn summary(&mut self) -> Result<TripSummary, BackendError> {

@@ -1,5 +1,6 @@
-//! Traffic-light programs (SUMO's `MSTrafficLightLogic`): phase switching
-//! and what a link's signal lets a vehicle do.
+//! Traffic-light programs (SUMO's `MSTrafficLightLogic`): phase switching,
+//! phase selection (the `phases` control mode) and what a link's signal
+//! lets a vehicle do.
 
 use common::model::TlLogic;
 
@@ -15,15 +16,23 @@ const STOP_LINE_REACHED: f64 = 1.0;
 /// One traffic light's running program.
 #[derive(Debug, Clone)]
 pub(super) struct TlState {
+    /// The program's traffic light id, for error messages.
+    pub(super) id: String,
     /// Phase states as bytes, in program order.
     pub(super) states: Vec<Vec<u8>>,
     /// The phases' own durations, in ms.
     own_ms: Vec<i64>,
     /// Durations in force, in ms.
     pub(super) durations_ms: Vec<i64>,
-    current: usize,
+    pub(super) current: usize,
     /// When the current phase began, in ms of simulated time.
-    phase_start_ms: i64,
+    pub(super) phase_start_ms: i64,
+    /// Per program phase, whether it is a green the `phases` mode may
+    /// select (`Phase::is_controlled`, as `common::phases::ProgramPhases`).
+    pub(super) selectable: Vec<bool>,
+    /// Once a green has been selected: the green phase to show (after the
+    /// inter-phases now playing, if any) and hold. `None`: the program runs.
+    pub(super) target: Option<usize>,
 }
 
 impl TlState {
@@ -31,6 +40,7 @@ impl TlState {
     pub(super) fn start(logic: &TlLogic, begin_ms: i64) -> TlState {
         let own_ms: Vec<i64> = logic.phases.iter().map(|p| to_ms(p.duration)).collect();
         let mut tl = TlState {
+            id: logic.id.clone(),
             states: logic
                 .phases
                 .iter()
@@ -40,6 +50,8 @@ impl TlState {
             own_ms,
             current: 0,
             phase_start_ms: begin_ms,
+            selectable: logic.phases.iter().map(|p| p.is_controlled()).collect(),
+            target: None,
         };
         // SUMO runs the program in advance by (begin - offset) mod cycle.
         let cycle: i64 = tl.own_ms.iter().sum();
@@ -53,11 +65,59 @@ impl TlState {
         }
         tl
     }
+
+    /// Switches toward green `phase` from `now_ms` on and holds it: a green
+    /// shown now ends at once and the program phases after it up to the
+    /// next green (its own yellow and red) play first; inter-phases already
+    /// playing play on and lead to `phase` instead. `phase` must be
+    /// selectable (the caller checks).
+    pub(super) fn select(&mut self, phase: usize, now_ms: i64) {
+        self.target = Some(phase);
+        if self.selectable[self.current] && self.current != phase {
+            self.current = self.after(self.current, phase);
+            self.phase_start_ms = now_ms;
+            self.skip_empty(now_ms);
+        }
+    }
+
+    /// The phase shown after `phase` under selection: the next program
+    /// phase while that is an inter-phase, else the selected green.
+    fn after(&self, phase: usize, target: usize) -> usize {
+        let next = (phase + 1) % self.states.len();
+        if self.selectable[next] {
+            target
+        } else {
+            next
+        }
+    }
+
+    /// Under selection, ends every inter-phase whose own duration is over
+    /// by `now_ms` (zero-length ones at once); a selected green is held.
+    fn skip_empty(&mut self, now_ms: i64) {
+        let Some(target) = self.target else { return };
+        // One pass over the program at most: its inter-phases lead to the target.
+        for _ in 0..self.states.len() {
+            if self.current == target {
+                return;
+            }
+            let end = self.phase_start_ms + self.own_ms[self.current];
+            if now_ms < end {
+                return;
+            }
+            self.phase_start_ms = end.min(now_ms);
+            self.current = self.after(self.current, target);
+        }
+        self.current = target;
+    }
 }
 
 impl MicroSim {
     pub(super) fn update_signals(&mut self, now_ms: i64) {
         for tl in &mut self.tls {
+            if tl.target.is_some() {
+                tl.skip_empty(now_ms);
+                continue;
+            }
             // A phase shortened below its elapsed time ends now; zero-length phases are skipped.
             let mut guard = tl.durations_ms.len();
             while now_ms >= tl.phase_start_ms + tl.durations_ms[tl.current] && guard > 0 {
