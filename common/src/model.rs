@@ -377,6 +377,23 @@ pub struct ScenarioConfig {
     pub route_files: Vec<String>,
     /// Additional files with detectors (found when empty; generated when none exist).
     pub additional_files: Vec<String>,
+    /// The `phases` mode's timing, in s; `None` keeps
+    /// [`crate::phases::PhaseTiming::default`]'s (see [`ScenarioConfig::phase_timing`]).
+    pub decision_interval: Option<f64>,
+    pub min_green: Option<f64>,
+    pub max_green: Option<f64>,
+}
+
+impl ScenarioConfig {
+    /// The `phases` mode's timing: the settings given, defaults for the rest.
+    pub fn phase_timing(&self) -> crate::phases::PhaseTiming {
+        let d = crate::phases::PhaseTiming::default();
+        crate::phases::PhaseTiming {
+            decision_interval: self.decision_interval.unwrap_or(d.decision_interval),
+            min_green: self.min_green.unwrap_or(d.min_green),
+            max_green: self.max_green.unwrap_or(d.max_green),
+        }
+    }
 }
 
 impl Default for ScenarioConfig {
@@ -391,6 +408,9 @@ impl Default for ScenarioConfig {
             net_file: String::new(),
             route_files: Vec::new(),
             additional_files: Vec::new(),
+            decision_interval: None,
+            min_green: None,
+            max_green: None,
         }
     }
 }

@@ -109,6 +109,9 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
         config.episode_step = from_toml.episode_step;
     }
     config.controlled = from_toml.controlled.clone();
+    config.decision_interval = from_toml.decision_interval;
+    config.min_green = from_toml.min_green;
+    config.max_green = from_toml.max_green;
 
     let source_error = |key: &str, cfg_key: &str, from: Origin, msg: String| match from {
         Origin::Toml => toml.as_ref().expect("toml origin").error(key, msg),
@@ -156,6 +159,21 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
                 config.episode_step, config.step_length
             ),
         ));
+    }
+
+    // The `phases` timing is checked where the file sets some of it (the
+    // defaults only matter to the `phases` mode, which checks them itself).
+    let timing_keys = ["decision_interval", "min_green", "max_green"];
+    if let (Some(t), Some(first_given)) = (toml.as_ref(), timing_keys.iter().find(|k| has(k))) {
+        if let Err(e) = config.phase_timing().validate(config.step_length) {
+            // A default setting is off because of one the file gives: name that one.
+            let key = if has(e.setting) {
+                e.setting
+            } else {
+                first_given
+            };
+            return Err(t.error(key, e.to_string()));
+        }
     }
 
     // Files: scenario.toml, then the .sumocfg, then the folder's SUMO files.
