@@ -1,10 +1,13 @@
 //! The worker side of greenwave: simulation backends (the built-in engine
 //! `micro`, SUMO over TraCI) behind one `Simulation` trait, and the paired
-//! agent+baseline episode runner.
+//! agent+baseline episode runners (`splits`: phase durations; `phases`:
+//! acyclic phase selection).
 
 pub mod backend;
 pub mod client;
 pub mod episode;
 pub mod micro;
+pub mod phase_control;
+pub mod phase_episode;
 pub mod policy;
 pub mod sumo;

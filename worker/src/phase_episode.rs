@@ -1,0 +1,423 @@
+//! The `phases` episode: acyclic phase selection. The agent simulation
+//! (greens chosen by a [`PhaseController`]) and the baseline simulation
+//! (the scenario's own program) of the same scenario and seed advance in
+//! lockstep one decision interval at a time. At every decision each
+//! controlled junction may pick its next green among its program's green
+//! phases; the min/max-green guards ([`PhaseTiming::guard`]) have the last
+//! word, and the backend plays the program's own inter-phases on a change.
+//!
+//! What a junction observes comes from lane-area detectors only (what a
+//! real junction's cameras or loops could measure) and its own signal: per
+//! lane its greens use, the halting and total vehicles, the occupancy and
+//! the mean speed; the green shown and for how long (see [`PhaseStep`]).
+//! Its reward is how many fewer vehicles halt on its incoming detectors
+//! than in the baseline at the same moment, so a controller that never
+//! selects (the baseline's own program) earns exactly 0.
+//!
+//! Pure computation: no I/O, no clock. The caller owns sockets and time.
+
+use std::collections::HashMap;
+
+use common::classic::{JunctionReadings, LaneReading};
+use common::measures::{LaneAreaStep, TripSummary};
+use common::model::{LaneAreaDetector, LaneSide, Scenario};
+use common::phases::{PhaseTiming, ProgramPhases};
+
+use crate::backend::{BackendError, Simulation};
+
+/// One controlled junction as a [`PhaseController`] sees it at a decision.
+#[derive(Debug, Clone, Copy)]
+pub struct JunctionView<'a> {
+    /// The traffic light's id, for messages.
+    pub id: &'a str,
+    pub program: &'a ProgramPhases,
+    /// The green shown (index into `program.greens`) or, while inter-phases
+    /// play, the green they lead to.
+    pub green: usize,
+    /// Seconds `green` has been shown (0 while inter-phases play).
+    pub elapsed: f64,
+    /// Whether inter-phases are playing toward `green`.
+    pub switching: bool,
+    /// The junction's lane-area detectors' last step.
+    pub readings: &'a JunctionReadings,
+    /// Which greens the min/max-green guards let a decision pick now
+    /// ([`PhaseTiming::allowed`]).
+    pub allowed: &'a [bool],
+    /// The junction's observation vector ([`observation`]).
+    pub observation: &'a [f32],
+}
+
+/// Picks greens for the agent simulation.
+pub trait PhaseController {
+    /// Called once before an episode's first decision.
+    fn begin_episode(&mut self, seed: u64);
+    /// Per junction (in `junctions` order): the green (index into its
+    /// program's greens) to show next, or `None` to leave the junction as
+    /// it is. A junction never given a green runs its own program; once
+    /// given one, "keep" holds its green until max green ends it.
+    fn decide(&mut self, junctions: &[JunctionView<'_>]) -> Vec<Option<usize>>;
+}
+
+/// One decision interval's transition.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PhaseStep {
+    pub index: u32,
+    /// Simulated time of the decision, in s.
+    pub time: f64,
+    /// Per junction, its observation at the decision: for each in-lane of
+    /// its greens, then each out-lane, [`LANE_FEATURES`] values; the green
+    /// shown, one-hot; the seconds shown over max green.
+    pub observations: Vec<Vec<f32>>,
+    /// Per junction, what the controller asked for (`None`: keep).
+    pub wanted: Vec<Option<usize>>,
+    /// Per junction, the green given to the backend after the guards
+    /// (`None`: nothing was selected, the program runs on).
+    pub applied: Vec<Option<usize>>,
+    /// Per junction, the reward over the interval (see [`PhaseEpisode`]).
+    pub rewards: Vec<f32>,
+    /// Per junction, its observation at the interval's end.
+    pub next_observations: Vec<Vec<f32>>,
+    pub done: bool,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct PhaseOutcome {
+    pub agent: TripSummary,
+    pub baseline: TripSummary,
+    /// Mean reward over junctions and decisions.
+    pub avg_reward: f64,
+    pub decisions: u32,
+    /// Decisions that started a change of green, over all junctions.
+    pub switches: u64,
+}
+
+/// Where a junction reads its lanes: the detector nearest the junction on
+/// each lane its greens use (as [`JunctionReadings::from_steps`] picks).
+#[derive(Debug, Clone)]
+struct Junction {
+    tl: usize,
+    id: String,
+    program: ProgramPhases,
+    /// Program phase count, to find the next green in program order.
+    n_phases: usize,
+    /// (lane, its detector, the lane's speed limit) for the greens' in-lanes and out-lanes.
+    incoming: Vec<(usize, Option<usize>, f64)>,
+    outgoing: Vec<(usize, Option<usize>, f64)>,
+}
+
+/// The detector standing for `lane` on `side` of `tl`: on an incoming lane
+/// the one ending nearest the stop line, on an outgoing lane the one
+/// starting nearest the lane start, the first listed on a tie.
+fn nearest_detector(
+    detectors: &[LaneAreaDetector],
+    tl: usize,
+    side: LaneSide,
+    lane: usize,
+) -> Option<usize> {
+    let nearness = |d: &LaneAreaDetector| match side {
+        LaneSide::Incoming => d.end,
+        LaneSide::Outgoing => -d.start,
+    };
+    let mut best: Option<(usize, f64)> = None;
+    for (k, d) in detectors.iter().enumerate() {
+        if d.lane_index != lane || !d.has_role(tl, side) {
+            continue;
+        }
+        if best.is_none_or(|(_, b)| nearness(d) > b) {
+            best = Some((k, nearness(d)));
+        }
+    }
+    best.map(|(k, _)| k)
+}
+
+impl Junction {
+    fn new(scenario: &Scenario, tl: usize) -> Junction {
+        let program = ProgramPhases::new(&scenario.net, tl);
+        let lanes = |side: LaneSide| {
+            let mut out: Vec<(usize, Option<usize>, f64)> = Vec::new();
+            for g in &program.greens {
+                let list = match side {
+                    LaneSide::Incoming => &g.in_lanes,
+                    LaneSide::Outgoing => &g.out_lanes,
+                };
+                for &lane in list {
+                    if out.iter().all(|(l, _, _)| *l != lane) {
+                        let det = nearest_detector(&scenario.lane_area_detectors, tl, side, lane);
+                        out.push((lane, det, scenario.net.lanes[lane].speed));
+                    }
+                }
+            }
+            out
+        };
+        Junction {
+            tl,
+            id: scenario.net.tl_logics[tl].id.clone(),
+            n_phases: scenario.net.tl_logics[tl].phases.len(),
+            incoming: lanes(LaneSide::Incoming),
+            outgoing: lanes(LaneSide::Outgoing),
+            program,
+        }
+    }
+
+    fn readings(&self, steps: &[LaneAreaStep]) -> JunctionReadings {
+        let pick = |lanes: &[(usize, Option<usize>, f64)]| -> HashMap<usize, LaneReading> {
+            lanes
+                .iter()
+                .filter_map(|&(lane, det, _)| Some((lane, LaneReading::from(&steps[det?]))))
+                .collect()
+        };
+        JunctionReadings {
+            incoming: pick(&self.incoming),
+            outgoing: pick(&self.outgoing),
+        }
+    }
+
+    /// Vehicles halting on the incoming lanes' detectors.
+    fn halting_in(&self, steps: &[LaneAreaStep]) -> u32 {
+        self.incoming
+            .iter()
+            .filter_map(|&(_, det, _)| det.map(|d| steps[d].halting_number))
+            .sum()
+    }
+
+    /// The green the program plays next after program phase `phase`.
+    fn next_green(&self, phase: usize) -> usize {
+        (1..=self.n_phases)
+            .find_map(|k| self.program.green_of_phase((phase + k) % self.n_phases))
+            .unwrap_or(0)
+    }
+}
+
+/// Per lane of an observation: halting vehicles, vehicles, occupancy (0–1),
+/// mean speed over the lane's speed limit (0 without vehicles).
+pub const LANE_FEATURES: usize = 4;
+
+/// A junction's observation (the learner's state): for each of its greens' in-lanes, then each
+/// out-lane (in order of first use by the greens), [`LANE_FEATURES`]
+/// values from the lane's detector (zeros for a lane without one); then
+/// the green shown as a one-hot over the greens; then the seconds it has
+/// been shown over `max_green`.
+fn observation(
+    incoming: &[(usize, Option<usize>, f64)],
+    outgoing: &[(usize, Option<usize>, f64)],
+    steps: &[LaneAreaStep],
+    n_greens: usize,
+    green: usize,
+    elapsed: f64,
+    max_green: f64,
+) -> Vec<f32> {
+    let mut out =
+        Vec::with_capacity((incoming.len() + outgoing.len()) * LANE_FEATURES + n_greens + 1);
+    for &(_, det, speed_limit) in incoming.iter().chain(outgoing) {
+        match det.map(|d| &steps[d]) {
+            Some(s) => out.extend([
+                s.halting_number as f32,
+                s.vehicle_number as f32,
+                (s.occupancy_pct / 100.0) as f32,
+                s.mean_speed
+                    .map_or(0.0, |v| (v / speed_limit.max(1e-9)) as f32),
+            ]),
+            None => out.extend([0.0; LANE_FEATURES]),
+        }
+    }
+    out.extend((0..n_greens).map(|k| if k == green { 1.0 } else { 0.0 }));
+    out.push(if max_green > 0.0 {
+        (elapsed / max_green) as f32
+    } else {
+        0.0
+    });
+    out
+}
+
+/// The paired `phases` episode of one scenario: its controlled junctions
+/// with at least one green phase, and the timing.
+pub struct PhaseEpisode {
+    junctions: Vec<Junction>,
+    timing: PhaseTiming,
+}
+
+/// What one junction shows at a decision: (green, elapsed s, switching).
+type Shown = (usize, f64, bool);
+
+impl PhaseEpisode {
+    /// Checks `timing` against the scenario's step length.
+    pub fn new(scenario: &Scenario, timing: PhaseTiming) -> Result<PhaseEpisode, BackendError> {
+        timing.validate(scenario.config.step_length).map_err(|e| {
+            BackendError::Invalid(format!("scenario '{}': {e}", scenario.config.name))
+        })?;
+        let junctions = scenario
+            .controlled_tls
+            .iter()
+            .map(|&tl| Junction::new(scenario, tl))
+            .filter(|j| !j.program.greens.is_empty())
+            .collect();
+        Ok(PhaseEpisode { junctions, timing })
+    }
+
+    /// Number of junctions that decide.
+    pub fn n_junctions(&self) -> usize {
+        self.junctions.len()
+    }
+
+    /// Each junction's traffic light (index into `Net::tl_logics`).
+    pub fn tls(&self) -> Vec<usize> {
+        self.junctions.iter().map(|j| j.tl).collect()
+    }
+
+    /// What each junction shows now in `sim`; `targets[j]` is the green
+    /// last given to junction j, if any.
+    fn shown(
+        &self,
+        sim: &dyn Simulation,
+        targets: &[Option<usize>],
+    ) -> Result<Vec<Shown>, BackendError> {
+        self.junctions
+            .iter()
+            .zip(targets)
+            .map(|(j, target)| {
+                let (phase, secs) = sim.current_phase(j.tl)?;
+                Ok(match j.program.green_of_phase(phase) {
+                    Some(g) => (g, secs, false),
+                    None => (target.unwrap_or_else(|| j.next_green(phase)), 0.0, true),
+                })
+            })
+            .collect()
+    }
+
+    fn observations(&self, steps: &[LaneAreaStep], shown: &[Shown]) -> Vec<Vec<f32>> {
+        self.junctions
+            .iter()
+            .zip(shown)
+            .map(|(j, &(g, elapsed, _))| {
+                observation(
+                    &j.incoming,
+                    &j.outgoing,
+                    steps,
+                    j.program.greens.len(),
+                    g,
+                    elapsed,
+                    self.timing.max_green,
+                )
+            })
+            .collect()
+    }
+
+    /// Runs the paired episode from the simulations' current time (the
+    /// scenario's begin) to the end. `agent` and `baseline` must be fresh
+    /// simulations of the same scenario and seed.
+    pub fn run(
+        &self,
+        agent: &mut dyn Simulation,
+        baseline: &mut dyn Simulation,
+        controller: &mut dyn PhaseController,
+        seed: u64,
+        on_step: &mut dyn FnMut(PhaseStep),
+    ) -> Result<PhaseOutcome, BackendError> {
+        let n = self.junctions.len();
+        let dt = agent.step_length();
+        let interval = f64::from(self.timing.decision_steps(dt)) * dt;
+        controller.begin_episode(seed);
+        let mut targets: Vec<Option<usize>> = vec![None; n];
+        let mut a_steps = agent.lane_area_steps()?;
+        baseline.lane_area_steps()?;
+        let mut shown = self.shown(agent, &targets)?;
+        let mut obs = self.observations(&a_steps, &shown);
+        let (mut index, mut switches, mut reward_sum) = (0u32, 0u64, 0.0f64);
+        while !agent.finished() {
+            let readings: Vec<JunctionReadings> = self
+                .junctions
+                .iter()
+                .map(|j| j.readings(&a_steps))
+                .collect();
+            let allowed: Vec<Vec<bool>> = self
+                .junctions
+                .iter()
+                .zip(&shown)
+                .map(|(j, &(g, e, _))| self.timing.allowed(g, e, j.program.greens.len()))
+                .collect();
+            let views: Vec<JunctionView<'_>> = (0..n)
+                .map(|k| JunctionView {
+                    id: &self.junctions[k].id,
+                    program: &self.junctions[k].program,
+                    green: shown[k].0,
+                    elapsed: shown[k].1,
+                    switching: shown[k].2,
+                    readings: &readings[k],
+                    allowed: &allowed[k],
+                    observation: &obs[k],
+                })
+                .collect();
+            let wanted = controller.decide(&views);
+            if wanted.len() != n {
+                return Err(BackendError::Invalid(format!(
+                    "phase controller gave {} decisions, expected one per junction ({n})",
+                    wanted.len()
+                )));
+            }
+            let mut applied = vec![None; n];
+            for (k, j) in self.junctions.iter().enumerate() {
+                let n_greens = j.program.greens.len();
+                let (green, elapsed, _) = shown[k];
+                let choice = match wanted[k] {
+                    Some(w) if w >= n_greens => {
+                        return Err(BackendError::Invalid(format!(
+                            "traffic light '{}': phase controller chose green {w}, it has {n_greens} greens (0 to {})",
+                            j.id,
+                            n_greens - 1
+                        )))
+                    }
+                    Some(w) => Some(self.timing.guard(green, elapsed, w, n_greens)),
+                    // A held green only ends by a decision: max green makes one.
+                    None if targets[k].is_some() => {
+                        Some(self.timing.guard(green, elapsed, green, n_greens))
+                    }
+                    None => None,
+                };
+                if let Some(g) = choice {
+                    if g != green {
+                        switches += 1;
+                    }
+                    agent.select_green(j.tl, j.program.greens[g].phase)?;
+                    targets[k] = Some(g);
+                }
+                applied[k] = choice;
+            }
+            let time = agent.time();
+            let until = time + interval;
+            agent.advance_to(until)?;
+            baseline.advance_to(until)?;
+            a_steps = agent.lane_area_steps()?;
+            let b_steps = baseline.lane_area_steps()?;
+            let rewards: Vec<f32> = self
+                .junctions
+                .iter()
+                .map(|j| j.halting_in(&b_steps) as f32 - j.halting_in(&a_steps) as f32)
+                .collect();
+            reward_sum += rewards.iter().map(|r| f64::from(*r)).sum::<f64>();
+            shown = self.shown(agent, &targets)?;
+            let next_obs = self.observations(&a_steps, &shown);
+            on_step(PhaseStep {
+                index,
+                time,
+                observations: std::mem::replace(&mut obs, next_obs.clone()),
+                wanted,
+                applied,
+                rewards,
+                next_observations: next_obs,
+                done: agent.finished(),
+            });
+            index += 1;
+        }
+        Ok(PhaseOutcome {
+            agent: agent.summary()?,
+            baseline: baseline.summary()?,
+            avg_reward: if index == 0 || n == 0 {
+                0.0
+            } else {
+                reward_sum / (f64::from(index) * n as f64)
+            },
+            decisions: index,
+            switches,
+        })
+    }
+}
