@@ -9,6 +9,7 @@ mod report;
 mod scenario_cmd;
 mod serve;
 mod simulate;
+mod simulate_phases;
 mod train;
 mod trained;
 

@@ -38,6 +38,33 @@ pub enum Controller {
     /// The same with the policy the learner kept for the run's best
     /// stretch of evaluations.
     PolicyBest(PathBuf),
+    /// `--mode phases` only: max-pressure phase selection.
+    MaxPressure,
+    /// `--mode phases` only: greedy (RESCO's MaxWave) phase selection.
+    Greedy,
+}
+
+impl Controller {
+    /// The name `--controller` takes (a policy's without its folder).
+    pub(crate) fn name(&self) -> &'static str {
+        match self {
+            Controller::Fixed => "fixed",
+            Controller::Random => "random",
+            Controller::Policy(_) => "policy",
+            Controller::PolicyBest(_) => "policy-best",
+            Controller::MaxPressure => "max-pressure",
+            Controller::Greedy => "greedy",
+        }
+    }
+}
+
+/// How the controller acts on the traffic lights.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Mode {
+    /// The paper's: phase durations of the own cycle, every episode step.
+    Splits,
+    /// Acyclic phase selection: the next green every decision interval.
+    Phases,
 }
 
 impl std::str::FromStr for Controller {
@@ -46,11 +73,13 @@ impl std::str::FromStr for Controller {
         match s {
             "fixed" => Ok(Controller::Fixed),
             "random" => Ok(Controller::Random),
+            "max-pressure" => Ok(Controller::MaxPressure),
+            "greedy" => Ok(Controller::Greedy),
             _ => match (s.strip_prefix("policy:"), s.strip_prefix("policy-best:")) {
                 (Some(dir), _) if !dir.is_empty() => Ok(Controller::Policy(PathBuf::from(dir))),
                 (_, Some(dir)) if !dir.is_empty() => Ok(Controller::PolicyBest(PathBuf::from(dir))),
                 _ => Err(format!(
-                    "'{s}': expected fixed, random, policy:STATE_DIR or policy-best:STATE_DIR"
+                    "'{s}': expected fixed, random, max-pressure, greedy, policy:STATE_DIR or policy-best:STATE_DIR"
                 )),
             },
         }
@@ -67,9 +96,23 @@ pub struct Args {
     pub backend: Backend,
     /// Who sets the phase durations: fixed, random, policy:STATE_DIR (a
     /// trained run's policy, reported against the scenario's own timings) or
-    /// policy-best:STATE_DIR (the policy it kept for its best evaluations).
+    /// policy-best:STATE_DIR (the policy it kept for its best evaluations);
+    /// with --mode phases: max-pressure, greedy, fixed or random.
     #[arg(long, default_value = "fixed")]
     pub controller: Controller,
+    /// splits (phase durations, the paper's) or phases (acyclic phase
+    /// selection, reported against the scenario's own program).
+    #[arg(long, value_enum, default_value = "splits")]
+    pub mode: Mode,
+    /// --mode phases: seconds between decisions (else scenario.toml's, else 10).
+    #[arg(long)]
+    pub decision_interval: Option<f64>,
+    /// --mode phases: shortest green in s (else scenario.toml's, else 5).
+    #[arg(long)]
+    pub min_green: Option<f64>,
+    /// --mode phases: longest green in s (else scenario.toml's, else 60).
+    #[arg(long)]
+    pub max_green: Option<f64>,
     /// Random seed (flows, drivers, the random controller).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -125,9 +168,16 @@ pub fn run(args: Args) -> Result<()> {
     let dir = crate::catalog::resolve(&args.scenario)?;
     let scenario = common::scenario::load(&dir)
         .with_context(|| format!("loading scenario '{}'", args.scenario))?;
+    if args.mode == Mode::Phases {
+        return crate::simulate_phases::run(&args, &scenario);
+    }
     match &args.controller {
         Controller::Policy(state_dir) => return run_policy(&args, &scenario, state_dir, false),
         Controller::PolicyBest(state_dir) => return run_policy(&args, &scenario, state_dir, true),
+        Controller::MaxPressure | Controller::Greedy => anyhow::bail!(
+            "--controller {} selects phases: it needs --mode phases",
+            args.controller.name()
+        ),
         Controller::Fixed | Controller::Random => {}
     }
     let report = run_once(&scenario, args.backend, &args.controller, args.seed)?;
@@ -184,12 +234,7 @@ pub(crate) fn run_once(
             Backend::Micro => "micro",
             Backend::Sumo => "sumo",
         },
-        controller: match controller {
-            Controller::Fixed => "fixed",
-            Controller::Random => "random",
-            Controller::Policy(_) => "policy",
-            Controller::PolicyBest(_) => "policy-best",
-        },
+        controller: controller.name(),
         seed,
         step_s: scenario.config.step_length,
         sim_seconds: summary.sim_seconds,
@@ -256,7 +301,7 @@ fn print_readable(r: &Report) -> std::io::Result<()> {
 
 /// One simulation's measures in the policy report.
 #[derive(Debug, Serialize)]
-struct SimMeasures {
+pub(crate) struct SimMeasures {
     vehicles_inserted: u64,
     vehicles_arrived: u64,
     vehicles_unfinished: u64,

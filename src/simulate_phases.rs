@@ -1,0 +1,154 @@
+//! `greenwave simulate --mode phases`: one whole scenario with acyclic
+//! phase selection (max-pressure, greedy, random, or the own program) in
+//! the agent simulation and the scenario's own program in the baseline
+//! simulation, same seed, printing both simulations' trip measures and the
+//! delay change.
+
+use std::time::Instant;
+
+use anyhow::{bail, Context, Result};
+use serde::Serialize;
+
+use common::model::Scenario;
+use common::phases::PhaseTiming;
+use worker::phase_episode::PhaseEpisode;
+
+use crate::simulate::{open_backend, Args, Backend, Controller, SimMeasures};
+
+/// What `simulate --mode phases --json` prints.
+#[derive(Debug, Serialize)]
+struct PhasesReport {
+    scenario: String,
+    backend: &'static str,
+    mode: &'static str,
+    controller: &'static str,
+    seed: u64,
+    decision_interval_s: f64,
+    min_green_s: f64,
+    max_green_s: f64,
+    junctions: usize,
+    decisions: u32,
+    /// Decisions that started a change of green, over all junctions.
+    switches: u64,
+    wall_seconds: f64,
+    /// Mean over junctions and decisions of the halting vehicles fewer than
+    /// in the baseline on the junction's incoming detectors.
+    avg_reward: f64,
+    /// (agent − baseline) / baseline mean delay, in percent.
+    delay_change_pct: f64,
+    agent: SimMeasures,
+    baseline: SimMeasures,
+}
+
+/// The scenario's timing with the command line's settings over it,
+/// checked; an error names the flag or scenario.toml key to change.
+fn timing(args: &Args, scenario: &Scenario) -> Result<PhaseTiming> {
+    let mut t = scenario.config.phase_timing();
+    let flags = [
+        ("decision_interval", args.decision_interval),
+        ("min_green", args.min_green),
+        ("max_green", args.max_green),
+    ];
+    for (key, value) in flags {
+        if let Some(v) = value {
+            match key {
+                "decision_interval" => t.decision_interval = v,
+                "min_green" => t.min_green = v,
+                _ => t.max_green = v,
+            }
+        }
+    }
+    if let Err(e) = t.validate(scenario.config.step_length) {
+        let on_command_line = flags.iter().any(|(k, v)| *k == e.setting && v.is_some());
+        let source = if on_command_line {
+            format!("--{}", e.setting.replace('_', "-"))
+        } else {
+            format!("{} (scenario.toml or default)", e.setting)
+        };
+        bail!("scenario '{}': {source}: {e}", scenario.config.name);
+    }
+    Ok(t)
+}
+
+pub fn run(args: &Args, scenario: &Scenario) -> Result<()> {
+    let name = match &args.controller {
+        Controller::Policy(_) | Controller::PolicyBest(_) => bail!(
+            "--mode phases: --controller {} is a trained splits policy; expected max-pressure, greedy, fixed or random",
+            args.controller.name()
+        ),
+        c => c.name(),
+    };
+    let timing = timing(args, scenario)?;
+    let episode = PhaseEpisode::new(scenario, timing)?;
+    let mut controller = worker::phase_control::phase_controller(name)?;
+    let started = Instant::now();
+    let mut agent = open_backend(args.backend, scenario, args.seed)?;
+    let mut baseline = open_backend(args.backend, scenario, args.seed)?;
+    let outcome = episode
+        .run(
+            agent.as_mut(),
+            baseline.as_mut(),
+            controller.as_mut(),
+            args.seed,
+            &mut |_| {},
+        )
+        .with_context(|| format!("scenario '{}', --mode phases", scenario.config.name))?;
+    let report = PhasesReport {
+        scenario: scenario.config.name.clone(),
+        backend: match args.backend {
+            Backend::Micro => "micro",
+            Backend::Sumo => "sumo",
+        },
+        mode: "phases",
+        controller: name,
+        seed: args.seed,
+        decision_interval_s: timing.decision_interval,
+        min_green_s: timing.min_green,
+        max_green_s: timing.max_green,
+        junctions: episode.n_junctions(),
+        decisions: outcome.decisions,
+        switches: outcome.switches,
+        wall_seconds: started.elapsed().as_secs_f64(),
+        avg_reward: outcome.avg_reward,
+        delay_change_pct: common::measures::delay_change_pct(
+            outcome.agent.mean_delay_s,
+            outcome.baseline.mean_delay_s,
+        ),
+        agent: (&outcome.agent).into(),
+        baseline: (&outcome.baseline).into(),
+    };
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if args.json {
+        writeln!(out, "{}", serde_json::to_string(&report)?)?;
+        return Ok(());
+    }
+    writeln!(
+        out,
+        "{} on {}: {} phase selection at {} junctions vs the own program, seed {}, {} decisions every {} s (green {}–{} s), {} switches, {:.3} s wall",
+        report.scenario,
+        report.backend,
+        report.controller,
+        report.junctions,
+        report.seed,
+        report.decisions,
+        report.decision_interval_s,
+        report.min_green_s,
+        report.max_green_s,
+        report.switches,
+        report.wall_seconds
+    )?;
+    for (name, m) in [("agent", &outcome.agent), ("baseline", &outcome.baseline)] {
+        writeln!(
+            out,
+            "  {name:<8} mean delay {:>7.1} s, mean travel time {:>7.1} s, {} arrived, {} still driving, {} never inserted",
+            m.mean_delay_s, m.mean_travel_time_s, m.vehicles_arrived, m.vehicles_unfinished, m.vehicles_waiting
+        )?;
+    }
+    writeln!(
+        out,
+        "  delay change {:+.1} %, average reward {:+.3} halting vehicles per junction",
+        report.delay_change_pct, report.avg_reward
+    )?;
+    Ok(())
+}
