@@ -3,14 +3,21 @@
 //! lane-area detectors: pure functions from a junction's phase structure
 //! and its detectors' last-step readings to the green phase to show next.
 //!
-//! - Max-pressure: the pressure of a green phase is Σ halting vehicles on
-//!   the incoming lanes it gives green − Σ halting vehicles on the outgoing
-//!   lanes those links lead to. Each lane counts once per phase, however
-//!   many of the phase's links use it. RESCO sums per direction (its
-//!   `mplight` state) and subtracts downstream queues only where the next
+//! Both score a green phase per stream (the links from one incoming edge
+//! to one outgoing edge, RESCO's "direction"), summed over the streams it
+//! gives green: a lane shared by several movements (straight and left)
+//! counts once for each movement the phase serves. Counting it once per
+//! phase instead ties a protected-left phase with the phase that serves
+//! the same lanes' straight-on traffic too, the tie goes to the lower
+//! index, and through traffic starves (network-b, with shared lanes,
+//! gridlocks that way).
+//!
+//! - Max-pressure: a stream's pressure is Σ halting vehicles on its
+//!   incoming lanes − Σ halting vehicles on its outgoing lanes (RESCO's
+//!   `mplight` state, which subtracts downstream queues only where the next
 //!   junction is a controlled signal; greenwave reads the out-lanes' own
-//!   detectors instead.
-//! - Greedy (RESCO's MaxWave): the score of a green phase is Σ (halting +
+//!   detectors instead).
+//! - Greedy (RESCO's MaxWave): a stream's score is Σ (halting +
 //!   approaching) vehicles on its incoming lanes, i.e. every vehicle the
 //!   in-lane detectors see (RESCO's `wave` state: queue + approach).
 //!
@@ -112,29 +119,35 @@ pub fn pressures(program: &ProgramPhases, readings: &JunctionReadings) -> Vec<i6
         .greens
         .iter()
         .map(|g| {
-            let inn: i64 = g
-                .in_lanes
+            g.streams
                 .iter()
-                .map(|&l| i64::from(readings.incoming(l).halting))
-                .sum();
-            let out: i64 = g
-                .out_lanes
-                .iter()
-                .map(|&l| i64::from(readings.outgoing(l).halting))
-                .sum();
-            inn - out
+                .map(|s| {
+                    let inn: i64 = s
+                        .in_lanes
+                        .iter()
+                        .map(|&l| i64::from(readings.incoming(l).halting))
+                        .sum();
+                    let out: i64 = s
+                        .out_lanes
+                        .iter()
+                        .map(|&l| i64::from(readings.outgoing(l).halting))
+                        .sum();
+                    inn - out
+                })
+                .sum()
         })
         .collect()
 }
 
-/// Each green phase's greedy score (queue + approaching on its in-lanes), in green order.
+/// Each green phase's greedy score (queue + approaching on its streams' in-lanes), in green order.
 pub fn waves(program: &ProgramPhases, readings: &JunctionReadings) -> Vec<i64> {
     program
         .greens
         .iter()
         .map(|g| {
-            g.in_lanes
+            g.streams
                 .iter()
+                .flat_map(|s| &s.in_lanes)
                 .map(|&l| {
                     let r = readings.incoming(l);
                     i64::from(r.halting) + i64::from(r.approaching)

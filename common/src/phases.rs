@@ -41,6 +41,20 @@ pub struct Movement {
     pub to_lane: usize,
 }
 
+/// The links of one green phase from one incoming edge to one outgoing
+/// edge: a movement as RESCO's `phase_pairs` name them ("N-S", "N-W"),
+/// its `lane_sets[direction]` and `lane_sets_outbound[direction]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Stream {
+    /// Index into `Net::edges`.
+    pub from_edge: usize,
+    pub to_edge: usize,
+    /// The distinct from-lanes of its links, in link-index order.
+    pub in_lanes: Vec<usize>,
+    /// The distinct to-lanes of its links, in link-index order.
+    pub out_lanes: Vec<usize>,
+}
+
 /// A phase the `phases` mode can choose.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct GreenPhase {
@@ -54,6 +68,10 @@ pub struct GreenPhase {
     pub in_lanes: Vec<usize>,
     /// The movements' distinct to-lanes, in order of first appearance.
     pub out_lanes: Vec<usize>,
+    /// The movements grouped by (from edge, to edge), in order of first
+    /// appearance. A lane whose links go several ways (a shared
+    /// straight-and-left lane) is in one stream per way.
+    pub streams: Vec<Stream>,
 }
 
 /// The green phases of one traffic light's program and what the program
@@ -124,7 +142,32 @@ impl ProgramPhases {
                     .collect();
                 let mut in_lanes = Vec::new();
                 let mut out_lanes = Vec::new();
+                let mut streams: Vec<Stream> = Vec::new();
                 for m in &movements {
+                    let (from_edge, to_edge) =
+                        (net.lanes[m.from_lane].edge, net.lanes[m.to_lane].edge);
+                    let k = match streams
+                        .iter()
+                        .position(|s| s.from_edge == from_edge && s.to_edge == to_edge)
+                    {
+                        Some(k) => k,
+                        None => {
+                            streams.push(Stream {
+                                from_edge,
+                                to_edge,
+                                in_lanes: Vec::new(),
+                                out_lanes: Vec::new(),
+                            });
+                            streams.len() - 1
+                        }
+                    };
+                    let stream = &mut streams[k];
+                    if !stream.in_lanes.contains(&m.from_lane) {
+                        stream.in_lanes.push(m.from_lane);
+                    }
+                    if !stream.out_lanes.contains(&m.to_lane) {
+                        stream.out_lanes.push(m.to_lane);
+                    }
                     if !in_lanes.contains(&m.from_lane) {
                         in_lanes.push(m.from_lane);
                     }
@@ -137,6 +180,7 @@ impl ProgramPhases {
                     movements,
                     in_lanes,
                     out_lanes,
+                    streams,
                 }
             })
             .collect();

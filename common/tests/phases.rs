@@ -252,7 +252,7 @@ fn max_pressure_weighs_queues_in_against_queues_out() {
     assert_eq!(pressures(&p, &r), [1, 4]);
     assert_eq!(max_pressure(&p, &r, &all), Some(1));
     // The north exit is downstream of both greens (NS straight, EW left):
-    // each lane counts once per phase.
+    // it counts once in each of their streams that lead there.
     let r = readings(&net, &inn, &[("n_out_0", 3, 0)]);
     assert_eq!(pressures(&p, &r), [5, 1]);
     // Only allowed greens are chosen; none allowed, no choice.
@@ -422,4 +422,44 @@ fn a_lane_between_two_junctions_gives_each_its_own_end() {
     assert!(at(0).outgoing.is_empty());
     assert_eq!(at(7).outgoing[&lane].halting, 2);
     assert!(at(7).incoming.is_empty());
+}
+
+#[test]
+fn a_shared_lane_counts_once_per_movement_a_phase_serves() {
+    // The west approach's lane 0 carries both the straight link 3 and the
+    // left turn 4; a protected-left phase comes first.
+    let text = CROSS
+        .replace(
+            r#"fromLane="1" toLane="0" tl="C" linkIndex="4""#,
+            r#"fromLane="0" toLane="0" tl="C" linkIndex="4""#,
+        )
+        .replace(
+            r#"<phase duration="30" state="GGrrrG"/>"#,
+            r#"<phase duration="10" state="rrrrGr"/>
+        <phase duration="3"  state="rrrryr"/>
+        <phase duration="30" state="GGrrrG"/>"#,
+        );
+    let (_tmp, net) = read(&text);
+    let p = ProgramPhases::new(&net, 0);
+    assert_eq!(
+        p.greens.iter().map(|g| g.phase).collect::<Vec<_>>(),
+        [0, 2, 5]
+    );
+    let w = net.lane("w_in_0").unwrap();
+    // Both phases give green to lane w_in_0 only, but EW serves two of its
+    // movements: it is in two of EW's streams.
+    assert_eq!(p.greens[0].in_lanes, [w]);
+    assert_eq!(p.greens[2].streams.len(), 3);
+    let serving_w = p.greens[2]
+        .streams
+        .iter()
+        .filter(|s| s.in_lanes == [w])
+        .count();
+    assert_eq!(serving_w, 2);
+    let r = readings(&net, &[("w_in_0", 4, 1)], &[("n_out_0", 1, 0)]);
+    assert_eq!(waves(&p, &r), [5, 0, 10]);
+    assert_eq!(pressures(&p, &r), [3, -1, 7]);
+    // Counted once per phase, the left-only phase would tie and win.
+    assert_eq!(greedy(&p, &r, &[true, true, true]), Some(2));
+    assert_eq!(max_pressure(&p, &r, &[true, true, true]), Some(2));
 }
