@@ -1,0 +1,539 @@
+//! The `phases` control mode on the built-in engine: phase selection
+//! (inter-phases played, greens held, bad phases refused), lane-area
+//! readings, the paired phases episode (identity of the never-selecting
+//! controller, min/max-green guards) and max-pressure against the own
+//! program. Synthetic nets are built here; the shipped scenarios are used
+//! when they are present.
+
+use std::path::{Path, PathBuf};
+
+use common::classic::JunctionReadings;
+use common::lane_area::{generate_lane_area_detectors, GENERATED_E2_REACH};
+use common::measures::{delay_change_pct, LaneAreaStep, TripSummary};
+use common::model::*;
+use common::phases::PhaseTiming;
+use worker::backend::{BackendError, Simulation};
+use worker::micro::MicroSim;
+use worker::phase_control::{phase_controller, MaxPressure, OwnProgram};
+use worker::phase_episode::{JunctionView, PhaseController, PhaseEpisode, PhaseOutcome, PhaseStep};
+
+const SPEED: f64 = 13.89;
+
+fn add_edge(net: &mut Net, id: &str, function: EdgeFunction, length: f64, speed: f64) -> usize {
+    let e = net.edges.len();
+    let l = net.lanes.len();
+    let lane_id = format!("{id}_0");
+    net.lane_index.insert(lane_id.clone(), l);
+    net.lanes.push(Lane {
+        id: lane_id,
+        edge: e,
+        index: 0,
+        speed,
+        length,
+        allows_passenger: true,
+        shape: vec![],
+    });
+    net.edge_index.insert(id.into(), e);
+    net.edges.push(Edge {
+        id: id.into(),
+        from: None,
+        to: None,
+        function,
+        priority: 1,
+        lanes: vec![l],
+    });
+    e
+}
+
+/// A connection from `from` to `to` through one internal lane, as link
+/// `link` of traffic light 0.
+fn connect(net: &mut Net, from: usize, to: usize, link: u32, internal_len: f64) {
+    let k = net.connections.len();
+    let via = add_edge(
+        net,
+        &format!(":C_{k}"),
+        EdgeFunction::Internal,
+        internal_len,
+        SPEED,
+    );
+    let via_lane = net.edges[via].lanes[0];
+    net.connections.push(Connection {
+        from_edge: from,
+        from_lane: 0,
+        to_edge: to,
+        to_lane: 0,
+        via: Some(via_lane),
+        tl: Some(0),
+        link_index: Some(link),
+        dir: Direction::Straight,
+        state: 'o',
+    });
+    net.connections.push(Connection {
+        from_edge: via,
+        from_lane: 0,
+        to_edge: to,
+        to_lane: 0,
+        via: None,
+        tl: None,
+        link_index: None,
+        dir: Direction::Straight,
+        state: 'M',
+    });
+}
+
+/// Two one-lane roads crossing under traffic light `C`: `ns_in` → `ns_out`
+/// (link 0) and `ew_in` → `ew_out` (link 1). The program gives each 30 s of
+/// green with 4 s of yellow and 2 s of all-red after it; `vph` is the
+/// demand of (north-south, east-west) in vehicles per hour, as evenly
+/// spaced departures over the half hour.
+fn crossing(vph: (f64, f64)) -> Scenario {
+    let mut net = Net::default();
+    let ns_in = add_edge(&mut net, "ns_in", EdgeFunction::Normal, 300.0, SPEED);
+    let ns_out = add_edge(&mut net, "ns_out", EdgeFunction::Normal, 200.0, SPEED);
+    let ew_in = add_edge(&mut net, "ew_in", EdgeFunction::Normal, 300.0, SPEED);
+    let ew_out = add_edge(&mut net, "ew_out", EdgeFunction::Normal, 200.0, SPEED);
+    connect(&mut net, ns_in, ns_out, 0, 15.0);
+    connect(&mut net, ew_in, ew_out, 1, 15.0);
+    let phase = |duration: f64, state: &str| Phase {
+        duration,
+        state: state.into(),
+    };
+    net.tl_logics.push(TlLogic {
+        id: "C".into(),
+        program_id: "0".into(),
+        kind: "static".into(),
+        offset: 0.0,
+        phases: vec![
+            phase(30.0, "Gr"),
+            phase(4.0, "yr"),
+            phase(2.0, "rr"),
+            phase(30.0, "rG"),
+            phase(4.0, "ry"),
+            phase(2.0, "rr"),
+        ],
+    });
+    let flow = |id: &str, route: Vec<usize>, rate: f64| DemandItem {
+        id: id.into(),
+        vtype: 0,
+        route,
+        kind: DemandKind::Flow {
+            begin: 0.0,
+            end: 1800.0,
+            rate: FlowRate::VehsPerHour(rate),
+        },
+        depart_lane: DepartLane::Best,
+        depart_speed: DepartSpeed::Max,
+        depart_pos: 0.0,
+    };
+    let mut items = Vec::new();
+    if vph.0 > 0.0 {
+        items.push(flow("ns", vec![ns_in, ns_out], vph.0));
+    }
+    if vph.1 > 0.0 {
+        items.push(flow("ew", vec![ew_in, ew_out], vph.1));
+    }
+    let lane_area_detectors = generate_lane_area_detectors(&net, &[0], GENERATED_E2_REACH);
+    Scenario {
+        config: ScenarioConfig {
+            name: "crossing".into(),
+            end: 1800.0,
+            ..ScenarioConfig::default()
+        },
+        dir: PathBuf::from("synthetic/crossing"),
+        net,
+        demand: Demand {
+            vtypes: vec![VType::default()],
+            items,
+        },
+        detectors: vec![],
+        lane_area_detectors,
+        controlled_tls: vec![0],
+    }
+}
+
+/// Evenly spaced departures: `vph[i]` vehicles per hour of demand item `i`.
+fn departures(scenario: &Scenario, vph: &[f64]) -> Vec<Departure> {
+    let mut out = Vec::new();
+    for (item, &rate) in vph.iter().enumerate() {
+        let headway = 3600.0 / rate;
+        let mut k = 0;
+        while (k as f64 + 0.5) * headway < scenario.config.end {
+            out.push(Departure {
+                id: format!("{}.{k}", scenario.demand.items[item].id),
+                depart: (k as f64 + 0.5) * headway,
+                item,
+            });
+            k += 1;
+        }
+    }
+    out
+}
+
+fn sim(scenario: &Scenario, vph: &[f64]) -> MicroSim {
+    MicroSim::with_departures(scenario, 1, departures(scenario, vph)).unwrap()
+}
+
+fn shipped(name: &str) -> Option<Scenario> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../scenarios")
+        .join(name);
+    if !dir.join("scenario.toml").is_file() {
+        eprintln!("skipping: {} is not there", dir.display());
+        return None;
+    }
+    Some(common::scenario::load(&dir).unwrap_or_else(|e| panic!("{name}: {e}")))
+}
+
+/// A simulation that records the phase of traffic light 0 after every
+/// simulation step, advancing one step at a time.
+struct Recorder {
+    sim: MicroSim,
+    /// (time, phase, seconds shown) after each step.
+    trace: Vec<(f64, usize, f64)>,
+}
+
+impl Simulation for Recorder {
+    fn time(&self) -> f64 {
+        self.sim.time()
+    }
+    fn step_length(&self) -> f64 {
+        self.sim.step_length()
+    }
+    fn advance_to(&mut self, until: f64) -> Result<(), BackendError> {
+        while !self.sim.finished() && self.sim.time() + 0.5 * self.step_length() <= until {
+            self.sim.step();
+            let (p, shown) = self.sim.current_phase(0)?;
+            self.trace.push((self.sim.time(), p, shown));
+        }
+        Ok(())
+    }
+    fn finished(&self) -> bool {
+        self.sim.finished()
+    }
+    fn take_detector_intervals(
+        &mut self,
+    ) -> Result<Vec<common::measures::DetectorInterval>, BackendError> {
+        self.sim.take_detector_intervals()
+    }
+    fn set_phase_durations(&mut self, tl: usize, durations: &[f64]) -> Result<(), BackendError> {
+        self.sim.set_phase_durations(tl, durations)
+    }
+    fn summary(&mut self) -> Result<TripSummary, BackendError> {
+        self.sim.summary()
+    }
+    fn select_green(&mut self, tl: usize, phase: usize) -> Result<(), BackendError> {
+        self.sim.select_green(tl, phase)
+    }
+    fn current_phase(&self, tl: usize) -> Result<(usize, f64), BackendError> {
+        self.sim.current_phase(tl)
+    }
+    fn lane_area_steps(&mut self) -> Result<Vec<LaneAreaStep>, BackendError> {
+        self.sim.lane_area_steps()
+    }
+}
+
+/// Runs of one phase in a trace: (phase, first time, last time).
+fn runs(trace: &[(f64, usize, f64)]) -> Vec<(usize, f64, f64)> {
+    let mut out: Vec<(usize, f64, f64)> = Vec::new();
+    for &(t, p, _) in trace {
+        match out.last_mut() {
+            Some(run) if run.0 == p => run.2 = t,
+            _ => out.push((p, t, t)),
+        }
+    }
+    out
+}
+
+fn episode(
+    scenario: &Scenario,
+    agent: &mut dyn Simulation,
+    baseline: &mut dyn Simulation,
+    controller: &mut dyn PhaseController,
+    timing: PhaseTiming,
+) -> (PhaseOutcome, Vec<PhaseStep>) {
+    let ep = PhaseEpisode::new(scenario, timing).unwrap();
+    let mut steps = Vec::new();
+    let out = ep
+        .run(agent, baseline, controller, 1, &mut |s| steps.push(s))
+        .unwrap();
+    (out, steps)
+}
+
+#[test]
+fn a_switch_plays_the_own_yellow_and_red_then_holds_the_target() {
+    let sc = crossing((600.0, 600.0));
+    let mut rec = Recorder {
+        sim: sim(&sc, &[600.0, 600.0]),
+        trace: Vec::new(),
+    };
+    rec.advance_to(10.5).unwrap();
+    assert_eq!(rec.current_phase(0).unwrap().0, 0);
+    // Asking for the green shown changes nothing but holds it past its 30 s.
+    rec.select_green(0, 0).unwrap();
+    rec.advance_to(60.0).unwrap();
+    let (p, shown) = rec.current_phase(0).unwrap();
+    assert_eq!((p, shown), (0, 60.0));
+    rec.select_green(0, 3).unwrap();
+    // The green ends at once; the program's yellow (4 s) and red (2 s) play.
+    assert_eq!(rec.current_phase(0).unwrap(), (1, 0.0));
+    // Asking again while they play changes nothing.
+    rec.advance_to(62.25).unwrap();
+    rec.select_green(0, 3).unwrap();
+    rec.advance_to(200.0).unwrap();
+    let after: Vec<(usize, f64, f64)> = runs(&rec.trace)
+        .into_iter()
+        .filter(|r| r.2 >= 60.0)
+        .collect();
+    let [(0, _, _), (1, y0, y1), (2, r0, r1), (3, g0, g1)] = after[..] else {
+        panic!("phases after the switch: {after:?}");
+    };
+    // The trace has the phase of each step at the step's end. Phases change
+    // on steps (0.75 s): the yellow from 60 s shows for the steps that start
+    // before its end at 64 s, the red from there until 66 s.
+    assert_eq!((y0, y1), (60.75, 64.5), "4 s of yellow from 60 s");
+    assert_eq!((r0, r1), (65.25, 66.0), "2 s of red from 64 s");
+    assert_eq!((g0, g1), (66.75, 200.25), "the target green is held");
+    assert_eq!(rec.current_phase(0).unwrap(), (3, 200.25 - 66.0));
+    rec.advance_to(1800.0).unwrap();
+    let c = rec.sim.crossings();
+    assert_eq!(c.red, 0, "{c:?}");
+    assert!(c.green > 0);
+}
+
+#[test]
+fn select_green_refuses_bad_phases_naming_them() {
+    let sc = crossing((600.0, 0.0));
+    let mut s = sim(&sc, &[600.0]);
+    let msg = s.select_green(0, 9).unwrap_err().to_string();
+    assert!(
+        msg.contains("'C'") && msg.contains("phase 9") && msg.contains("6 phases"),
+        "{msg}"
+    );
+    let msg = s.select_green(0, 1).unwrap_err().to_string();
+    assert!(
+        msg.contains("'C'") && msg.contains("phase 1 ('yr')") && msg.contains("[0, 3]"),
+        "{msg}"
+    );
+    let msg = s.select_green(4, 0).unwrap_err().to_string();
+    assert!(msg.contains("#4"), "{msg}");
+    assert!(s.current_phase(4).is_err());
+    // Refused selections leave the program running.
+    s.advance_to(40.0).unwrap();
+    assert_eq!(s.current_phase(0).unwrap().0, 3);
+}
+
+#[test]
+fn lane_area_readings_count_the_queue_at_red() {
+    let sc = crossing((600.0, 600.0));
+    let mut s = sim(&sc, &[600.0, 600.0]);
+    // East-west is red for the first 36 s: its vehicles queue at the line.
+    s.advance_to(35.25).unwrap();
+    let steps = s.lane_area_steps().unwrap();
+    let ew = sc.net.lane("ew_in_0").unwrap();
+    let k = sc
+        .lane_area_detectors
+        .iter()
+        .position(|d| d.lane_index == ew && d.id.starts_with("e2_in_"))
+        .unwrap();
+    let d = &sc.lane_area_detectors[k];
+    let on: Vec<_> = s
+        .vehicles_on_lane(ew)
+        .into_iter()
+        .filter(|(_, pos, _)| *pos > d.start)
+        .collect();
+    let halting = on.iter().filter(|(_, _, v)| *v < d.speed_threshold).count();
+    assert!(halting >= 2, "{on:?}");
+    assert_eq!(steps[k].halting_number as usize, halting, "{on:?}");
+    assert_eq!(steps[k].vehicle_number as usize, on.len());
+    // Collection started now: nobody has halted longer than 1 s yet.
+    assert_eq!(steps[k].jam_length_vehicles, 0);
+    s.advance_to(36.0).unwrap();
+    let steps = s.lane_area_steps().unwrap();
+    assert!(steps[k].jam_length_vehicles >= 2, "{:?}", steps[k]);
+    let r = JunctionReadings::from_steps(0, &sc.lane_area_detectors, &steps);
+    assert_eq!(r.incoming[&ew].halting, steps[k].halting_number);
+}
+
+/// Asks for another green at every decision.
+struct AlwaysSwitch;
+
+impl PhaseController for AlwaysSwitch {
+    fn begin_episode(&mut self, _seed: u64) {}
+    fn decide(&mut self, junctions: &[JunctionView<'_>]) -> Vec<Option<usize>> {
+        junctions
+            .iter()
+            .map(|j| Some((j.green + 1) % j.program.greens.len()))
+            .collect()
+    }
+}
+
+/// Asks to keep the green shown at every decision.
+struct AlwaysKeep;
+
+impl PhaseController for AlwaysKeep {
+    fn begin_episode(&mut self, _seed: u64) {}
+    fn decide(&mut self, junctions: &[JunctionView<'_>]) -> Vec<Option<usize>> {
+        junctions.iter().map(|j| Some(j.green)).collect()
+    }
+}
+
+#[test]
+fn min_and_max_green_bound_every_selected_green() {
+    let sc = crossing((600.0, 600.0));
+    let timing = PhaseTiming {
+        decision_interval: 5.0,
+        min_green: 12.0,
+        max_green: 40.0,
+    };
+    let step = sc.config.step_length;
+    let interval = f64::from(timing.decision_steps(step)) * step;
+    for (name, controller) in [
+        ("switch", &mut AlwaysSwitch as &mut dyn PhaseController),
+        ("keep", &mut AlwaysKeep),
+    ] {
+        let mut agent = Recorder {
+            sim: sim(&sc, &[600.0, 600.0]),
+            trace: Vec::new(),
+        };
+        let mut baseline = sim(&sc, &[600.0, 600.0]);
+        let (out, _) = episode(&sc, &mut agent, &mut baseline, controller, timing);
+        let greens: Vec<(usize, f64, f64)> = runs(&agent.trace)
+            .into_iter()
+            .filter(|r| r.0 == 0 || r.0 == 3)
+            .collect();
+        // The first green began before the run; the last is cut by its end.
+        // A green counts from its nominal start (the end of the red before
+        // it), which may lie up to one step before the step that shows it.
+        for &(p, t0, t1) in &greens[1..greens.len() - 1] {
+            let shown = t1 - t0 + step;
+            assert!(
+                shown + step + 1e-9 >= timing.min_green,
+                "{name}: green {p} from {t0} s shown {shown} s"
+            );
+            assert!(
+                shown <= timing.max_green + interval + 1e-9,
+                "{name}: green {p} from {t0} s shown {shown} s"
+            );
+        }
+        if name == "switch" {
+            assert!(greens.len() > 50, "{name}: {} greens", greens.len());
+        } else {
+            // Max green ends every green, and no sooner.
+            assert!(greens[1..greens.len() - 1]
+                .iter()
+                .all(|&(_, t0, t1)| t1 - t0 + 2.0 * step >= timing.max_green));
+        }
+        assert_eq!(agent.sim.crossings().red, 0, "{name}");
+        assert!(out.switches > 0);
+    }
+}
+
+/// A never-selecting controller leaves the agent the baseline's twin: every
+/// reward is exactly 0 and the trip measures are those of a plain run.
+fn identity(sc: &Scenario, seed: u64) {
+    let name = &sc.config.name;
+    let mut agent = MicroSim::new(sc, seed).unwrap();
+    let mut baseline = MicroSim::new(sc, seed).unwrap();
+    let ep = PhaseEpisode::new(sc, sc.config.phase_timing()).unwrap();
+    let mut steps = Vec::new();
+    let out = ep
+        .run(&mut agent, &mut baseline, &mut OwnProgram, seed, &mut |s| {
+            steps.push(s)
+        })
+        .unwrap();
+    assert_eq!(out.agent, out.baseline, "{name}");
+    assert_eq!(out.avg_reward, 0.0, "{name}");
+    assert_eq!(out.switches, 0, "{name}");
+    assert!(steps.len() > 100, "{name}: {} decisions", steps.len());
+    for s in &steps {
+        assert!(s.rewards.iter().all(|r| *r == 0.0), "{name}: {s:?}");
+        assert!(s.applied.iter().all(Option::is_none), "{name}");
+    }
+    assert!(steps.last().unwrap().done && !steps[0].done);
+    // The readings moved: the observations are not all empty roads.
+    assert!(steps
+        .iter()
+        .any(|s| s.observations.iter().flatten().take(4).any(|x| *x > 0.0)));
+    // `simulate --controller fixed`: one simulation, detector intervals every episode step.
+    let mut plain = MicroSim::new(sc, seed).unwrap();
+    while !plain.finished() {
+        plain
+            .advance_to(plain.time() + sc.config.episode_step)
+            .unwrap();
+        plain.take_detector_intervals().unwrap();
+    }
+    assert_eq!(out.agent, plain.summary().unwrap(), "{name}");
+}
+
+#[test]
+fn never_selecting_is_the_own_program_on_the_crossing() {
+    let mut sc = crossing((600.0, 300.0));
+    // Seeded flows, as `simulate` runs them.
+    sc.config.end = 1800.0;
+    identity(&sc, 3);
+}
+
+#[test]
+fn never_selecting_is_the_own_program_on_network_a_and_b() {
+    for name in ["network-a", "network-b"] {
+        if let Some(sc) = shipped(name) {
+            identity(&sc, 1);
+        }
+    }
+}
+
+fn delay(sc: &Scenario, vph: &[f64], controller: &mut dyn PhaseController) -> (f64, f64) {
+    let mut agent = sim(sc, vph);
+    let mut baseline = sim(sc, vph);
+    let (out, steps) = episode(
+        sc,
+        &mut agent,
+        &mut baseline,
+        controller,
+        PhaseTiming::default(),
+    );
+    assert_eq!(agent.crossings().red, 0);
+    assert!(steps.iter().all(|s| s.rewards.len() == 1));
+    (out.agent.mean_delay_s, out.baseline.mean_delay_s)
+}
+
+#[test]
+fn max_pressure_cuts_delay_on_an_asymmetric_crossing() {
+    // 600 veh/h north-south against 120 east-west under a 30/30 s program.
+    let sc = crossing((600.0, 120.0));
+    let vph = [600.0, 120.0];
+    let (mp, base) = delay(&sc, &vph, &mut MaxPressure);
+    let change = delay_change_pct(mp, base);
+    eprintln!("max-pressure {mp:.1} s vs own program {base:.1} s: {change:+.1} %");
+    assert!(change < -20.0, "max-pressure {mp} s vs {base} s");
+    let (own, base2) = delay(&sc, &vph, &mut OwnProgram);
+    assert_eq!((own, base2), (base, base));
+    let mut greedy = phase_controller("greedy").unwrap();
+    let (g, _) = delay(&sc, &vph, greedy.as_mut());
+    assert!(
+        delay_change_pct(g, base) < -20.0,
+        "greedy {g} s vs {base} s"
+    );
+}
+
+#[test]
+fn phase_episodes_are_deterministic_and_controllers_are_named() {
+    let sc = crossing((600.0, 300.0));
+    let run = |name: &str| {
+        let mut c = phase_controller(name).unwrap();
+        let mut a = MicroSim::new(&sc, 4).unwrap();
+        let mut b = MicroSim::new(&sc, 4).unwrap();
+        episode(&sc, &mut a, &mut b, c.as_mut(), PhaseTiming::default())
+    };
+    for name in ["random", "max-pressure"] {
+        assert_eq!(run(name), run(name), "{name}");
+    }
+    let (random, steps) = run("random");
+    assert_ne!(random.agent, random.baseline);
+    assert!(steps.iter().any(|s| s.rewards[0] != 0.0));
+    let msg = phase_controller("webster").err().unwrap().to_string();
+    assert!(
+        msg.contains("webster") && msg.contains("max-pressure"),
+        "{msg}"
+    );
+}
