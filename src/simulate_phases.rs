@@ -63,7 +63,11 @@ fn timing(args: &Args, scenario: &Scenario) -> Result<PhaseTiming> {
         let source = if on_command_line {
             format!("--{}", e.setting.replace('_', "-"))
         } else {
-            format!("{} (scenario.toml or default)", e.setting)
+            format!(
+                "{} from scenario.toml or the default (--{} sets it)",
+                e.setting,
+                e.setting.replace('_', "-")
+            )
         };
         bail!("scenario '{}': {source}: {e}", scenario.config.name);
     }

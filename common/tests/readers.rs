@@ -1195,3 +1195,40 @@ fn duplicate_lane_area_detector_ids() {
         "duplicate detector id",
     );
 }
+
+#[test]
+fn phase_timing_comes_from_scenario_toml_and_is_checked() {
+    let tmp = small_scenario();
+    write(
+        tmp.path(),
+        "scenario.toml",
+        "name = \"x\"\ndecision_interval = 15.0\nmax_green = 45.0\n",
+    );
+    let sc = load(tmp.path()).unwrap();
+    let t = sc.config.phase_timing();
+    assert_eq!(
+        (t.decision_interval, t.min_green, t.max_green),
+        (15.0, 5.0, 45.0)
+    );
+    // Off against a default: the error names the key the file sets.
+    let p = write(
+        tmp.path(),
+        "scenario.toml",
+        "name = \"x\"\n\nmin_green = 70.0\n",
+    );
+    assert_error(
+        load(tmp.path()).unwrap_err(),
+        &p,
+        "`min_green`",
+        Some(3),
+        "at least min_green (70 s)",
+    );
+    let p = write(tmp.path(), "scenario.toml", "decision_interval = 0.5\n");
+    assert_error(
+        load(tmp.path()).unwrap_err(),
+        &p,
+        "`decision_interval`",
+        Some(1),
+        "at least one simulation step",
+    );
+}
