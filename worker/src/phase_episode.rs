@@ -5,6 +5,13 @@
 //! controlled junction may pick its next green among its program's green
 //! phases; the min/max-green guards ([`PhaseTiming::guard`]) have the last
 //! word, and the backend plays the program's own inter-phases on a change.
+//! Those yellow what the program's *next* green stops, so a switch that
+//! skips a green may take a link from green straight to red
+//! ([`ProgramPhases::abrupt_links`]). Such switches stay allowed, as every
+//! switch is in RESCO's and sumo-rl's action spaces: offering only the
+//! yellow-complete ones (through the skipped greens, for min green each)
+//! made max-pressure 25–50 % worse than the own program on cologne1 and
+//! cologne8, with no vehicle crossing on red either way.
 //!
 //! What a junction observes comes from lane-area detectors only (what a
 //! real junction's cameras or loops could measure) and its own signal: per

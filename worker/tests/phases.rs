@@ -537,3 +537,41 @@ fn phase_episodes_are_deterministic_and_controllers_are_named() {
         "{msg}"
     );
 }
+
+/// Max-pressure and greedy on a shipped or cached scenario: (agent delay,
+/// baseline delay, red crossings).
+fn classic_on(sc: &Scenario, name: &str) -> (f64, f64, u64) {
+    let mut c = phase_controller(name).unwrap();
+    let mut agent = MicroSim::new(sc, 1).unwrap();
+    let mut baseline = MicroSim::new(sc, 1).unwrap();
+    let (out, _) = episode(
+        sc,
+        &mut agent,
+        &mut baseline,
+        c.as_mut(),
+        PhaseTiming::default(),
+    );
+    (
+        out.agent.mean_delay_s,
+        out.baseline.mean_delay_s,
+        agent.crossings().red,
+    )
+}
+
+#[test]
+fn classic_controllers_cut_delay_on_network_b_without_running_a_red() {
+    // network-b's lanes carry straight and turning movements together:
+    // phases are scored per movement, or its protected-left phases win
+    // every tie with the through phases and the grid locks up.
+    let Some(sc) = shipped("network-b") else {
+        return;
+    };
+    for name in ["max-pressure", "greedy"] {
+        let (agent, base, red) = classic_on(&sc, name);
+        assert_eq!(red, 0, "{name}");
+        assert!(
+            delay_change_pct(agent, base) < -30.0,
+            "{name}: {agent} s vs {base} s"
+        );
+    }
+}
