@@ -519,6 +519,18 @@ mod tests {
     }
 
     #[test]
+    fn clearing_an_interval_keeps_halting_times() {
+        let mut c = LaneAreaCollector::new(&detector(0.0, 100.0));
+        let a = car(1, 100.0, 100.0, 0.0);
+        c.step(&[a], 1.0);
+        c.clear_interval();
+        let i = c.take_interval();
+        assert_eq!((i.steps, i.vehicles_seen), (0, 0));
+        // Halted 2 s in a row: jammed, as without the clearing.
+        assert_eq!(c.step(&[a], 1.0).jam_length_vehicles, 1);
+    }
+
+    #[test]
     fn halting_times_are_counted_in_whole_milliseconds() {
         // Ten steps of 0.1 s make exactly 1 s, which is not above the threshold.
         let mut c = LaneAreaCollector::new(&detector(0.0, 100.0));
