@@ -13,7 +13,9 @@ use common::model::Scenario;
 use common::phases::PhaseTiming;
 use worker::phase_episode::PhaseEpisode;
 
-use crate::simulate::{open_backend, Args, Backend, Controller, SimMeasures};
+use worker::backend;
+
+use crate::simulate::{Args, Controller, SimMeasures};
 
 /// What `simulate --mode phases --json` prints.
 #[derive(Debug, Serialize)]
@@ -86,8 +88,8 @@ pub fn run(args: &Args, scenario: &Scenario) -> Result<()> {
     let episode = PhaseEpisode::new(scenario, timing)?;
     let mut controller = worker::phase_control::phase_controller(name)?;
     let started = Instant::now();
-    let mut agent = open_backend(args.backend, scenario, args.seed)?;
-    let mut baseline = open_backend(args.backend, scenario, args.seed)?;
+    let mut agent = backend::open(args.backend, scenario, args.seed)?;
+    let mut baseline = backend::open(args.backend, scenario, args.seed)?;
     let outcome = episode
         .run(
             agent.as_mut(),
@@ -99,10 +101,7 @@ pub fn run(args: &Args, scenario: &Scenario) -> Result<()> {
         .with_context(|| format!("scenario '{}', --mode phases", scenario.config.name))?;
     let report = PhasesReport {
         scenario: scenario.config.name.clone(),
-        backend: match args.backend {
-            Backend::Micro => "micro",
-            Backend::Sumo => "sumo",
-        },
+        backend: args.backend.name(),
         mode: "phases",
         controller: name,
         seed: args.seed,
