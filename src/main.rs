@@ -11,6 +11,7 @@ mod report;
 mod scenario_cmd;
 mod serve;
 mod simulate;
+mod simulate_phases;
 mod sumo_options;
 mod train;
 mod trained;

@@ -330,6 +330,19 @@ impl LaneAreaCollector {
         out
     }
 
+    /// Starts a new interval without computing the old one's aggregate,
+    /// keeping the memory it used (for callers that only read last steps:
+    /// the set of vehicles seen would otherwise grow for the whole run).
+    pub fn clear_interval(&mut self) {
+        let seen = &mut self.interval.seen;
+        seen.clear();
+        let seen = std::mem::take(seen);
+        self.interval = IntervalSums {
+            seen,
+            ..IntervalSums::default()
+        };
+    }
+
     /// The aggregate since the last call (or since the start), which starts
     /// a new interval. Halting times carry over, as in SUMO.
     pub fn take_interval(&mut self) -> LaneAreaInterval {
@@ -503,6 +516,18 @@ mod tests {
         // An empty detector has no mean speed, as TraCI's −1.
         assert_eq!(c.step(&[], 1.0).mean_speed, None);
         assert_eq!(c.take_interval().mean_speed, None);
+    }
+
+    #[test]
+    fn clearing_an_interval_keeps_halting_times() {
+        let mut c = LaneAreaCollector::new(&detector(0.0, 100.0));
+        let a = car(1, 100.0, 100.0, 0.0);
+        c.step(&[a], 1.0);
+        c.clear_interval();
+        let i = c.take_interval();
+        assert_eq!((i.steps, i.vehicles_seen), (0, 0));
+        // Halted 2 s in a row: jammed, as without the clearing.
+        assert_eq!(c.step(&[a], 1.0).jam_length_vehicles, 1);
     }
 
     #[test]

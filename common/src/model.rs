@@ -381,6 +381,23 @@ pub struct ScenarioConfig {
     /// default. The built-in engine never teleports.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub time_to_teleport: Option<f64>,
+    /// The `phases` mode's timing, in s; `None` keeps
+    /// [`crate::phases::PhaseTiming::default`]'s (see [`ScenarioConfig::phase_timing`]).
+    pub decision_interval: Option<f64>,
+    pub min_green: Option<f64>,
+    pub max_green: Option<f64>,
+}
+
+impl ScenarioConfig {
+    /// The `phases` mode's timing: the settings given, defaults for the rest.
+    pub fn phase_timing(&self) -> crate::phases::PhaseTiming {
+        let d = crate::phases::PhaseTiming::default();
+        crate::phases::PhaseTiming {
+            decision_interval: self.decision_interval.unwrap_or(d.decision_interval),
+            min_green: self.min_green.unwrap_or(d.min_green),
+            max_green: self.max_green.unwrap_or(d.max_green),
+        }
+    }
 }
 
 impl Default for ScenarioConfig {
@@ -396,6 +413,9 @@ impl Default for ScenarioConfig {
             route_files: Vec::new(),
             additional_files: Vec::new(),
             time_to_teleport: None,
+            decision_interval: None,
+            min_green: None,
+            max_green: None,
         }
     }
 }

@@ -166,6 +166,10 @@ fn lane_area_series(sim: &mut dyn Simulation, begin: f64, seconds: f64) -> Vec<V
     while t < begin + seconds && !sim.finished() {
         t += DECISION;
         sim.advance_to(t).unwrap();
+        if sim.finished() {
+            // SUMO closes the connection at the end: nothing more to read.
+            break;
+        }
         out.push(sim.lane_area_steps().unwrap());
     }
     out
@@ -230,7 +234,6 @@ fn mean_halting(series: &[Vec<LaneAreaStep>]) -> Vec<f64> {
 }
 
 #[test]
-#[ignore = "needs micro lane-area readings"]
 fn micro_and_sumo_lane_area_halting_agree() {
     let Some(_) = sumo_or_skip("micro_and_sumo_lane_area_halting_agree") else {
         return;
