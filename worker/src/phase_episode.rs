@@ -241,6 +241,8 @@ fn observation(
 pub struct PhaseEpisode {
     junctions: Vec<Junction>,
     timing: PhaseTiming,
+    /// The scenario's end, in s.
+    end: f64,
 }
 
 /// What one junction shows at a decision: (green, elapsed s, switching).
@@ -258,7 +260,11 @@ impl PhaseEpisode {
             .map(|&tl| Junction::new(scenario, tl))
             .filter(|j| !j.program.greens.is_empty())
             .collect();
-        Ok(PhaseEpisode { junctions, timing })
+        Ok(PhaseEpisode {
+            junctions,
+            timing,
+            end: scenario.config.end,
+        })
     }
 
     /// Number of junctions that decide.
@@ -390,9 +396,16 @@ impl PhaseEpisode {
                 applied[k] = choice;
             }
             let time = agent.time();
-            let until = time + interval;
-            agent.advance_to(until)?;
-            baseline.advance_to(until)?;
+            let until = (time + interval).min(self.end);
+            // SUMO closes its connection at the end: the last interval is
+            // read one simulation step before it.
+            let read_at = if until >= self.end - 1e-9 {
+                (self.end - dt).max(time)
+            } else {
+                until
+            };
+            agent.advance_to(read_at)?;
+            baseline.advance_to(read_at)?;
             a_steps = agent.lane_area_steps()?;
             let b_steps = baseline.lane_area_steps()?;
             let rewards: Vec<f32> = self
@@ -403,6 +416,10 @@ impl PhaseEpisode {
             reward_sum += rewards.iter().map(|r| f64::from(*r)).sum::<f64>();
             shown = self.shown(agent, &targets)?;
             let next_obs = self.observations(&a_steps, &shown);
+            if read_at < until {
+                agent.advance_to(until)?;
+                baseline.advance_to(until)?;
+            }
             on_step(PhaseStep {
                 index,
                 time,

@@ -575,3 +575,41 @@ fn classic_controllers_cut_delay_on_network_b_without_running_a_red() {
         );
     }
 }
+
+#[test]
+fn the_phases_episode_runs_on_sumo_to_the_end() {
+    let Some(sc) = shipped("network-a") else {
+        return;
+    };
+    if let Err(e) = worker::sumo::SumoBinary::find() {
+        assert_ne!(
+            std::env::var("CI").as_deref(),
+            Ok("true"),
+            "SUMO is required when CI=true: {e}"
+        );
+        eprintln!("skipping: {e}");
+        return;
+    }
+    let open = || worker::sumo::SumoSim::new(&sc, 1, worker::sumo::SumoOptions::default()).unwrap();
+    // SUMO closes its connection at the end: the episode reads its last
+    // interval before that, and the never-selecting identity holds there too.
+    let (own, steps) = episode(
+        &sc,
+        &mut open(),
+        &mut open(),
+        &mut OwnProgram,
+        PhaseTiming::default(),
+    );
+    assert_eq!(own.agent, own.baseline);
+    assert!(steps.iter().all(|s| s.rewards.iter().all(|r| *r == 0.0)));
+    assert!(steps.last().unwrap().done);
+    let (mp, _) = episode(
+        &sc,
+        &mut open(),
+        &mut open(),
+        &mut MaxPressure,
+        PhaseTiming::default(),
+    );
+    let change = delay_change_pct(mp.agent.mean_delay_s, mp.baseline.mean_delay_s);
+    assert!(change < -20.0, "SUMO: max-pressure {change:+.1} %");
+}
