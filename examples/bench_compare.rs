@@ -163,8 +163,8 @@ fn run_scenario(
     Ok(lines)
 }
 
-fn find<'a>(lines: &'a [Line], algo: &str) -> Option<&'a Line> {
-    lines.iter().find(|l| l.algo == algo)
+fn find(lines: &[Line], algo: Algo) -> Option<&Line> {
+    lines.iter().find(|l| l.algo == algo.name())
 }
 
 fn yes(b: bool) -> &'static str {
@@ -208,7 +208,7 @@ fn main() -> Result<()> {
     let b = run_scenario(&bin, &args, &algos, "network-b", args.episodes_b, &out)?;
 
     println!();
-    match (find(&a, "ddpg"), find(&a, "qlearning")) {
+    match (find(&a, Algo::Ddpg), find(&a, Algo::QLearning)) {
         (Some(d), Some(q)) => {
             let matches = d.best >= q.best;
             let steadier = d.reward_std < q.reward_std;
@@ -232,7 +232,7 @@ fn main() -> Result<()> {
             "network-a: DDPG vs Q-learning not compared: both must be among the algorithms"
         ),
     }
-    match (find(&b, "ddpg"), find(&b, "qlearning"), find(&b, "random")) {
+    match (find(&b, Algo::Ddpg), find(&b, Algo::QLearning), find(&b, Algo::Random)) {
         (Some(d), Some(q), Some(r)) => {
             println!(
                 "network-b: DDPG best trial {:+.5} vs Q-learning {:+.5} vs random {:+.5}: DDPG improves on both: {}",
@@ -251,7 +251,7 @@ fn main() -> Result<()> {
         ),
     }
     for (name, lines) in [("network-a", &a), ("network-b", &b)] {
-        if let (Some(d), Some(w)) = (find(lines, "ddpg"), find(lines, "webster")) {
+        if let (Some(d), Some(w)) = (find(lines, Algo::Ddpg), find(lines, Algo::Webster)) {
             println!(
                 "{name}: delay change DDPG {:+.2} % vs Webster {:+.2} % (the expert reference)",
                 d.delay_mean, w.delay_mean
