@@ -10,8 +10,7 @@
 use std::collections::HashSet;
 
 use crate::model::{
-    DetectorRole, EdgeFunction, LaneAreaDetector, LaneSide, Net, SUMO_E2_JAM_THRESHOLD,
-    SUMO_E2_TIME_THRESHOLD,
+    DetectorRole, LaneAreaDetector, LaneSide, Net, SUMO_E2_JAM_THRESHOLD, SUMO_E2_TIME_THRESHOLD,
 };
 
 /// How far generated detectors reach, in m: upstream from the stop line on
@@ -73,11 +72,6 @@ pub fn generate_lane_area_detectors(
     reach: f64,
 ) -> Vec<LaneAreaDetector> {
     let roles = lane_roles(net);
-    let passenger_road_lane = |edge: usize, lane: u32| -> Option<usize> {
-        let e = &net.edges[edge];
-        let l = *e.lanes.get(lane as usize)?;
-        (e.function == EdgeFunction::Normal && net.lanes[l].allows_passenger).then_some(l)
-    };
     let mut seen = HashSet::new();
     let mut out = Vec::new();
     for &tl in controlled_tls {
@@ -89,8 +83,8 @@ pub fn generate_lane_area_detectors(
         for side in [LaneSide::Incoming, LaneSide::Outgoing] {
             for c in &links {
                 let lane = match side {
-                    LaneSide::Incoming => passenger_road_lane(c.from_edge, c.from_lane),
-                    LaneSide::Outgoing => passenger_road_lane(c.to_edge, c.to_lane),
+                    LaneSide::Incoming => net.passenger_road_lane(c.from_edge, c.from_lane),
+                    LaneSide::Outgoing => net.passenger_road_lane(c.to_edge, c.to_lane),
                 };
                 let Some(l) = lane else { continue };
                 if !seen.insert((l, side)) {

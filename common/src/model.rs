@@ -24,6 +24,15 @@ pub struct Net {
 }
 
 impl Net {
+    /// Lane `lane` of edge `edge` (a connection's from/to lane), when it is
+    /// a lane of a normal edge that passenger cars may use: where generated
+    /// detectors (induction loops and lane areas) go.
+    pub fn passenger_road_lane(&self, edge: usize, lane: u32) -> Option<usize> {
+        let e = &self.edges[edge];
+        let l = *e.lanes.get(lane as usize)?;
+        (e.function == EdgeFunction::Normal && self.lanes[l].allows_passenger).then_some(l)
+    }
+
     pub fn edge(&self, id: &str) -> Option<usize> {
         self.edge_index.get(id).copied()
     }

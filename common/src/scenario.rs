@@ -17,8 +17,8 @@ use rand_chacha::ChaCha8Rng;
 use crate::error::ScenarioError;
 use crate::lane_area::{generate_lane_area_detectors, GENERATED_E2_REACH};
 use crate::model::{
-    Demand, DemandKind, Departure, Detector, EdgeFunction, FlowRate, LaneAreaDetector, Net,
-    Scenario, ScenarioConfig,
+    Demand, DemandKind, Departure, Detector, FlowRate, LaneAreaDetector, Net, Scenario,
+    ScenarioConfig,
 };
 use crate::sumo::additional::read_additional;
 use crate::sumo::net::read_net;
@@ -440,11 +440,6 @@ fn resolve_controlled(
 /// gets one loop of each kind. A short lane that is both incoming and
 /// outgoing keeps only its incoming loop, as both would sit mid-lane.
 pub fn generate_detectors(net: &Net, controlled_tls: &[usize]) -> Vec<Detector> {
-    let passenger_road_lane = |edge: usize, lane: u32| -> Option<usize> {
-        let e = &net.edges[edge];
-        let l = *e.lanes.get(lane as usize)?;
-        (e.function == EdgeFunction::Normal && net.lanes[l].allows_passenger).then_some(l)
-    };
     let mut seen_in = HashSet::new();
     let mut seen_out = HashSet::new();
     let mut out = Vec::new();
@@ -455,7 +450,7 @@ pub fn generate_detectors(net: &Net, controlled_tls: &[usize]) -> Vec<Detector> 
             .filter(|c| c.tl == Some(tl))
             .collect();
         for c in &links {
-            if let Some(l) = passenger_road_lane(c.from_edge, c.from_lane) {
+            if let Some(l) = net.passenger_road_lane(c.from_edge, c.from_lane) {
                 if seen_in.insert(l) {
                     let len = net.lanes[l].length;
                     let pos = if len >= 2.0 * GENERATED_DETECTOR_OFFSET {
@@ -468,7 +463,7 @@ pub fn generate_detectors(net: &Net, controlled_tls: &[usize]) -> Vec<Detector> 
             }
         }
         for c in &links {
-            if let Some(l) = passenger_road_lane(c.to_edge, c.to_lane) {
+            if let Some(l) = net.passenger_road_lane(c.to_edge, c.to_lane) {
                 let len = net.lanes[l].length;
                 let short = len < 2.0 * GENERATED_DETECTOR_OFFSET;
                 if (short && seen_in.contains(&l)) || !seen_out.insert(l) {
