@@ -18,6 +18,22 @@ pub struct DetectorInterval {
     pub occupancy: f64,
 }
 
+impl DetectorInterval {
+    /// The interval of `count` vehicles whose speeds sum to `speed_sum`
+    /// (mean 0 when none), with `occupancy` clamped to [0, 1].
+    pub fn from_sums(count: u32, speed_sum: f64, occupancy: f64) -> DetectorInterval {
+        DetectorInterval {
+            count,
+            mean_speed: if count > 0 {
+                speed_sum / count as f64
+            } else {
+                0.0
+            },
+            occupancy: occupancy.clamp(0.0, 1.0),
+        }
+    }
+}
+
 /// Occupancy at or above which a detector with no vehicle counted reads as a standing queue.
 pub const QUEUE_OCCUPANCY: f64 = 0.5;
 

@@ -210,18 +210,9 @@ impl Simulation for MicroSim {
         let out = self
             .detectors
             .iter()
-            .map(|a| DetectorInterval {
-                count: a.count,
-                mean_speed: if a.count > 0 {
-                    a.speed_sum / a.count as f64
-                } else {
-                    0.0
-                },
-                occupancy: if span > 0.0 {
-                    (a.occupied / span).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                },
+            .map(|a| {
+                let occupancy = if span > 0.0 { a.occupied / span } else { 0.0 };
+                DetectorInterval::from_sums(a.count, a.speed_sum, occupancy)
             })
             .collect();
         self.detectors

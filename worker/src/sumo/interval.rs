@@ -464,15 +464,7 @@ impl Interval {
                 } else {
                     0.0
                 };
-                let i = DetectorInterval {
-                    count: d.count,
-                    mean_speed: if d.count > 0 {
-                        d.speed_sum / d.count as f64
-                    } else {
-                        0.0
-                    },
-                    occupancy: occupancy.clamp(0.0, 1.0),
-                };
+                let i = DetectorInterval::from_sums(d.count, d.speed_sum, occupancy);
                 d.count = 0;
                 d.speed_sum = 0.0;
                 d.occupied_seconds = 0.0;
