@@ -4,7 +4,7 @@
 
 use std::io::{Read, Write};
 use std::net::TcpListener;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Duration;
 
 use common::measures::{detector_reward, speed_score, DetectorInterval, TripSummary};
@@ -15,29 +15,8 @@ use worker::backend::{BackendError, Simulation};
 use worker::sumo::process::tripinfo_args;
 use worker::sumo::{StepMode, SumoBinary, SumoOptions, SumoSim};
 
-fn scenario_dir(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../scenarios")
-        .join(name)
-}
-
-fn network_a() -> Scenario {
-    common::scenario::load(&scenario_dir("network-a")).expect("network-a loads")
-}
-
-/// SUMO's binary, or `None` (with a message) when it is not installed.
-fn sumo_or_skip(test: &str) -> Option<SumoBinary> {
-    match SumoBinary::find() {
-        Ok(p) => Some(p),
-        Err(e) if std::env::var("CI").as_deref() == Ok("true") => {
-            panic!("{test}: SUMO is required when CI=true: {e}")
-        }
-        Err(e) => {
-            eprintln!("skipping {test}: {e}");
-            None
-        }
-    }
-}
+mod support;
+use support::{network_a, scenario_dir, sumo_or_skip};
 
 /// Runs a whole episode, taking detector intervals every episode step and
 /// calling `act` before each step; returns the intervals.

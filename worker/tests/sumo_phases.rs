@@ -3,36 +3,14 @@
 //! readings. Skipped with a message when SUMO is not installed, failing when
 //! `CI=true`.
 
-use std::path::{Path, PathBuf};
-
 use common::measures::LaneAreaStep;
 use common::model::Scenario;
 use worker::backend::Simulation;
 use worker::micro::MicroSim;
-use worker::sumo::{SumoBinary, SumoOptions, SumoSim};
+use worker::sumo::{SumoOptions, SumoSim};
 
-fn scenario_dir(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../scenarios")
-        .join(name)
-}
-
-fn network_a() -> Scenario {
-    common::scenario::load(&scenario_dir("network-a")).expect("network-a loads")
-}
-
-fn sumo_or_skip(test: &str) -> Option<SumoBinary> {
-    match SumoBinary::find() {
-        Ok(p) => Some(p),
-        Err(e) if std::env::var("CI").as_deref() == Ok("true") => {
-            panic!("{test}: SUMO is required when CI=true: {e}")
-        }
-        Err(e) => {
-            eprintln!("skipping {test}: {e}");
-            None
-        }
-    }
-}
+mod support;
+use support::{network_a, sumo_or_skip};
 
 fn tl_index(sc: &Scenario, id: &str) -> usize {
     sc.net
