@@ -350,6 +350,7 @@ fn final_policy(
         layout,
         &settings.ddpg,
         &settings.qlearning,
+        &settings.dqn,
     )
     .expect("the algorithm");
     let ck = store

@@ -222,7 +222,8 @@ mod tests {
         let sc = common::scenario::load(&crate::catalog::resolve("network-a").unwrap()).unwrap();
         let layout = PhaseLayout::from_scenario(&sc);
         let cfg = LearnerConfig::default();
-        let algo = learner::algo::make(cfg.algo, &sc, &layout, &cfg.ddpg, &cfg.qlearning).unwrap();
+        let algo = learner::algo::make(cfg.algo, &sc, &layout, &cfg.ddpg, &cfg.qlearning, &cfg.dqn)
+            .unwrap();
         {
             let store = Store::open(dir.path()).unwrap();
             store

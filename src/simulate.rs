@@ -338,6 +338,10 @@ struct PolicyReport {
 /// scenario's own timings in the baseline simulation, same seed.
 fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) -> Result<()> {
     let trained = crate::trained::load_policy(state_dir, scenario, best)?;
+    // The control mode follows from the trained run.
+    if trained.identity.algo.mode() == common::algo::ControlMode::Phases {
+        return crate::simulate_phases::run(args, scenario);
+    }
     let layout = PhaseLayout::from_scenario(scenario);
     let policy = worker::policy::decode(
         trained.identity.algo.name(),

@@ -4,14 +4,20 @@
 //! simulation, same seed, printing both simulations' trip measures and the
 //! delay change.
 
+use std::path::Path;
+use std::sync::Arc;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 use serde::Serialize;
 
+use common::algo::{Algo, ControlMode};
 use common::model::Scenario;
+use common::phase::PhaseLayout;
 use common::phases::PhaseTiming;
-use worker::phase_episode::PhaseEpisode;
+use worker::phase_episode::{PhaseController, PhaseEpisode};
+use worker::phase_policy::QController;
+use worker::policy::decode;
 
 use worker::backend;
 
@@ -24,6 +30,11 @@ struct PhasesReport {
     backend: &'static str,
     mode: &'static str,
     controller: &'static str,
+    /// A trained run's algorithm and policy version (`policy:DIR`, `policy-best:DIR`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    algo: Option<Algo>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    policy_version: Option<u64>,
     seed: u64,
     decision_interval_s: f64,
     min_green_s: f64,
@@ -76,17 +87,55 @@ fn timing(args: &Args, scenario: &Scenario) -> Result<PhaseTiming> {
     Ok(t)
 }
 
+/// The trained `phases` policy of a run's state directory, as a controller
+/// without exploration, with the run's algorithm and policy version.
+fn trained_controller(
+    scenario: &Scenario,
+    state_dir: &Path,
+    best: bool,
+) -> Result<(Box<dyn PhaseController + Send>, Algo, u64)> {
+    let trained = crate::trained::load_policy(state_dir, scenario, best)?;
+    let algo = trained.identity.algo;
+    if algo.mode() != ControlMode::Phases {
+        bail!(
+            "{}: a trained {algo} run sets phase durations (--mode splits); --mode phases needs a run of {}",
+            state_dir.display(),
+            Algo::ALL
+                .iter()
+                .filter(|a| a.mode() == ControlMode::Phases)
+                .map(|a| a.name())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
+    let layout = PhaseLayout::from_scenario(scenario);
+    let policy = decode(
+        algo.name(),
+        trained.policy_version,
+        &trained.policy_bytes,
+        &layout,
+    )
+    .map_err(|e| anyhow::anyhow!("{}: the trained policy: {e}", state_dir.display()))?;
+    let (_tx, rx) = tokio::sync::watch::channel(Some(Arc::new(policy)));
+    Ok((
+        Box::new(QController::new(rx, false)),
+        algo,
+        trained.policy_version,
+    ))
+}
+
 pub fn run(args: &Args, scenario: &Scenario) -> Result<()> {
-    let name = match &args.controller {
-        Controller::Policy(_) | Controller::PolicyBest(_) => bail!(
-            "--mode phases: --controller {} is a trained splits policy; expected max-pressure, greedy, fixed or random",
-            args.controller.name()
-        ),
-        c => c.name(),
-    };
+    let name = args.controller.name();
     let timing = timing(args, scenario)?;
     let episode = PhaseEpisode::new(scenario, timing)?;
-    let mut controller = worker::phase_control::phase_controller(name)?;
+    let (mut controller, algo, policy_version) = match &args.controller {
+        Controller::Policy(dir) | Controller::PolicyBest(dir) => {
+            let best = matches!(args.controller, Controller::PolicyBest(_));
+            let (c, algo, v) = trained_controller(scenario, dir, best)?;
+            (c, Some(algo), Some(v))
+        }
+        _ => (worker::phase_control::phase_controller(name)?, None, None),
+    };
     let started = Instant::now();
     let mut agent = backend::open(args.backend, scenario, args.seed)?;
     let mut baseline = backend::open(args.backend, scenario, args.seed)?;
@@ -104,6 +153,8 @@ pub fn run(args: &Args, scenario: &Scenario) -> Result<()> {
         backend: args.backend.name(),
         mode: "phases",
         controller: name,
+        algo,
+        policy_version,
         seed: args.seed,
         decision_interval_s: timing.decision_interval,
         min_green_s: timing.min_green,

@@ -27,20 +27,26 @@ pub struct Trained {
 /// Checks that `scenario` is the one the run trained on.
 pub fn check_scenario(id: &RunIdentity, dir: &Path, scenario: &Scenario) -> Result<()> {
     let layout = PhaseLayout::from_scenario(scenario);
+    let dims = learner::algo::dims(id.algo, scenario, &layout);
     if id.scenario != scenario.config.name
-        || id.n_detectors != scenario.detectors.len()
-        || id.n_actions != layout.n_actions()
+        || id.n_detectors != dims.state
+        || id.n_actions != dims.action
     {
+        let (what_state, what_action) = match id.algo.mode() {
+            common::algo::ControlMode::Splits => ("detectors", "controlled phases"),
+            common::algo::ControlMode::Phases => ("values per junction", "actions"),
+        };
         bail!(
-            "{} holds a run on scenario {} ({} detectors, {} controlled phases), \
-             but scenario {} has {} detectors and {} controlled phases",
+            "{} holds a {} run on scenario {} ({} {what_state}, {} {what_action}), \
+             but scenario {} has {} {what_state} and {} {what_action}",
             dir.display(),
+            id.algo,
             id.scenario,
             id.n_detectors,
             id.n_actions,
             scenario.config.name,
-            scenario.detectors.len(),
-            layout.n_actions()
+            dims.state,
+            dims.action
         );
     }
     Ok(())
@@ -99,6 +105,7 @@ pub fn load(dir: &Path, scenario: &Scenario) -> Result<Trained> {
         &layout,
         &config.ddpg,
         &config.qlearning,
+        &config.dqn,
     )?;
     let (mut policy_version, mut learner_steps) = (0, 0);
     if let Some(ck) = store.load_checkpoint()? {

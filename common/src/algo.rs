@@ -22,11 +22,62 @@ pub enum Algo {
     Fixed,
     /// Webster's split from the detectors' counts.
     Webster,
+    /// Double DQN choosing each junction's next green (`phases` mode), one
+    /// network shared by every junction.
+    Dqn,
+}
+
+/// How a run controls its junctions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ControlMode {
+    /// The paper's: every cycle, new durations for the program's phases.
+    Splits,
+    /// Acyclic: every decision interval, each junction picks its next green.
+    Phases,
+}
+
+impl ControlMode {
+    pub const fn name(self) -> &'static str {
+        match self {
+            ControlMode::Splits => "splits",
+            ControlMode::Phases => "phases",
+        }
+    }
+}
+
+impl fmt::Display for ControlMode {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.pad(self.name())
+    }
+}
+
+impl FromStr for ControlMode {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<ControlMode, String> {
+        match s {
+            "splits" => Ok(ControlMode::Splits),
+            "phases" => Ok(ControlMode::Phases),
+            other => Err(format!(
+                "control mode '{other}': expected 'splits' or 'phases'"
+            )),
+        }
+    }
 }
 
 impl Algo {
     /// Every algorithm, in the order lists and experiments show them.
-    pub const ALL: [Algo; 5] = [
+    pub const ALL: [Algo; 6] = [
+        Algo::Ddpg,
+        Algo::QLearning,
+        Algo::Random,
+        Algo::Fixed,
+        Algo::Webster,
+        Algo::Dqn,
+    ];
+
+    /// The paper's comparison: every algorithm of the `splits` mode.
+    pub const SPLITS: [Algo; 5] = [
         Algo::Ddpg,
         Algo::QLearning,
         Algo::Random,
@@ -42,6 +93,15 @@ impl Algo {
             Algo::Random => "random",
             Algo::Fixed => "fixed",
             Algo::Webster => "webster",
+            Algo::Dqn => "dqn",
+        }
+    }
+
+    /// The control mode this algorithm's policies act in.
+    pub const fn mode(self) -> ControlMode {
+        match self {
+            Algo::Dqn => ControlMode::Phases,
+            _ => ControlMode::Splits,
         }
     }
 
@@ -108,11 +168,24 @@ mod tests {
         }
         assert_eq!(
             "sarsa".parse::<Algo>().unwrap_err().to_string(),
-            "sarsa: unknown algorithm, expected one of ddpg, qlearning, random, fixed, webster"
+            "sarsa: unknown algorithm, expected one of ddpg, qlearning, random, fixed, webster, dqn"
         );
         assert!(serde_json::from_str::<Algo>("\"DDPG\"").is_err());
         assert_eq!(format!("{:<6}|", Algo::Fixed), "fixed |");
         let baselines: Vec<Algo> = Algo::ALL.into_iter().filter(|a| a.is_baseline()).collect();
         assert_eq!(baselines, [Algo::Random, Algo::Fixed, Algo::Webster]);
+        let phases: Vec<Algo> = Algo::ALL
+            .into_iter()
+            .filter(|a| a.mode() == ControlMode::Phases)
+            .collect();
+        assert_eq!(phases, [Algo::Dqn]);
+        assert!(Algo::SPLITS.iter().all(|a| a.mode() == ControlMode::Splits));
+        for m in [ControlMode::Splits, ControlMode::Phases] {
+            assert_eq!(m.name().parse::<ControlMode>(), Ok(m));
+        }
+        assert!("acyclic"
+            .parse::<ControlMode>()
+            .unwrap_err()
+            .contains("'splits' or 'phases'"));
     }
 }

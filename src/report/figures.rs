@@ -61,6 +61,7 @@ fn color_of(algo: &str, index: usize) -> RGBColor {
         Ok(Algo::Random) => RGBColor(127, 127, 127),
         Ok(Algo::Fixed) => RGBColor(20, 20, 20),
         Ok(Algo::Webster) => RGBColor(44, 160, 44),
+        Ok(Algo::Dqn) => RGBColor(214, 39, 40),
         Err(_) => {
             const OTHERS: [RGBColor; 5] = [
                 RGBColor(214, 39, 40),

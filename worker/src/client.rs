@@ -15,8 +15,10 @@ use std::time::{Duration, Instant};
 
 use anyhow::{anyhow, bail, Context, Result};
 use common::actor::NoiseConfig;
+use common::algo::ControlMode;
 use common::model::Scenario;
 use common::phase::PhaseLayout;
+use common::phase_features::{max_greens, GREEN_FEATURES};
 use proto::learner_client::LearnerClient;
 use proto::{
     EpisodeReport, JoinRequest, NextEpisodeRequest, RunConfig, SimMeasures, Transition,
@@ -34,7 +36,9 @@ const EPISODE_ATTEMPTS: u32 = 3;
 pub type Client = LearnerClient<InterceptedService<Channel, proto::auth::SendToken>>;
 
 use crate::backend::{self, BackendKind};
-use crate::episode::{run_paired, Step};
+use crate::episode::{run_paired, EpisodeOutcome, Step};
+use crate::phase_episode::{PhaseEpisode, PhaseStep};
+use crate::phase_policy::QController;
 use crate::policy::{decode, LoadedPolicy, PolicyController};
 
 #[derive(Debug, Clone)]
@@ -180,6 +184,7 @@ struct Session {
     client: Client,
     worker_id: u64,
     config: RunConfig,
+    mode: ControlMode,
     scenario: Arc<Scenario>,
     layout: PhaseLayout,
 }
@@ -292,20 +297,43 @@ async fn connect(
     let scenario =
         common::scenario::load(&dir).map_err(|e| anyhow!("scenario from the learner: {e}"))?;
     let layout = PhaseLayout::from_scenario(&scenario);
-    if scenario.detectors.len() != config.n_detectors as usize
-        || layout.n_actions() != config.n_actions as usize
-    {
-        bail!(
-            "scenario from the learner has {} detectors and {} controlled phases, but the run expects {} and {}",
-            scenario.detectors.len(),
-            layout.n_actions(),
-            config.n_detectors,
-            config.n_actions
-        );
+    let mode: ControlMode = if config.mode.is_empty() {
+        ControlMode::Splits
+    } else {
+        config
+            .mode
+            .parse()
+            .map_err(|e: String| anyhow!("run configuration from the learner: {e}"))?
+    };
+    match mode {
+        ControlMode::Splits => {
+            if scenario.detectors.len() != config.n_detectors as usize
+                || layout.n_actions() != config.n_actions as usize
+            {
+                bail!(
+                    "scenario from the learner has {} detectors and {} controlled phases, but the run expects {} and {}",
+                    scenario.detectors.len(),
+                    layout.n_actions(),
+                    config.n_detectors,
+                    config.n_actions
+                );
+            }
+        }
+        ControlMode::Phases => {
+            let width = max_greens(&scenario) * GREEN_FEATURES;
+            if width != config.n_detectors as usize || config.n_actions != 1 {
+                bail!(
+                    "scenario from the learner gives {width} values per junction and 1 action, but the run expects {} and {}",
+                    config.n_detectors,
+                    config.n_actions
+                );
+            }
+        }
     }
     Ok(Session {
         client,
         worker_id: reply.worker_id,
+        mode,
         config,
         scenario: Arc::new(scenario),
         layout,
@@ -383,6 +411,32 @@ async fn episodes(
         let mut attempt = 0u32;
         let (outcome, last_seq, version) = loop {
             attempt += 1;
+            if session.mode == ControlMode::Phases {
+                let attempt_result = run_phases_episode(
+                    session,
+                    outbox.clone(),
+                    policy_rx.clone(),
+                    (seed, explore, episode_id),
+                )
+                .await;
+                match attempt_result {
+                    Ok(done) => break done,
+                    Err(e) if attempt < EPISODE_ATTEMPTS => {
+                        tracing::warn!(
+                            episode = episode_id,
+                            attempt,
+                            error = %format!("{e:#}"),
+                            "episode failed; running it again"
+                        );
+                        continue;
+                    }
+                    Err(e) => {
+                        return Err(
+                            e.context(format!("episode {episode_id} failed {attempt} times"))
+                        )
+                    }
+                }
+            }
             let scenario = session.scenario.clone();
             let layout = session.layout.clone();
             let backend_name = session.config.backend.clone();
@@ -489,6 +543,81 @@ async fn episodes(
             Err(s) => bail!("ReportEpisode: {}", s.message()),
         }
     }
+}
+
+/// One `phases` episode of a learning run on a blocking thread: the
+/// junctions choose greens with the newest policy ([`QController`]), and
+/// every junction's decision is one transition (its green rows, the green
+/// shown next, its reward, its rows at the interval's end).
+async fn run_phases_episode(
+    session: &Session,
+    ob: Arc<Outbox>,
+    policy_rx: watch::Receiver<Option<Arc<LoadedPolicy>>>,
+    (seed, explore, episode_id): (u64, bool, u64),
+) -> Result<(EpisodeOutcome, u64, u64)> {
+    let scenario = session.scenario.clone();
+    let backend_name = session.config.backend.clone();
+    let worker_id = session.worker_id;
+    let batch_n = session.config.batch_transitions.max(1) as usize;
+    tokio::task::spawn_blocking(move || -> Result<_> {
+        let kind: BackendKind = backend_name.parse()?;
+        let episode = PhaseEpisode::new(&scenario, scenario.config.phase_timing())?;
+        let mut agent = backend::open(kind, &scenario, seed)?;
+        let mut baseline = backend::open(kind, &scenario, seed)?;
+        let mut controller = QController::new(policy_rx, explore);
+        let version = controller.version();
+        let mut pending: Vec<Transition> = Vec::with_capacity(batch_n);
+        let (mut pending_version, mut last_seq, mut newest) = (0u64, 0u64, 0u64);
+        let flush = |pending: &mut Vec<Transition>, version: u64, last_seq: &mut u64| {
+            if !pending.is_empty() {
+                *last_seq = ob.push_blocking(TransitionBatch {
+                    worker_id,
+                    episode_id,
+                    policy_version: version,
+                    batch_seq: 0,
+                    transitions: std::mem::take(pending),
+                });
+            }
+        };
+        let outcome = episode.run(
+            agent.as_mut(),
+            baseline.as_mut(),
+            &mut controller,
+            seed,
+            &mut |s: PhaseStep| {
+                let v = version.load(std::sync::atomic::Ordering::Relaxed);
+                if v != pending_version {
+                    flush(&mut pending, pending_version, &mut last_seq);
+                    pending_version = v;
+                }
+                newest = newest.max(v);
+                for (k, features) in s.features.into_iter().enumerate() {
+                    pending.push(Transition {
+                        state: features,
+                        action: vec![s.greens[k] as f32],
+                        reward: vec![s.rewards[k]],
+                        next_state: s.next_features[k].clone(),
+                        done: s.done,
+                        step: s.index,
+                        baseline_state: Vec::new(),
+                        baseline_next_state: Vec::new(),
+                    });
+                }
+                if pending.len() >= batch_n || s.done {
+                    flush(&mut pending, pending_version, &mut last_seq);
+                }
+            },
+        )?;
+        flush(&mut pending, pending_version, &mut last_seq);
+        let outcome = EpisodeOutcome {
+            agent: outcome.agent,
+            baseline: outcome.baseline,
+            avg_reward: outcome.avg_reward,
+            steps: outcome.decisions,
+        };
+        Ok((outcome, last_seq, newest))
+    })
+    .await?
 }
 
 async fn watch_policy(

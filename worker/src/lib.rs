@@ -10,5 +10,6 @@ pub mod episode;
 pub mod micro;
 pub mod phase_control;
 pub mod phase_episode;
+pub mod phase_policy;
 pub mod policy;
 pub mod sumo;

@@ -28,6 +28,7 @@ use std::collections::HashMap;
 use common::classic::{JunctionReadings, LaneReading};
 use common::measures::{LaneAreaStep, TripSummary};
 use common::model::{LaneAreaDetector, LaneSide, Scenario};
+use common::phase_features::{green_rows, max_greens, padded, JunctionState};
 use common::phases::{PhaseTiming, ProgramPhases};
 
 use crate::backend::{BackendError, Simulation};
@@ -52,6 +53,10 @@ pub struct JunctionView<'a> {
     pub allowed: &'a [bool],
     /// The junction's observation vector ([`observation`]).
     pub observation: &'a [f32],
+    /// The junction's green rows for a learner
+    /// (`common::phase_features::green_rows`, padded to the scenario's most
+    /// greens).
+    pub features: &'a [f32],
 }
 
 /// Picks greens for the agent simulation.
@@ -84,6 +89,13 @@ pub struct PhaseStep {
     pub rewards: Vec<f32>,
     /// Per junction, its observation at the interval's end.
     pub next_observations: Vec<Vec<f32>>,
+    /// Per junction, its green rows at the decision ([`JunctionView::features`]).
+    pub features: Vec<Vec<f32>>,
+    /// Per junction, the green it showed (or switched to) after the
+    /// decision: the applied choice, else the green shown.
+    pub greens: Vec<usize>,
+    /// Per junction, its green rows at the interval's end.
+    pub next_features: Vec<Vec<f32>>,
     pub done: bool,
 }
 
@@ -240,6 +252,8 @@ fn observation(
 /// with at least one green phase, and the timing.
 pub struct PhaseEpisode {
     junctions: Vec<Junction>,
+    /// Rows of a junction's block of green rows.
+    max_greens: usize,
     timing: PhaseTiming,
     /// The scenario's end, in s.
     end: f64,
@@ -261,6 +275,7 @@ impl PhaseEpisode {
             .filter(|j| !j.program.greens.is_empty())
             .collect();
         Ok(PhaseEpisode {
+            max_greens: max_greens(scenario),
             junctions,
             timing,
             end: scenario.config.end,
@@ -315,6 +330,44 @@ impl PhaseEpisode {
             .collect()
     }
 
+    /// Each junction's readings, allowed greens and green rows, for what
+    /// it shows (`shown`) with its detectors' last step `steps`.
+    fn decision_inputs(
+        &self,
+        steps: &[LaneAreaStep],
+        shown: &[Shown],
+    ) -> (Vec<JunctionReadings>, Vec<Vec<bool>>, Vec<Vec<f32>>) {
+        let readings: Vec<JunctionReadings> =
+            self.junctions.iter().map(|j| j.readings(steps)).collect();
+        let allowed: Vec<Vec<bool>> = self
+            .junctions
+            .iter()
+            .zip(shown)
+            .map(|(j, &(g, e, _))| self.timing.allowed(g, e, j.program.greens.len()))
+            .collect();
+        let features = self
+            .junctions
+            .iter()
+            .enumerate()
+            .map(|(k, j)| {
+                let (green, elapsed, switching) = shown[k];
+                padded(
+                    green_rows(&JunctionState {
+                        program: &j.program,
+                        readings: &readings[k],
+                        green,
+                        elapsed,
+                        switching,
+                        allowed: &allowed[k],
+                        max_green: self.timing.max_green,
+                    }),
+                    self.max_greens,
+                )
+            })
+            .collect();
+        (readings, allowed, features)
+    }
+
     /// Runs the paired episode from the simulations' current time (the
     /// scenario's begin) to the end. `agent` and `baseline` must be fresh
     /// simulations of the same scenario and seed.
@@ -335,19 +388,9 @@ impl PhaseEpisode {
         baseline.lane_area_steps()?;
         let mut shown = self.shown(agent, &targets)?;
         let mut obs = self.observations(&a_steps, &shown);
+        let (mut readings, mut allowed, mut features) = self.decision_inputs(&a_steps, &shown);
         let (mut index, mut switches, mut reward_sum) = (0u32, 0u64, 0.0f64);
         while !agent.finished() {
-            let readings: Vec<JunctionReadings> = self
-                .junctions
-                .iter()
-                .map(|j| j.readings(&a_steps))
-                .collect();
-            let allowed: Vec<Vec<bool>> = self
-                .junctions
-                .iter()
-                .zip(&shown)
-                .map(|(j, &(g, e, _))| self.timing.allowed(g, e, j.program.greens.len()))
-                .collect();
             let views: Vec<JunctionView<'_>> = (0..n)
                 .map(|k| JunctionView {
                     id: &self.junctions[k].id,
@@ -358,6 +401,7 @@ impl PhaseEpisode {
                     readings: &readings[k],
                     allowed: &allowed[k],
                     observation: &obs[k],
+                    features: &features[k],
                 })
                 .collect();
             let wanted = controller.decide(&views);
@@ -368,6 +412,7 @@ impl PhaseEpisode {
                 )));
             }
             let mut applied = vec![None; n];
+            let mut greens = Vec::with_capacity(n);
             for (k, j) in self.junctions.iter().enumerate() {
                 let n_greens = j.program.greens.len();
                 let (green, elapsed, _) = shown[k];
@@ -394,6 +439,7 @@ impl PhaseEpisode {
                     targets[k] = Some(g);
                 }
                 applied[k] = choice;
+                greens.push(choice.unwrap_or(green));
             }
             let time = agent.time();
             let until = (time + interval).min(self.end);
@@ -416,6 +462,7 @@ impl PhaseEpisode {
             reward_sum += rewards.iter().map(|r| f64::from(*r)).sum::<f64>();
             shown = self.shown(agent, &targets)?;
             let next_obs = self.observations(&a_steps, &shown);
+            let next_inputs = self.decision_inputs(&a_steps, &shown);
             if read_at < until {
                 agent.advance_to(until)?;
                 baseline.advance_to(until)?;
@@ -428,8 +475,12 @@ impl PhaseEpisode {
                 applied,
                 rewards,
                 next_observations: next_obs,
+                features: std::mem::replace(&mut features, next_inputs.2.clone()),
+                greens,
+                next_features: next_inputs.2,
                 done: agent.finished(),
             });
+            (readings, allowed) = (next_inputs.0, next_inputs.1);
             index += 1;
         }
         Ok(PhaseOutcome {

@@ -17,6 +17,7 @@ use common::phase::PhaseLayout;
 use common::policies::{
     q_greedy, q_state_key, webster_weights, BaselinePolicy, QTables, WebsterPlan, Q_RATIOS,
 };
+use common::qnet::QPolicy;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use tokio::sync::watch;
@@ -32,6 +33,8 @@ pub enum PolicyModel {
     QTables(QTables),
     /// A non-learning controller.
     Baseline(BaselinePolicy),
+    /// DQN's network of the `phases` mode (run by `crate::phase_policy`).
+    Q(QPolicy),
 }
 
 #[derive(Debug, Clone)]
@@ -68,6 +71,7 @@ pub fn decode(
             }
             PolicyModel::QTables(t)
         }
+        Algo::Dqn => PolicyModel::Q(QPolicy::from_bytes(bytes)?),
         Algo::Random | Algo::Fixed | Algo::Webster => {
             let p: BaselinePolicy = serde_json::from_slice(bytes)
                 .map_err(|e| format!("policy for algorithm '{algo}': {e}"))?;
@@ -237,7 +241,11 @@ impl Controller for PolicyController {
                 let (v, d) = self.q_action(t, input);
                 (v, Some(d))
             }
-            PolicyModel::Baseline(BaselinePolicy::Fixed) => return unchanged(p.version),
+            // A `phases` policy chooses greens, not splits: the episode of
+            // a dqn run is a `PhaseEpisode`, never this one.
+            PolicyModel::Baseline(BaselinePolicy::Fixed) | PolicyModel::Q(_) => {
+                return unchanged(p.version)
+            }
             PolicyModel::Baseline(BaselinePolicy::Random) => {
                 let factors: Vec<f64> = (0..n).map(|_| self.rng.gen::<f64>()).collect();
                 let (v, d) = self.adjusted(&factors);

@@ -100,7 +100,7 @@ impl Baseline {
             Algo::Random => BaselinePolicy::Random,
             Algo::Fixed => BaselinePolicy::Fixed,
             Algo::Webster => BaselinePolicy::Webster(webster_plan(scenario, layout)),
-            Algo::Ddpg | Algo::QLearning => {
+            Algo::Ddpg | Algo::QLearning | Algo::Dqn => {
                 bail!("'{algo}' is not a baseline; expected random, fixed or webster")
             }
         };

@@ -8,6 +8,7 @@ pub mod autograd;
 pub mod baselines;
 pub mod config;
 pub mod ddpg;
+pub mod dqn;
 pub mod gamma;
 pub mod nets;
 pub mod qlearning;
@@ -23,8 +24,10 @@ pub use common::algo::{Algo, UnknownAlgo};
 use self::baselines::Baseline;
 use self::config::DdpgConfig;
 use self::ddpg::Ddpg;
+use self::dqn::{Dqn, DqnConfig};
 use self::qlearning::{QLearning, QLearningConfig};
-use self::replay::{Batch, Transition};
+use self::replay::{Batch, Dims, Transition};
+use common::algo::ControlMode;
 
 /// A transition as ingested, with what only some algorithms need beside
 /// it: the baseline simulation's speed scores at the step's start and end
@@ -78,19 +81,30 @@ pub trait Algorithm: Send {
     fn set_episodes_completed(&mut self, _episodes: u64) {}
 }
 
+/// The widths of `algo`'s transitions on `scenario`: per detector and
+/// controlled phase in `splits` mode, one junction's green rows in `phases`.
+pub fn dims(algo: Algo, scenario: &Scenario, layout: &PhaseLayout) -> Dims {
+    match algo.mode() {
+        ControlMode::Splits => Dims::per_detector(scenario.detectors.len(), layout.n_actions()),
+        ControlMode::Phases => dqn::phase_dims(scenario),
+    }
+}
+
 /// A fresh `algo` for a scenario and its phase layout; the learning ones
-/// take their settings from `ddpg` and `qlearning`.
+/// take their settings from `ddpg`, `qlearning` and `dqn`.
 pub fn make(
     algo: Algo,
     scenario: &Scenario,
     layout: &PhaseLayout,
     ddpg: &DdpgConfig,
     qlearning: &QLearningConfig,
+    dqn: &DqnConfig,
 ) -> Result<Box<dyn Algorithm>> {
     let n_det = scenario.detectors.len();
     Ok(match algo {
         Algo::Ddpg => Box::new(Ddpg::new(n_det, layout, ddpg)?),
         Algo::QLearning => Box::new(QLearning::new(scenario, layout, qlearning)?),
+        Algo::Dqn => Box::new(Dqn::new(scenario, dqn)?),
         Algo::Random | Algo::Fixed | Algo::Webster => {
             Box::new(Baseline::new(algo, scenario, layout)?)
         }

@@ -8,6 +8,7 @@ use anyhow::{Context, Result};
 use serde::{Deserialize, Serialize};
 
 use crate::algo::config::DdpgConfig;
+use crate::algo::dqn::DqnConfig;
 use crate::algo::qlearning::QLearningConfig;
 use crate::algo::Algo;
 
@@ -60,6 +61,8 @@ pub struct LearnerConfig {
     pub ddpg: DdpgConfig,
     /// Settings of `--algo qlearning` (its discount factor is `ddpg.gamma`'s schedule).
     pub qlearning: QLearningConfig,
+    /// Settings of `--algo dqn` (its discount factor is `ddpg.gamma`'s schedule).
+    pub dqn: DqnConfig,
 }
 
 impl Default for LearnerConfig {
@@ -84,6 +87,7 @@ impl Default for LearnerConfig {
             tls_key: None,
             ddpg: DdpgConfig::default(),
             qlearning: QLearningConfig::default(),
+            dqn: DqnConfig::default(),
         }
     }
 }
@@ -100,6 +104,9 @@ impl LearnerConfig {
         cfg.qlearning
             .validate()
             .map_err(|(k, m)| anyhow::anyhow!("{}: key 'qlearning.{k}': {m}", path.display()))?;
+        cfg.dqn
+            .validate()
+            .map_err(|(k, m)| anyhow::anyhow!("{}: key 'dqn.{k}': {m}", path.display()))?;
         Ok(cfg)
     }
 }

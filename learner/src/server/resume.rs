@@ -7,6 +7,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
+use common::algo::ControlMode;
 use common::model::Scenario;
 use common::phase::PhaseLayout;
 use tokio::sync::watch;
@@ -30,13 +31,21 @@ pub(super) fn resume(
     shutdown: watch::Sender<bool>,
 ) -> Result<(Arc<Shared>, Box<dyn Algorithm>)> {
     let layout = PhaseLayout::from_scenario(scenario);
-    let n_det = scenario.detectors.len();
-    let n_act = layout.n_actions();
-    if n_det == 0 || n_act == 0 {
-        bail!(
-            "scenario {} has {n_det} detectors and {n_act} controlled phases; training needs at least one of each",
-            scenario.config.name
-        );
+    let mode = cfg.algo.mode();
+    let dims = algo::dims(cfg.algo, scenario, &layout);
+    match mode {
+        ControlMode::Splits if dims.state == 0 || dims.action == 0 => bail!(
+            "scenario {} has {} detectors and {} controlled phases; training needs at least one of each",
+            scenario.config.name,
+            dims.state,
+            dims.action
+        ),
+        ControlMode::Phases if dims.state == 0 => bail!(
+            "scenario {}: no controlled junction has a green phase; --algo {} chooses greens",
+            scenario.config.name,
+            cfg.algo
+        ),
+        _ => {}
     }
     let files = scenario_files(scenario)?;
 
@@ -44,15 +53,22 @@ pub(super) fn resume(
     store.check_identity(&RunIdentity {
         scenario: scenario.config.name.clone(),
         algo: cfg.algo,
-        n_detectors: n_det,
-        n_actions: n_act,
+        n_detectors: dims.state,
+        n_actions: dims.action,
     })?;
-    let mut algo = algo::make(cfg.algo, scenario, &layout, &cfg.ddpg, &cfg.qlearning)?;
+    let mut algo = algo::make(
+        cfg.algo,
+        scenario,
+        &layout,
+        &cfg.ddpg,
+        &cfg.qlearning,
+        &cfg.dqn,
+    )?;
     // Read back by `greenwave simulate --controller policy:DIR` and `greenwave export`,
     // which rebuild the algorithm with the widths it was trained with.
     store.save_learner_config(cfg)?;
     let (mut state, episode_log) = restore_state(&store, algo.as_mut())?;
-    let mut replay = ReplayBuffer::new(n_det, n_act, cfg.ddpg.replay_capacity);
+    let mut replay = ReplayBuffer::with_dims(dims, cfg.ddpg.replay_capacity);
     for t in store.load_transitions(cfg.ddpg.replay_capacity)? {
         replay
             .push(&t)
@@ -83,8 +99,8 @@ pub(super) fn resume(
             algo: cfg.algo,
             scenario: scenario.config.name.clone(),
             backend: cfg.backend.clone(),
-            n_detectors: n_det,
-            n_actions: n_act,
+            mode,
+            dims,
             batch_transitions: cfg.batch_transitions,
             noise: serde_json::to_string(&cfg.ddpg.noise)?,
             noise_scale: f64::from(cfg.ddpg.noise.scale),

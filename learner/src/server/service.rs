@@ -91,7 +91,7 @@ impl LearnerService {
     /// Validates and stores one batch; returns the acknowledgement.
     fn ingest(&self, batch: TransitionBatch) -> Result<PushAck, Status> {
         let s = &self.shared;
-        let (n_det, n_act) = (s.run.n_detectors, s.run.n_actions);
+        let (dims, n_det) = (s.run.dims, s.run.dims.state);
         {
             let mut st = s.lock();
             let w = st.touch(batch.worker_id)?;
@@ -127,7 +127,7 @@ impl LearnerService {
                 next_state: t.next_state,
                 done: t.done,
             };
-            if let Err(e) = t.validate(n_det, n_act) {
+            if let Err(e) = t.validate_dims(&dims) {
                 let mut st = s.lock();
                 st.transitions_rejected += (i + 1) as u64;
                 st.requests_rejected += 1;
@@ -240,8 +240,9 @@ impl Learner for LearnerService {
                 algo: s.run.algo.to_string(),
                 scenario: s.run.scenario.clone(),
                 backend: s.run.backend.clone(),
-                n_detectors: s.run.n_detectors as u32,
-                n_actions: s.run.n_actions as u32,
+                n_detectors: s.run.dims.state as u32,
+                n_actions: s.run.dims.action as u32,
+                mode: s.run.mode.name().to_string(),
                 batch_transitions: s.run.batch_transitions,
                 noise: s.run.noise.clone(),
                 noise_scale: s.run.noise_scale,

@@ -8,7 +8,9 @@ use std::time::Instant;
 
 use tokio::sync::watch;
 
-use crate::algo::replay::ReplayBuffer;
+use common::algo::ControlMode;
+
+use crate::algo::replay::{Dims, ReplayBuffer};
 use crate::algo::{Algo, Observation};
 use crate::server::episode_log::EpisodeLog;
 use crate::server::scheduler::Schedule;
@@ -29,8 +31,10 @@ pub struct RunInfo {
     pub algo: Algo,
     pub scenario: String,
     pub backend: String,
-    pub n_detectors: usize,
-    pub n_actions: usize,
+    /// How the run's policies control the junctions.
+    pub mode: ControlMode,
+    /// The widths of the run's transitions.
+    pub dims: Dims,
     pub batch_transitions: u32,
     pub noise: String,
     pub noise_scale: f64,

@@ -1,0 +1,65 @@
+//! The `phases` controller of a learning run: every junction picks its next
+//! green with the newest published DQN network (`common::qnet`), from its
+//! block of green rows, ε-greedily on explore episodes. Like the `splits`
+//! controller it reads the policy from a watch channel and never waits on
+//! the network; before the first policy arrives the junctions run their own
+//! programs.
+
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use tokio::sync::watch;
+
+use crate::phase_episode::{JunctionView, PhaseController};
+use crate::policy::{LoadedPolicy, PolicyModel};
+
+pub struct QController {
+    policy: watch::Receiver<Option<Arc<LoadedPolicy>>>,
+    explore: bool,
+    /// Seeded per episode, so exploration is reproducible from the seed.
+    rng: ChaCha8Rng,
+    /// The policy version of the latest decision (0: none yet), shared with
+    /// whoever labels the transitions.
+    version: Arc<AtomicU64>,
+}
+
+impl QController {
+    pub fn new(policy: watch::Receiver<Option<Arc<LoadedPolicy>>>, explore: bool) -> QController {
+        QController {
+            policy,
+            explore,
+            rng: ChaCha8Rng::seed_from_u64(0),
+            version: Arc::new(AtomicU64::new(0)),
+        }
+    }
+
+    /// The version of the policy the latest decision used.
+    pub fn version(&self) -> Arc<AtomicU64> {
+        self.version.clone()
+    }
+}
+
+impl PhaseController for QController {
+    fn begin_episode(&mut self, seed: u64) {
+        self.rng = ChaCha8Rng::seed_from_u64(seed ^ 0x6471_6e00);
+    }
+
+    fn decide(&mut self, junctions: &[JunctionView<'_>]) -> Vec<Option<usize>> {
+        let current = self.policy.borrow().clone();
+        let Some(p) = current else {
+            return vec![None; junctions.len()];
+        };
+        self.version.store(p.version, Ordering::Relaxed);
+        let PolicyModel::Q(q) = &p.model else {
+            // Only a dqn run's policies reach this controller (decode checks
+            // the algorithm); anything else keeps the own programs.
+            return vec![None; junctions.len()];
+        };
+        junctions
+            .iter()
+            .map(|j| q.choose(j.features, self.explore, &mut self.rng))
+            .collect()
+    }
+}
