@@ -43,7 +43,8 @@ fn train(
         cmd.arg("--config").arg(c);
     }
     let out = cmd
-        .args(["--scenario", scenario, "--workers", &workers.to_string()])
+        .args(["--scenario", scenario, "--algo", "ddpg"])
+        .args(["--workers", &workers.to_string()])
         .args(["--episodes", &episodes.to_string(), "--json", "--state-dir"])
         .arg(dir)
         .output()

@@ -22,7 +22,7 @@ pub struct Args {
     #[arg(long)]
     pub scenario: String,
     /// Algorithms to compare, comma-separated.
-    // The default is every algorithm (`Algo::ALL`, checked by a test).
+    // The default is every `splits` algorithm (`Algo::SPLITS`, checked by a test).
     #[arg(
         long,
         value_delimiter = ',',
@@ -309,7 +309,7 @@ mod tests {
     }
 
     /// `--algos`' default is written out for the help text; it must stay
-    /// every algorithm there is.
+    /// every algorithm of the paper's (`splits`) comparison.
     #[test]
     fn the_default_compares_every_algorithm() {
         #[derive(clap::Parser)]
@@ -320,6 +320,6 @@ mod tests {
         let cli =
             <Cli as clap::Parser>::try_parse_from(["greenwave", "--scenario", "a", "--out", "o"])
                 .unwrap();
-        assert_eq!(check(&cli.args).unwrap(), Algo::ALL);
+        assert_eq!(check(&cli.args).unwrap(), Algo::SPLITS);
     }
 }

@@ -20,7 +20,9 @@ pub struct RunFlags {
     /// Built-in name, cached name (resco/cologne8) or folder.
     #[arg(long)]
     pub scenario: String,
-    /// Algorithm: ddpg, qlearning, random, fixed or webster.
+    /// Algorithm: ddpg (the paper's), qlearning, random, fixed, webster
+    /// (all `splits` mode) or dqn (`phases` mode). `train` defaults to dqn,
+    /// `learner` to ddpg.
     #[arg(long)]
     pub algo: Option<String>,
     /// Simulation backend the workers run: micro or sumo.

@@ -27,10 +27,14 @@ pub struct Args {
     pub json: bool,
 }
 
-/// Default episode budget of `train`: under a minute on a laptop, and long
-/// enough for DDPG on network-a to settle near the best constant split
-/// (−19.4 % delay over eight seeds at 300 episodes, about −15 % at 100).
+/// Default episode budget of `train`: a few minutes on a laptop even on
+/// resco/cologne8 with dqn, and long enough for DDPG on network-a to settle
+/// near the best constant split (−19.4 % delay over eight seeds at 300
+/// episodes, about −15 % at 100).
 pub const DEFAULT_EPISODES: u64 = 300;
+
+/// Default algorithm of `train` (without --algo or --config).
+pub const DEFAULT_ALGO: common::algo::Algo = common::algo::Algo::Dqn;
 
 /// A child process that is killed when dropped, so that an error or a
 /// Ctrl-C in `train` never leaves a learner or worker behind.
@@ -71,6 +75,15 @@ impl Drop for Owned {
     }
 }
 
+/// Whether the learner TOML file at `path` sets `algo` itself.
+fn config_names_algo(path: Option<&Path>) -> Result<bool> {
+    let Some(p) = path else { return Ok(false) };
+    let text = std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?;
+    let table: toml::Table =
+        toml::from_str(&text).map_err(|e| anyhow::anyhow!("{}: {e}", p.display()))?;
+    Ok(table.contains_key("algo"))
+}
+
 fn log_file(dir: &Path, name: &str) -> Result<std::fs::File> {
     std::fs::create_dir_all(dir)?;
     let p = dir.join(format!("{name}.log"));
@@ -87,6 +100,11 @@ pub fn run(mut args: Args) -> Result<()> {
     }
     if args.run.episodes.is_none() && args.run.config.is_none() {
         args.run.episodes = Some(DEFAULT_EPISODES);
+    }
+    // The main job's default is the controller that cuts delay on real
+    // cities (acyclic phase selection); the paper's DDPG is `--algo ddpg`.
+    if args.run.algo.is_none() && !config_names_algo(args.run.config.as_deref())? {
+        args.run.algo = Some(DEFAULT_ALGO.name().to_string());
     }
     let cfg = args.run.config()?;
     let state_dir = args.state_dir.clone().unwrap_or_else(|| {

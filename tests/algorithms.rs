@@ -94,7 +94,7 @@ fn export(state: &Path, out: &Path, extra: &[&str]) -> serde_json::Value {
 #[test]
 fn every_algorithm_trains_through_learner_and_workers() {
     let dir = tempfile::tempdir().unwrap();
-    for algo in Algo::ALL.into_iter().filter(|a| *a != Algo::Ddpg) {
+    for algo in Algo::SPLITS.into_iter().filter(|a| *a != Algo::Ddpg) {
         let state = dir.path().join(algo.name());
         let s = train(algo, &state, 6);
         assert_eq!(s["algo"], algo.name());
@@ -135,6 +135,69 @@ fn every_algorithm_trains_through_learner_and_workers() {
             assert_eq!(a["avg_reward"], 0.0);
         }
     }
+}
+
+/// The `phases` learner through real learner and worker processes: every
+/// junction's decision arrives as one transition, the network learns and is
+/// published, and the trained run replays in `phases` mode, deterministically.
+#[test]
+fn dqn_trains_through_learner_and_workers_and_replays_in_phases_mode() {
+    let dir = tempfile::tempdir().unwrap();
+    let state = dir.path().join("dqn");
+    let s = train(Algo::Dqn, &state, 12);
+    assert_eq!(s["algo"], "dqn");
+    assert_eq!(s["finished"], true, "{s}");
+    assert_eq!(u(&s, "episodes_completed"), 12, "{s}");
+    // network-a: one junction, 3,700 s at a decision every 10 s.
+    assert_eq!(u(&s, "transitions_received"), 12 * 370, "{s}");
+    assert_eq!(u(&s, "transitions_rejected"), 0, "{s}");
+    assert!(u(&s, "learner_steps") > 100, "{s}");
+    assert!(u(&s, "policy_version") > 2, "{s}");
+    let a = simulate_policy(&state, 1_000_000);
+    let b = simulate_policy(&state, 1_000_000);
+    assert_eq!(a["mode"], "phases", "{a}");
+    assert_eq!(a["algo"], "dqn", "{a}");
+    assert_eq!(a["decisions"], 370, "{a}");
+    assert_eq!(a["agent"], b["agent"]);
+    assert_ne!(a["agent"], a["baseline"], "the network chose greens: {a}");
+    // A splits-only tool refuses the run with a reason.
+    let run = Command::new(exe())
+        .args(["export", "--state-dir"])
+        .arg(&state)
+        .arg("--out")
+        .arg(dir.path().join("x.safetensors"))
+        .output()
+        .unwrap();
+    assert!(!run.status.success());
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(err.contains("dqn run"), "{err}");
+}
+
+/// `greenwave train` without --algo (or a config naming one) trains the
+/// `phases` learner; a config that names its algorithm keeps it.
+#[test]
+fn train_defaults_to_dqn_unless_told() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |extra: &[&str], name: &str| -> serde_json::Value {
+        let out = Command::new(exe())
+            .args(["train", "--scenario", "network-a", "--workers", "1"])
+            .args(["--episodes", "1", "--json", "--state-dir"])
+            .arg(dir.path().join(name))
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    assert_eq!(run(&[], "default")["algo"], "dqn");
+    let cfg = dir.path().join("fixed.toml");
+    std::fs::write(&cfg, "algo = \"fixed\"\n").unwrap();
+    let c = cfg.to_str().unwrap();
+    assert_eq!(run(&["--config", c], "named")["algo"], "fixed");
 }
 
 #[test]
