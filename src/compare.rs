@@ -60,7 +60,7 @@ pub(crate) const TARGETS: [Target; 3] = [
 ];
 
 /// Scalar measures shown in the readable table, in this order.
-const TABLE_FIELDS: [&str; 9] = [
+const TABLE_FIELDS: [&str; 10] = [
     "vehicles_inserted",
     "vehicles_arrived",
     "vehicles_unfinished",
@@ -68,6 +68,7 @@ const TABLE_FIELDS: [&str; 9] = [
     "mean_travel_time_s",
     "mean_delay_s",
     "vehicle_steps",
+    "teleports",
     "sim_seconds",
     "wall_seconds",
 ];

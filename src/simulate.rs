@@ -152,6 +152,9 @@ pub(crate) struct Report {
     mean_travel_time_s: f64,
     mean_delay_s: f64,
     vehicle_steps: u64,
+    /// Vehicles teleported for standing longer than the time-to-teleport
+    /// (SUMO's "Teleports: N"); null where the backend cannot tell.
+    teleports: Option<u64>,
     detectors: Vec<DetectorTotal>,
 }
 
@@ -219,6 +222,7 @@ pub(crate) fn run_once(
     // gives its clock, which starts at `begin`).
     let sim_seconds = sim.time() - scenario.config.begin;
     let summary = sim.summary()?;
+    let teleports = sim.teleports();
     let wall = started.elapsed().as_secs_f64();
     drop(sim);
 
@@ -237,6 +241,7 @@ pub(crate) fn run_once(
         mean_travel_time_s: summary.mean_travel_time_s,
         mean_delay_s: summary.mean_delay_s,
         vehicle_steps: summary.vehicle_steps,
+        teleports,
         detectors: scenario
             .detectors
             .iter()
@@ -277,6 +282,9 @@ fn print_readable(r: &Report) -> std::io::Result<()> {
         r.vehicle_steps,
         r.vehicle_steps as f64 / r.wall_seconds.max(1e-9)
     )?;
+    if let Some(n) = r.teleports {
+        writeln!(out, "  teleports: {n} (vehicles that stood too long)")?;
+    }
     if !r.detectors.is_empty() {
         writeln!(out, "  detectors (count, mean speed m/s):")?;
         for d in &r.detectors {

@@ -7,9 +7,7 @@ use serde_json::{json, Value};
 use common::model::Scenario;
 use worker::sumo::SumoOptions;
 
-/// SUMO's own `--time-to-teleport` when nothing sets it: a vehicle that has
-/// stood this long is moved ahead along its route.
-pub const SUMO_DEFAULT_TIME_TO_TELEPORT: f64 = 300.0;
+pub use common::model::SUMO_DEFAULT_TIME_TO_TELEPORT;
 
 /// The options SUMO runs `scenario` with, as `compare` reports them.
 pub fn describe(scenario: &Scenario) -> Value {
@@ -33,7 +31,7 @@ pub fn summary_line(options: &Value) -> String {
     let teleport = options["time_to_teleport_s"].as_f64().unwrap_or(f64::NAN);
     format!(
         "SUMO options: time-to-teleport {} ({}), step length {} s, begin {} s, end {} s",
-        if teleport < 0.0 {
+        if teleport <= 0.0 {
             "off".to_string()
         } else {
             format!("{} s", format_seconds(teleport))

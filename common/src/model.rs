@@ -386,8 +386,9 @@ pub struct ScenarioConfig {
     pub route_files: Vec<String>,
     /// Additional files with detectors (found when empty; generated when none exist).
     pub additional_files: Vec<String>,
-    /// SUMO's `--time-to-teleport` in s (negative: never); none leaves SUMO's
-    /// default. The built-in engine never teleports.
+    /// SUMO's `--time-to-teleport` in s (0 or negative: never); none leaves
+    /// SUMO's default, [`SUMO_DEFAULT_TIME_TO_TELEPORT`]. The built-in
+    /// engine follows the same rule ([`ScenarioConfig::teleport_after`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub time_to_teleport: Option<f64>,
     /// The `phases` mode's timing, in s; `None` keeps
@@ -397,7 +398,22 @@ pub struct ScenarioConfig {
     pub max_green: Option<f64>,
 }
 
+/// SUMO's own `--time-to-teleport` when nothing sets it: a vehicle that has
+/// stood this long at the front of its lane is moved ahead along its route.
+pub const SUMO_DEFAULT_TIME_TO_TELEPORT: f64 = 300.0;
+
 impl ScenarioConfig {
+    /// After how many seconds of standing at the front of its lane a vehicle
+    /// is teleported, as SUMO runs the scenario: `time_to_teleport` when
+    /// given, else SUMO's default; `None` when that is 0 or negative (SUMO's
+    /// way of turning teleporting off).
+    pub fn teleport_after(&self) -> Option<f64> {
+        let t = self
+            .time_to_teleport
+            .unwrap_or(SUMO_DEFAULT_TIME_TO_TELEPORT);
+        (t > 0.0).then_some(t)
+    }
+
     /// The `phases` mode's timing: the settings given, defaults for the rest.
     pub fn phase_timing(&self) -> crate::phases::PhaseTiming {
         let d = crate::phases::PhaseTiming::default();

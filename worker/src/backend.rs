@@ -26,6 +26,12 @@ pub trait Simulation {
     fn set_phase_durations(&mut self, tl: usize, durations: &[f64]) -> Result<(), BackendError>;
     /// Trip measures so far (final once `finished()`).
     fn summary(&mut self) -> Result<TripSummary, BackendError>;
+    /// Vehicles teleported so far for standing too long (SUMO's
+    /// `--time-to-teleport`), where the backend can tell: the built-in
+    /// engine always, SUMO once the run has ended.
+    fn teleports(&self) -> Option<u64> {
+        None
+    }
 
     // Phase selection (the `phases` control mode). A traffic light that is
     // never given a phase runs its own program, so the baseline simulation

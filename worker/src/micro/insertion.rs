@@ -171,6 +171,7 @@ impl MicroSim {
             departure: d,
             depart: now,
             time_loss: 0.0,
+            waiting_ms: 0,
             speed_gain: 0.0,
             reach: 0.0,
             reach_side: [f64::NEG_INFINITY; 2],

@@ -26,6 +26,17 @@ impl MicroSim {
         self.crossings
     }
 
+    /// Vehicles teleported so far for standing longer than the scenario's
+    /// time-to-teleport at the front of their lane (SUMO's "Teleports: N").
+    pub fn teleports(&self) -> u64 {
+        self.teleports
+    }
+
+    /// Teleporting vehicles now off the network, waiting for room ahead.
+    pub fn teleporting(&self) -> usize {
+        self.transfer.len()
+    }
+
     /// Ids of the vehicles now on the network, in lane order.
     pub fn vehicle_ids(&self) -> Vec<&str> {
         self.lane_veh
@@ -138,6 +149,15 @@ impl MicroSim {
                     self.lane_brutto[lane]
                 ));
             }
+        }
+        for t in &self.transfer {
+            if seen[t.slot as usize] || self.vehicles[t.slot as usize].is_none() {
+                return Err(format!(
+                    "teleporting vehicle slot {} is on a lane or free",
+                    t.slot
+                ));
+            }
+            seen[t.slot as usize] = true;
         }
         for (i, v) in self.vehicles.iter().enumerate() {
             if v.is_some() && !seen[i] {

@@ -24,6 +24,7 @@
 //! the step reads and writes the same flat per-lane arrays.
 
 mod build;
+mod gridlock;
 mod insertion;
 mod inspect;
 mod krauss;
@@ -35,6 +36,7 @@ mod network;
 mod plan;
 mod right_of_way;
 mod signals;
+mod teleport;
 mod vehicle;
 
 use std::collections::VecDeque;
@@ -44,12 +46,14 @@ use common::model::{DepartLane, DepartSpeed, Departure};
 
 use crate::backend::{BackendError, Simulation};
 use build::VehicleType;
+pub use gridlock::{Gridlock, Wait, WaitReason};
 pub use inspect::Crossings;
 pub use krauss::Krauss;
 use lane_area::LaneAreas;
 use movement::DetectorAcc;
 use network::Network;
 use signals::TlState;
+use teleport::Transfer;
 use vehicle::Vehicle;
 
 /// The built-in engine: one scenario, one seed. Cloning forks a run: the
@@ -99,6 +103,13 @@ pub struct MicroSim {
     det_interval_start: f64,
     /// Lane-area detectors, measured once someone asks for them.
     lane_area: LaneAreas,
+    /// Standing longer than this at the front of its lane (ms) teleports a
+    /// vehicle (`ScenarioConfig::teleport_after`); `None`: never.
+    teleport_after_ms: Option<i64>,
+    /// Teleporting vehicles, off the network, in departure order.
+    transfer: Vec<Transfer>,
+    /// Teleports so far (SUMO's "Teleports: N").
+    teleports: u64,
     seed: u64,
     begin: f64,
     end: f64,
@@ -127,6 +138,9 @@ impl MicroSim {
         self.change_lanes();
         self.plan();
         self.execute();
+        if !self.transfer.is_empty() {
+            self.place_teleported(now_ms);
+        }
         self.insert(now_ms as f64 / 1000.0);
         if self.lane_area.enabled {
             self.measure_lane_areas(now_ms as f64 / 1000.0);
@@ -292,6 +306,10 @@ impl Simulation for MicroSim {
 
     fn lane_area_steps(&mut self) -> Result<Vec<LaneAreaStep>, BackendError> {
         Ok(self.last_lane_area_steps())
+    }
+
+    fn teleports(&self) -> Option<u64> {
+        Some(self.teleports)
     }
 
     fn summary(&mut self) -> Result<TripSummary, BackendError> {

@@ -3,6 +3,7 @@
 //! arrive.
 
 use super::network::NONE;
+use super::vehicle::HALTING_SPEED;
 use super::MicroSim;
 
 /// One detector's counts since the last interval was taken.
@@ -18,6 +19,7 @@ impl MicroSim {
     /// at lane ends, arrive.
     pub(super) fn execute(&mut self) {
         let dt = self.dt;
+        let dt_ms = self.dt_ms;
         let arrival_time = (self.begin_ms + (self.steps as i64 + 1) * self.dt_ms) as f64 / 1000.0;
         for i in 0..self.active.len() {
             let lane = self.active[i] as usize;
@@ -37,6 +39,11 @@ impl MicroSim {
                 let old = veh.pos;
                 veh.speed = speed;
                 veh.pos += speed * dt;
+                if speed <= HALTING_SPEED {
+                    veh.waiting_ms += dt_ms;
+                } else {
+                    veh.waiting_ms = 0;
+                }
                 let vmax = (lane_speed * veh.speed_factor).min(veh.type_max);
                 if vmax > 0.0 {
                     veh.time_loss += dt * (vmax - speed) / vmax;
@@ -69,8 +76,11 @@ impl MicroSim {
                 self.leave_lane(v, lane as u32, arrival_time);
             }
         }
-        // Occupancy: bodies over detector positions at the end of the step.
         self.collect_active();
+        if self.teleport_after_ms.is_some() {
+            self.teleport_stuck(arrival_time);
+        }
+        // Occupancy: bodies over detector positions at the end of the step.
         for i in 0..self.active.len() {
             let lane = self.active[i] as usize;
             let info = &self.net.lanes[lane];
@@ -96,6 +106,16 @@ impl MicroSim {
         }
     }
 
+    /// Vehicle `v`, already off every lane, arrives at `arrival_time`.
+    pub(super) fn arrive(&mut self, v: u32, arrival_time: f64) {
+        let veh = self.vehicles[v as usize].take().expect("live");
+        self.free_slots.push(v);
+        self.arrived += 1;
+        let intended = self.departures[veh.departure as usize].depart;
+        self.sum_duration += arrival_time - veh.depart;
+        self.sum_delay_arrived += veh.time_loss + (veh.depart - intended);
+    }
+
     /// Vehicle `v` has passed the end of `lane`: arrive, or move it onto the
     /// next lane(s) of its link.
     fn leave_lane(&mut self, v: u32, lane: u32, arrival_time: f64) {
@@ -106,12 +126,7 @@ impl MicroSim {
             if !info.internal && (veh.route_idx + 1 >= veh.route_len || veh.link == NONE) {
                 // Last edge (a vehicle without a link was stopped by `must_stop`
                 // unless it is on its last edge).
-                let veh = self.vehicles[v as usize].take().expect("live");
-                self.free_slots.push(v);
-                self.arrived += 1;
-                let intended = self.departures[veh.departure as usize].depart;
-                self.sum_duration += arrival_time - veh.depart;
-                self.sum_delay_arrived += veh.time_loss + (veh.depart - intended);
+                self.arrive(v, arrival_time);
                 return;
             }
             let link = self.net.links[veh.link as usize];

@@ -104,6 +104,8 @@ pub struct Network {
     pub yields: Vec<u32>,
     /// Lanes (indices into `lanes`) of each edge, rightmost first.
     pub edge_lanes: Vec<Vec<u32>>,
+    /// The lanes' ids, for reports.
+    pub lane_ids: Vec<String>,
 }
 
 impl Network {
@@ -257,6 +259,7 @@ impl Network {
             .map(|e| e.lanes.iter().map(|&l| l as u32).collect())
             .collect();
         Ok(Network {
+            lane_ids: net.lanes.iter().map(|l| l.id.clone()).collect(),
             lanes,
             links,
             lane_dets,

@@ -8,13 +8,13 @@ use super::MicroSim;
 
 /// A waiting queue's tail vehicle slower than this (m/s) counts as standing:
 /// a vehicle does not enter a junction it could not leave.
-const JAM_SPEED: f64 = 1.0;
+pub(super) const JAM_SPEED: f64 = 1.0;
 
 /// Time margin (s) a vehicle at a minor link keeps to foe vehicles.
 const YIELD_HEADWAY: f64 = 1.0;
 /// Share of a link's way through the junction up to where it has crossed
 /// its foes' paths (the conflict points lie near the middle).
-const CONFLICT_SHARE: f64 = 0.5;
+pub(super) const CONFLICT_SHARE: f64 = 0.5;
 
 impl MicroSim {
     /// Whether a vehicle `dist` before the stop line of minor link `link`
@@ -38,6 +38,18 @@ impl MicroSim {
     /// `foe_comes` for a vehicle `dist` before the point where it must give
     /// way, `ahead` metres before the far side of the conflict area.
     fn foe_comes_before(&self, veh: &Vehicle, link: &Link, dist: f64, ahead: f64) -> bool {
+        self.foe_in_the_way(veh, link, dist, ahead).is_some()
+    }
+
+    /// The foe link (index into `links`) that `foe_comes_before` gives way
+    /// to, the first found; `None` when the way is clear.
+    pub(super) fn foe_in_the_way(
+        &self,
+        veh: &Vehicle,
+        link: &Link,
+        dist: f64,
+        ahead: f64,
+    ) -> Option<u32> {
         let own_arrive = dist / veh.speed.max(1.0);
         // Time to the far side of the conflict area; from a standstill
         // about sqrt(2 s / a).
@@ -61,7 +73,7 @@ impl MicroSim {
                             && foe.waits_inside
                             && self.vehicles[x as usize].as_ref().expect("live").speed < 0.5;
                         if !waiting {
-                            return true;
+                            return Some(f);
                         }
                     }
                 }
@@ -83,10 +95,10 @@ impl MicroSim {
             let arrive = d / other.speed.max(1.0);
             let clear = arrive + (via + other.length) / other.speed.max(2.0);
             if arrive < own_clear + YIELD_HEADWAY && clear > own_arrive - YIELD_HEADWAY {
-                return true;
+                return Some(f);
             }
         }
-        false
+        None
     }
 
     /// Whether a vehicle on the first internal lane of a `waits_inside`

@@ -50,10 +50,16 @@ pub(super) struct Vehicle {
     /// its edge: they stay fixed while the vehicle is on this lane.
     pub(super) reach_side: [f64; 2],
     pub(super) reach_other: f64,
+    /// SUMO's `waitingTime`: how long the vehicle has stood without a break
+    /// (speed at most `HALTING_SPEED`), in ms; what teleporting counts.
+    pub(super) waiting_ms: i64,
     /// Accumulated wish to change lanes for speed: positive toward the
     /// left neighbour, negative toward the right (see `SPEED_GAIN_THRESHOLD`).
     pub(super) speed_gain: f64,
 }
+
+/// SUMO's `SUMO_const_haltingSpeed`: a vehicle at most this fast (m/s) stands.
+pub(super) const HALTING_SPEED: f64 = 0.1;
 
 impl Vehicle {
     #[inline]

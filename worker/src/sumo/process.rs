@@ -129,6 +129,34 @@ pub fn tripinfo_args(path: &Path) -> Vec<String> {
     .to_vec()
 }
 
+/// The option writing SUMO's end-of-run statistics (vehicles, teleports)
+/// to `path`, as [`read_teleports`] reads it.
+pub fn statistic_args(path: &Path) -> Vec<String> {
+    vec!["--statistic-output".into(), path.display().to_string()]
+}
+
+/// SUMO's teleport count ("Teleports: N") from its `--statistic-output`
+/// file: `<teleports total="N" .../>`.
+pub fn read_teleports(path: &Path) -> Result<u64, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("{}: cannot read SUMO's statistics: {e}", path.display()))?;
+    let doc = roxmltree::Document::parse(&text)
+        .map_err(|e| format!("{}: SUMO's statistics are not XML: {e}", path.display()))?;
+    let node = doc
+        .descendants()
+        .find(|n| n.has_tag_name("teleports"))
+        .ok_or_else(|| format!("{}: no <teleports> element", path.display()))?;
+    let total = node
+        .attribute("total")
+        .ok_or_else(|| format!("{}: <teleports> has no 'total'", path.display()))?;
+    total.parse().map_err(|_| {
+        format!(
+            "{}: <teleports total=\"{total}\">, expected a count",
+            path.display()
+        )
+    })
+}
+
 /// The options silencing SUMO's progress and timing output.
 pub const QUIET_ARGS: [&str; 4] = ["--no-step-log", "true", "--duration-log.disable", "true"];
 

@@ -20,7 +20,9 @@ use super::files::{check_detector_periods, scenario_files};
 use super::interval::Interval;
 use super::options::{StepMode, SumoOptions};
 use super::per_step::PerStep;
-use super::process::{run_args, tripinfo_args, SumoBinary, SumoProcess, QUIET_ARGS};
+use super::process::{
+    read_teleports, run_args, statistic_args, tripinfo_args, SumoBinary, SumoProcess, QUIET_ARGS,
+};
 use crate::backend::{BackendError, Simulation};
 
 /// Duration differences below SUMO's 1 ms clock resolution are no change;
@@ -48,6 +50,9 @@ pub(super) struct Session {
     /// SUMO's log, tripinfo and generated files; removed on drop unless kept.
     work: Option<tempfile::TempDir>,
     tripinfo: Option<PathBuf>,
+    /// SUMO's `--statistic-output`, read for the teleport count at the end.
+    statistics: Option<PathBuf>,
+    teleports: Option<u64>,
     pub(super) scenario_name: String,
     pub(super) time: f64,
     pub(super) step_length: f64,
@@ -132,6 +137,8 @@ impl SumoSim {
             process: None,
             work: None,
             tripinfo: opts.remote_tripinfo.clone(),
+            statistics: None,
+            teleports: None,
             scenario_name: if cfg.name.is_empty() {
                 scenario.dir.display().to_string()
             } else {
@@ -252,6 +259,9 @@ impl SumoSim {
                 summary.vehicle_steps = (trips.driven_seconds / s.step_length).round() as u64;
             }
         }
+        if let Some(path) = &s.statistics {
+            s.teleports = Some(read_teleports(path).map_err(BackendError::Sumo)?);
+        }
         s.final_summary = Some(summary);
         Ok(())
     }
@@ -286,6 +296,7 @@ impl Session {
             check_detector_periods(scenario, &files)?;
         }
         let tripinfo = work.path().join("tripinfo.xml");
+        let statistics = work.path().join("statistics.xml");
         let log = work.path().join("sumo.log");
         let mut last = None;
         for _attempt in 0..3 {
@@ -294,6 +305,7 @@ impl Session {
             args.extend(run_args(scenario, seed));
             args.extend(["--remote-port".to_string(), port.to_string()]);
             args.extend(tripinfo_args(&tripinfo));
+            args.extend(statistic_args(&statistics));
             args.extend(QUIET_ARGS.map(String::from));
             args.extend(opts.extra_args.iter().cloned());
             let mut process = sumo.spawn(&args, &log).map_err(sumo_err)?;
@@ -304,6 +316,7 @@ impl Session {
                 Ok(conn) => {
                     self.process = Some(process);
                     self.tripinfo = Some(tripinfo);
+                    self.statistics = Some(statistics);
                     if opts.keep_files {
                         let kept = work.keep();
                         eprintln!("greenwave: keeping SUMO's files in {}", kept.display());
@@ -530,6 +543,10 @@ impl Simulation for SumoSim {
         let result = super::phases::read_lane_areas(&mut self.session, &ids);
         self.session.lane_areas = ids;
         result
+    }
+
+    fn teleports(&self) -> Option<u64> {
+        self.session.teleports
     }
 
     fn summary(&mut self) -> Result<TripSummary, BackendError> {
