@@ -25,6 +25,12 @@ pub struct Args {
     /// Print one JSON object instead of the readable table.
     #[arg(long)]
     pub json: bool,
+    /// Also say where the built-in engine jams: every gridlock (vehicles
+    /// standing 60 s or more in a cycle of waits, with what blocks whom)
+    /// its runs pass through, and both backends' teleports per seed
+    /// (`explain` in the JSON).
+    #[arg(long, conflicts_with = "corpus")]
+    pub explain: bool,
     #[command(flatten)]
     pub corpus: crate::corpus::CorpusArgs,
 }
@@ -104,6 +110,9 @@ pub fn run(args: Args) -> Result<()> {
         .iter()
         .map(|u| json!({"kind": u.kind, "detail": u.detail}))
         .collect();
+    if args.explain {
+        result["explain"] = crate::explain::explain(&scenario, &seeds, &result)?;
+    }
 
     use std::io::Write;
     let mut out = std::io::stdout().lock();
@@ -111,6 +120,9 @@ pub fn run(args: Args) -> Result<()> {
         writeln!(out, "{}", serde_json::to_string(&result)?)?;
     } else {
         print_readable(&mut out, &result)?;
+        if args.explain {
+            crate::explain::print(&mut out, &result["explain"])?;
+        }
     }
     Ok(())
 }

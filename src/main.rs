@@ -6,6 +6,7 @@ mod compare;
 mod corpus;
 mod engine_support;
 mod experiment;
+mod explain;
 mod export;
 mod report;
 mod scenario_cmd;

@@ -125,6 +125,60 @@ fn network_a_report_structure_and_fidelity() {
     assert_eq!(r["unsupported"], serde_json::json!([]));
 }
 
+/// `--explain` on the hand-built ring deadlock (teleporting off in its
+/// scenario.toml): the engine's gridlock is named with what blocks whom,
+/// and neither backend teleports; the readable form says the same.
+#[test]
+fn explain_names_the_ring_deadlock() {
+    if !sumo_present() {
+        return;
+    }
+    let ring = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/worker/tests/data/ring-deadlock"
+    );
+    let run = |json: bool| {
+        let mut args = vec!["compare", "--scenario", ring, "--seeds", "1", "--explain"];
+        if json {
+            args.push("--json");
+        }
+        let out = Command::new(env!("CARGO_BIN_EXE_greenwave"))
+            .args(&args)
+            .output()
+            .expect("greenwave runs");
+        assert!(
+            out.status.success(),
+            "compare failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        out.stdout
+    };
+    let r: Value = serde_json::from_slice(&run(true)).expect("one JSON object");
+    let e = &r["explain"];
+    assert_eq!(r["sumo_options"]["time_to_teleport_s"], -1.0);
+    assert_eq!(e["teleports"]["micro"], serde_json::json!([0]));
+    assert_eq!(e["teleports"]["sumo"], serde_json::json!([0]));
+    assert_eq!(r["micro"]["vehicles_arrived"], 0.0);
+    assert_eq!(r["sumo"]["vehicles_arrived"], 0.0);
+    let gridlocks = e["micro_gridlocks"].as_array().expect("a list");
+    assert_eq!(gridlocks.len(), 1, "{e}");
+    let waits = gridlocks[0]["waits"].as_array().expect("a list");
+    assert_eq!(waits.len(), 4, "{e}");
+    for w in waits {
+        assert_eq!(w["reason"], "space", "{e}");
+    }
+    assert!(num(&gridlocks[0], "/standing_s") > 800.0, "{e}");
+    let text = String::from_utf8(run(false)).expect("UTF-8");
+    assert!(
+        text.contains("micro: 1 gridlock (") && text.contains("'AB.0' on AB_0"),
+        "{text}"
+    );
+    assert!(
+        text.contains("teleports per seed: micro [0], sumo [0]"),
+        "{text}"
+    );
+}
+
 /// A corpus of one generated network: made by SUMO's tools, loaded,
 /// compared on both backends and reported, its folder kept.
 #[test]
