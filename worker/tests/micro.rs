@@ -460,16 +460,19 @@ fn free_flow_travel_time_matches_the_speed_limit() {
 
 #[test]
 fn red_light_holds_traffic() {
-    // The main road never gets green: no vehicle from `in` may pass.
+    // The main road never gets green: no vehicle from `in` may pass, with
+    // teleporting off (SUMO's `--time-to-teleport -1`).
     let (mut sc, deps) = t_junction((600.0, 0.0, 0.0), 3);
     sc.net.tl_logics[0].phases = vec![Phase {
         duration: 60.0,
         state: "rrrG".into(),
     }];
-    let mut sim = MicroSim::with_departures(&sc, 5, deps).unwrap();
+    sc.config.time_to_teleport = Some(-1.0);
+    let mut sim = MicroSim::with_departures(&sc, 5, deps.clone()).unwrap();
     let (summary, series) = run(&mut sim, &sc, |_, _| {}, true);
     let s: common::measures::TripSummary = serde_json::from_str(&summary).unwrap();
     assert_eq!(s.vehicles_arrived, 0);
+    assert_eq!(sim.teleports(), 0);
     assert_eq!(sim.crossings().green + sim.crossings().red, 0);
     assert!(
         s.vehicles_waiting > 0,
@@ -481,6 +484,21 @@ fn red_light_holds_traffic() {
         last[0].occupancy > 0.5 || last[1].occupancy > 0.5,
         "{last:?}"
     );
+    // With SUMO's default time-to-teleport (300 s) the car at the line of
+    // each of the two lanes is teleported past the red light after 300 s
+    // of standing, then the next one, and they arrive (the last ones may
+    // still be on their way).
+    sc.config.time_to_teleport = None;
+    let mut sim = MicroSim::with_departures(&sc, 5, deps).unwrap();
+    let (summary, _) = run(&mut sim, &sc, |_, _| {}, true);
+    let s: common::measures::TripSummary = serde_json::from_str(&summary).unwrap();
+    let n = sim.teleports();
+    assert!((2..=2 * sc.config.end as u64 / 300).contains(&n), "{n} teleports");
+    assert!(
+        (n - 2..=n).contains(&s.vehicles_arrived),
+        "the {n} teleported cars arrive: {s:?}"
+    );
+    assert_eq!(sim.crossings().green + sim.crossings().red, 0);
 }
 
 #[test]
@@ -517,8 +535,9 @@ fn stop_then_go_link_passes_after_a_stop() {
         f.mean_travel_time_s
     );
 
-    // The same link at `r` holds them all.
+    // The same link at `r` holds them all (with teleporting off).
     sc.net.tl_logics[0].phases[0].state = "rrrG".into();
+    sc.config.time_to_teleport = Some(-1.0);
     let mut held = MicroSim::with_departures(&sc, 2, deps).unwrap();
     let (summary, _) = run(&mut held, &sc, |_, _| {}, false);
     let s: common::measures::TripSummary = serde_json::from_str(&summary).unwrap();
