@@ -99,7 +99,10 @@ fn ring_deadlock_teleports_after_time_to_teleport_and_everyone_arrives() {
     assert_eq!(sim.gridlocks(50.0).len(), 1);
     run_to(&mut sim, 63.0);
     assert!(sim.teleports() > 0, "the front cars teleport at 61 s");
-    assert!(sim.gridlocks(50.0).is_empty(), "teleporting broke the cycle");
+    assert!(
+        sim.gridlocks(50.0).is_empty(),
+        "teleporting broke the cycle"
+    );
     run_to(&mut sim, scenario.config.end);
     let summary = sim.summary().unwrap();
     assert_eq!(summary.vehicles_arrived, CARS, "{summary:?}");

@@ -7,7 +7,9 @@
 //! lead to their next route edge, change to a neighbouring lane when it is
 //! faster (SUMO's speed-gain motive: this is how vehicles get past a lane
 //! held by a vehicle waiting for another movement's green), and wait in a
-//! per-edge queue when their entry lane is full.
+//! per-edge queue when their entry lane is full. A vehicle that stands at
+//! the front of its lane longer than the scenario's time-to-teleport is
+//! teleported ahead along its route, as SUMO does (`teleport.rs`).
 //!
 //! Invariants: the engine does no I/O and reads no clock; the same scenario
 //! and seed give bit-identical results; the step loop allocates nothing in
