@@ -493,7 +493,10 @@ fn red_light_holds_traffic() {
     let (summary, _) = run(&mut sim, &sc, |_, _| {}, true);
     let s: common::measures::TripSummary = serde_json::from_str(&summary).unwrap();
     let n = sim.teleports();
-    assert!((2..=2 * sc.config.end as u64 / 300).contains(&n), "{n} teleports");
+    assert!(
+        (2..=2 * sc.config.end as u64 / 300).contains(&n),
+        "{n} teleports"
+    );
     assert!(
         (n - 2..=n).contains(&s.vehicles_arrived),
         "the {n} teleported cars arrive: {s:?}"
