@@ -25,6 +25,12 @@ pub struct Args {
     /// Print one JSON object instead of the readable table.
     #[arg(long)]
     pub json: bool,
+    /// Also say where the built-in engine jams: every gridlock (vehicles
+    /// standing 60 s or more in a cycle of waits, with what blocks whom)
+    /// its runs pass through, and both backends' teleports per seed
+    /// (`explain` in the JSON).
+    #[arg(long, conflicts_with = "corpus")]
+    pub explain: bool,
     #[command(flatten)]
     pub corpus: crate::corpus::CorpusArgs,
 }
@@ -60,7 +66,7 @@ pub(crate) const TARGETS: [Target; 3] = [
 ];
 
 /// Scalar measures shown in the readable table, in this order.
-const TABLE_FIELDS: [&str; 9] = [
+const TABLE_FIELDS: [&str; 10] = [
     "vehicles_inserted",
     "vehicles_arrived",
     "vehicles_unfinished",
@@ -68,6 +74,7 @@ const TABLE_FIELDS: [&str; 9] = [
     "mean_travel_time_s",
     "mean_delay_s",
     "vehicle_steps",
+    "teleports",
     "sim_seconds",
     "wall_seconds",
 ];
@@ -103,6 +110,9 @@ pub fn run(args: Args) -> Result<()> {
         .iter()
         .map(|u| json!({"kind": u.kind, "detail": u.detail}))
         .collect();
+    if args.explain {
+        result["explain"] = crate::explain::explain(&scenario, &seeds, &result)?;
+    }
 
     use std::io::Write;
     let mut out = std::io::stdout().lock();
@@ -110,6 +120,9 @@ pub fn run(args: Args) -> Result<()> {
         writeln!(out, "{}", serde_json::to_string(&result)?)?;
     } else {
         print_readable(&mut out, &result)?;
+        if args.explain {
+            crate::explain::print(&mut out, &result["explain"])?;
+        }
     }
     Ok(())
 }
