@@ -1,7 +1,8 @@
 //! `greenwave export`: the trained DDPG actor of a state directory as a
 //! safetensors file, plus a JSON sidecar that says what its inputs and
 //! outputs mean (detector ids and lanes in, traffic-light phases out), so
-//! the actor can run outside greenwave.
+//! the actor can run outside greenwave. A `dqn` run's network goes the
+//! same way through `crate::export_dqn`.
 
 use std::path::{Path, PathBuf};
 
@@ -118,9 +119,9 @@ pub fn describe(scenario: &Scenario) -> (Vec<Input>, Vec<Output>) {
 /// Writes the weights and the sidecar; returns the sidecar's path.
 pub fn export(state_dir: &Path, out: &Path, scenario: Option<&str>, best: bool) -> Result<PathBuf> {
     let id = trained::identity(state_dir)?;
-    if id.algo != Algo::Ddpg {
+    if !matches!(id.algo, Algo::Ddpg | Algo::Dqn) {
         bail!(
-            "{}: holds a {} run; export writes DDPG actors",
+            "{}: holds a {} run; export writes DDPG actors and DQN networks",
             state_dir.display(),
             id.algo
         );
@@ -136,6 +137,9 @@ pub fn export(state_dir: &Path, out: &Path, scenario: Option<&str>, best: bool) 
             "--out {}: the sidecar would overwrite the weights; name the weights file e.g. actor.safetensors",
             out.display()
         );
+    }
+    if id.algo == Algo::Dqn {
+        return crate::export_dqn::export(&run, &scenario, out, &sidecar);
     }
     // Checked before anything is written: the file must be what workers run.
     actor::PolicyActor::from_safetensors(&run.policy_bytes, &PhaseLayout::from_scenario(&scenario))
@@ -203,7 +207,7 @@ pub fn run(args: Args) -> Result<()> {
         args.best,
     )?;
     println!(
-        "wrote {} (actor weights) and {} (inputs and outputs)",
+        "wrote {} (weights) and {} (inputs and outputs)",
         args.out.display(),
         sidecar.display()
     );

@@ -8,6 +8,7 @@ mod engine_support;
 mod experiment;
 mod explain;
 mod export;
+mod export_dqn;
 mod report;
 mod scenario_cmd;
 mod serve;
@@ -49,7 +50,7 @@ enum Command {
     Experiment(experiment::Args),
     /// Figures, tables and report.html from finished runs' state directories.
     Report(report::Args),
-    /// Write a trained DDPG actor as safetensors plus a JSON sidecar (inputs, outputs).
+    /// Write a trained DDPG actor or DQN network as safetensors plus a JSON sidecar (inputs, outputs).
     Export(export::Args),
     /// List, show and fetch scenarios.
     #[command(subcommand)]

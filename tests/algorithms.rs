@@ -160,17 +160,19 @@ fn dqn_trains_through_learner_and_workers_and_replays_in_phases_mode() {
     assert_eq!(a["decisions"], 370, "{a}");
     assert_eq!(a["agent"], b["agent"]);
     assert_ne!(a["agent"], a["baseline"], "the network chose greens: {a}");
-    // A splits-only tool refuses the run with a reason.
-    let run = Command::new(exe())
-        .args(["export", "--state-dir"])
-        .arg(&state)
-        .arg("--out")
-        .arg(dir.path().join("x.safetensors"))
-        .output()
-        .unwrap();
-    assert!(!run.status.success());
-    let err = String::from_utf8_lossy(&run.stderr);
-    assert!(err.contains("dqn run"), "{err}");
+    // export writes the network and says what its rows and greens are.
+    let meta = export(&state, &dir.path().join("dqn.safetensors"), &[]);
+    assert_eq!(meta["format"], "greenwave-dqn-network/1");
+    assert_eq!(meta["row_features"].as_array().unwrap().len(), 12);
+    let greens = meta["junctions"][0]["greens"].as_array().unwrap();
+    assert_eq!(meta["junctions"][0]["tl"], "C");
+    assert_eq!(greens.len(), 2, "{meta}");
+    assert!(
+        std::fs::metadata(dir.path().join("dqn.safetensors"))
+            .unwrap()
+            .len()
+            > 1000
+    );
 }
 
 /// `greenwave train` without --algo (or a config naming one) trains the

@@ -201,3 +201,56 @@ fn malformed_transitions_unknown_workers_and_oversized_messages_are_refused() {
         |s| worker_named(s, "honest").is_some_and(|w| w["episodes"].as_u64() >= Some(2)),
     );
 }
+
+/// A `phases` learner (dqn) states its own widths when a worker joins and
+/// refuses a transition of the paper's shape, naming the field.
+#[test]
+fn a_phases_learner_names_its_widths_and_refuses_other_shapes() {
+    let dir = tempfile::tempdir().unwrap();
+    let learner = start_learner(&dir.path().join("state"), "127.0.0.1:0", &["--algo", "dqn"]);
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let mut c = LearnerClient::connect(learner.url()).await.unwrap();
+        let join = c
+            .join(JoinRequest {
+                name: "probe".into(),
+                previous_id: 0,
+            })
+            .await
+            .unwrap()
+            .into_inner();
+        let cfg = join.config.unwrap();
+        assert_eq!(cfg.mode, "phases");
+        // network-a: one junction with 2 greens, 12 values per green row.
+        assert_eq!((cfg.n_detectors, cfg.n_actions), (24, 1));
+        let one = Transition {
+            state: vec![0.5; 24],
+            action: vec![1.0],
+            reward: vec![-3.0],
+            next_state: vec![0.5; 24],
+            ..Default::default()
+        };
+        let batch = |seq: u64, t: Transition| TransitionBatch {
+            worker_id: join.worker_id,
+            batch_seq: seq,
+            transitions: vec![t],
+            ..Default::default()
+        };
+        assert_eq!(push_one(&mut c, batch(1, one.clone())).await.unwrap(), 1);
+        let e = push_one(&mut c, batch(2, transition(24, 1)))
+            .await
+            .unwrap_err();
+        assert_eq!(e.code(), tonic::Code::InvalidArgument);
+        assert!(
+            e.message().contains("'reward' has 24 values, expected 1"),
+            "{}",
+            e.message()
+        );
+        let s = c
+            .get_status(StatusRequest::default())
+            .await
+            .unwrap()
+            .into_inner();
+        assert_eq!((s.algo.as_str(), s.transitions_received), ("dqn", 1));
+    });
+}

@@ -22,6 +22,22 @@ use crate::phases::ProgramPhases;
 /// Numbers per green row.
 pub const GREEN_FEATURES: usize = 12;
 
+/// What each column of a row is (counts over [`COUNT_SCALE`]).
+pub const FEATURE_NAMES: [&str; GREEN_FEATURES] = [
+    "valid: 1 for a green of the junction, 0 for a padding row",
+    "allowed: 1 if the min/max-green guards let a decision pick this green now",
+    "shown: 1 if this green is shown",
+    "switching_to: 1 if inter-phases are playing toward this green",
+    "elapsed: seconds this green has been shown over max green (0 unless shown)",
+    "pressure: halting on its streams' in-lanes minus on their out-lanes, per stream",
+    "wave: halting plus approaching vehicles on its streams' in-lanes",
+    "halting_in: halting vehicles on its in-lanes",
+    "halting_out: halting vehicles on its out-lanes",
+    "approaching_in: moving vehicles on its in-lanes",
+    "junction_halting: halting vehicles on all incoming lanes of the junction",
+    "junction_vehicles: vehicles on all incoming lanes of the junction",
+];
+
 /// Vehicles per unit in the count features.
 pub const COUNT_SCALE: f32 = 10.0;
 

@@ -87,6 +87,42 @@ impl QPolicy {
         Ok(p)
     }
 
+    /// The network as safetensors, for use outside greenwave: layer i's
+    /// `layers.i.weight` (`[outputs, inputs]`) and `layers.i.bias`.
+    pub fn to_safetensors(&self) -> Vec<u8> {
+        let bytes: Vec<(String, Vec<usize>, Vec<u8>)> = self
+            .layers
+            .iter()
+            .enumerate()
+            .flat_map(|(i, l)| {
+                let le = |v: &[f32]| v.iter().flat_map(|x| x.to_le_bytes()).collect::<Vec<u8>>();
+                [
+                    (
+                        format!("layers.{i}.weight"),
+                        vec![l.outputs, l.inputs],
+                        le(&l.weight),
+                    ),
+                    (format!("layers.{i}.bias"), vec![l.outputs], le(&l.bias)),
+                ]
+            })
+            .collect();
+        let views: Vec<(String, safetensors::tensor::TensorView<'_>)> = bytes
+            .iter()
+            .map(|(n, s, d)| {
+                (
+                    n.clone(),
+                    safetensors::tensor::TensorView::new(safetensors::Dtype::F32, s.clone(), d)
+                        .expect("shape matches data length"),
+                )
+            })
+            .collect();
+        let meta = std::collections::HashMap::from([(
+            "row_features".to_string(),
+            GREEN_FEATURES.to_string(),
+        )]);
+        safetensors::serialize(views, Some(meta)).expect("in-memory serialisation of f32 tensors")
+    }
+
     /// Each row's value (0 for padding rows) of one junction's block of
     /// `GREEN_FEATURES`-long rows.
     pub fn values(&self, rows: &[f32]) -> Vec<f32> {
@@ -190,6 +226,15 @@ mod tests {
         assert_eq!(p.choose(&none, true, &mut rng), None);
         let round = QPolicy::from_bytes(&p.to_bytes()).unwrap();
         assert_eq!(round, p);
+        let st_bytes = p.to_safetensors();
+        let st = safetensors::SafeTensors::deserialize(&st_bytes).unwrap();
+        let w = st.tensor("layers.0.weight").unwrap();
+        assert_eq!(w.shape(), [1, QPolicy::INPUTS]);
+        assert_eq!(&w.data()[20..24], &1.0f32.to_le_bytes());
+        assert_eq!(
+            st.tensor("layers.0.bias").unwrap().data(),
+            &0.5f32.to_le_bytes()
+        );
     }
 
     #[test]
