@@ -12,7 +12,7 @@
 //!
 //! Cities: cologne1 cologne3 cologne8 ingolstadt1 grid4x4 (the default: all
 //! five; `greenwave scenario fetch resco` first). `GW_EPISODES` sets the
-//! training budget (300 episodes), `GW_TRAIN_MINUTES` the wall-clock cap
+//! training budget (1,000 episodes), `GW_TRAIN_MINUTES` the wall-clock cap
 //! (15), `GW_SEEDS` the SUMO seeds (5), `GW_OUT` where the runs go
 //! (target/bench-cities).
 
@@ -153,7 +153,7 @@ fn main() {
     } else {
         args
     };
-    let episodes: u64 = env_or("GW_EPISODES", 300);
+    let episodes: u64 = env_or("GW_EPISODES", 1000);
     let cap = Duration::from_secs_f64(60.0 * env_or("GW_TRAIN_MINUTES", 15.0));
     let n_seeds: u64 = env_or("GW_SEEDS", 5);
     let out: PathBuf = env_or("GW_OUT", PathBuf::from("target/bench-cities"));
