@@ -411,91 +411,22 @@ async fn episodes(
         let mut attempt = 0u32;
         let (outcome, last_seq, version) = loop {
             attempt += 1;
-            if session.mode == ControlMode::Phases {
-                let attempt_result = run_phases_episode(
-                    session,
-                    outbox.clone(),
-                    policy_rx.clone(),
-                    (seed, explore, episode_id),
-                )
-                .await;
-                match attempt_result {
-                    Ok(done) => break done,
-                    Err(e) if attempt < EPISODE_ATTEMPTS => {
-                        tracing::warn!(
-                            episode = episode_id,
-                            attempt,
-                            error = %format!("{e:#}"),
-                            "episode failed; running it again"
-                        );
-                        continue;
-                    }
-                    Err(e) => {
-                        return Err(
-                            e.context(format!("episode {episode_id} failed {attempt} times"))
-                        )
-                    }
+            let assignment = (seed, explore, episode_id);
+            let attempt_result = match session.mode {
+                ControlMode::Splits => {
+                    run_splits_episode(
+                        session,
+                        outbox.clone(),
+                        policy_rx.clone(),
+                        noise,
+                        assignment,
+                    )
+                    .await
                 }
-            }
-            let scenario = session.scenario.clone();
-            let layout = session.layout.clone();
-            let backend_name = session.config.backend.clone();
-            let worker_id = session.worker_id;
-            let batch_n = session.config.batch_transitions.max(1) as usize;
-            let ob = outbox.clone();
-            let mut controller = PolicyController::new(layout.clone(), policy_rx.clone(), noise);
-            let attempt_result = tokio::task::spawn_blocking(move || -> Result<_> {
-                let kind: BackendKind = backend_name.parse()?;
-                let mut agent = backend::open(kind, &scenario, seed)?;
-                let mut baseline = backend::open(kind, &scenario, seed)?;
-                let mut pending: Vec<Transition> = Vec::with_capacity(batch_n);
-                let mut pending_version = 0u64;
-                let mut last_seq = 0u64;
-                let mut newest_version = 0u64;
-                let flush = |pending: &mut Vec<Transition>, version: u64, last_seq: &mut u64| {
-                    if !pending.is_empty() {
-                        *last_seq = ob.push_blocking(TransitionBatch {
-                            worker_id,
-                            episode_id,
-                            policy_version: version,
-                            batch_seq: 0,
-                            transitions: std::mem::take(pending),
-                        });
-                    }
-                };
-                let outcome = run_paired(
-                    &scenario,
-                    &layout,
-                    agent.as_mut(),
-                    baseline.as_mut(),
-                    &mut controller,
-                    seed,
-                    explore,
-                    &mut |s: Step| {
-                        if s.policy_version != pending_version {
-                            flush(&mut pending, pending_version, &mut last_seq);
-                            pending_version = s.policy_version;
-                        }
-                        newest_version = newest_version.max(s.policy_version);
-                        pending.push(Transition {
-                            state: s.state,
-                            action: s.action,
-                            reward: s.reward,
-                            next_state: s.next_state,
-                            done: s.done,
-                            step: s.index,
-                            baseline_state: s.baseline_state,
-                            baseline_next_state: s.baseline_next_state,
-                        });
-                        if pending.len() >= batch_n || s.done {
-                            flush(&mut pending, pending_version, &mut last_seq);
-                        }
-                    },
-                )?;
-                flush(&mut pending, pending_version, &mut last_seq);
-                Ok((outcome, last_seq, newest_version))
-            })
-            .await?;
+                ControlMode::Phases => {
+                    run_phases_episode(session, outbox.clone(), policy_rx.clone(), assignment).await
+                }
+            };
             match attempt_result {
                 Ok(done) => break done,
                 Err(e) if attempt < EPISODE_ATTEMPTS => tracing::warn!(
@@ -545,20 +476,133 @@ async fn episodes(
     }
 }
 
+/// Transitions of one episode on their way to the outbox: batches of
+/// `batch_n`, each with the one policy version that produced it, and the
+/// last one flushed at the episode's end.
+struct Batcher {
+    outbox: Arc<Outbox>,
+    worker_id: u64,
+    episode_id: u64,
+    batch_n: usize,
+    pending: Vec<Transition>,
+    pending_version: u64,
+    /// Sequence number of the last batch handed to the outbox.
+    last_seq: u64,
+    /// The newest policy version seen.
+    newest: u64,
+}
+
+impl Batcher {
+    fn new(session: &Session, outbox: Arc<Outbox>, episode_id: u64) -> Batcher {
+        let batch_n = session.config.batch_transitions.max(1) as usize;
+        Batcher {
+            outbox,
+            worker_id: session.worker_id,
+            episode_id,
+            batch_n,
+            pending: Vec::with_capacity(batch_n),
+            pending_version: 0,
+            last_seq: 0,
+            newest: 0,
+        }
+    }
+
+    fn flush(&mut self) {
+        if !self.pending.is_empty() {
+            self.last_seq = self.outbox.push_blocking(TransitionBatch {
+                worker_id: self.worker_id,
+                episode_id: self.episode_id,
+                policy_version: self.pending_version,
+                batch_seq: 0,
+                transitions: std::mem::take(&mut self.pending),
+            });
+        }
+    }
+
+    /// Adds one step's transitions, produced by policy `version`.
+    fn push(
+        &mut self,
+        version: u64,
+        transitions: impl IntoIterator<Item = Transition>,
+        done: bool,
+    ) {
+        if version != self.pending_version {
+            self.flush();
+            self.pending_version = version;
+        }
+        self.newest = self.newest.max(version);
+        self.pending.extend(transitions);
+        if self.pending.len() >= self.batch_n || done {
+            self.flush();
+        }
+    }
+
+    /// Flushes the rest; (last batch's sequence number, newest version).
+    fn finish(mut self) -> (u64, u64) {
+        self.flush();
+        (self.last_seq, self.newest)
+    }
+}
+
+/// One `splits` episode on a blocking thread: the paper's paired episode
+/// with the newest policy, one transition per episode step.
+async fn run_splits_episode(
+    session: &Session,
+    outbox: Arc<Outbox>,
+    policy_rx: watch::Receiver<Option<Arc<LoadedPolicy>>>,
+    noise: NoiseConfig,
+    (seed, explore, episode_id): (u64, bool, u64),
+) -> Result<(EpisodeOutcome, u64, u64)> {
+    let scenario = session.scenario.clone();
+    let layout = session.layout.clone();
+    let backend_name = session.config.backend.clone();
+    let mut batcher = Batcher::new(session, outbox, episode_id);
+    let mut controller = PolicyController::new(layout.clone(), policy_rx, noise);
+    tokio::task::spawn_blocking(move || -> Result<_> {
+        let kind: BackendKind = backend_name.parse()?;
+        let mut agent = backend::open(kind, &scenario, seed)?;
+        let mut baseline = backend::open(kind, &scenario, seed)?;
+        let outcome = run_paired(
+            &scenario,
+            &layout,
+            agent.as_mut(),
+            baseline.as_mut(),
+            &mut controller,
+            seed,
+            explore,
+            &mut |s: Step| {
+                let t = Transition {
+                    state: s.state,
+                    action: s.action,
+                    reward: s.reward,
+                    next_state: s.next_state,
+                    done: s.done,
+                    step: s.index,
+                    baseline_state: s.baseline_state,
+                    baseline_next_state: s.baseline_next_state,
+                };
+                batcher.push(s.policy_version, [t], s.done);
+            },
+        )?;
+        let (last_seq, newest) = batcher.finish();
+        Ok((outcome, last_seq, newest))
+    })
+    .await?
+}
+
 /// One `phases` episode of a learning run on a blocking thread: the
 /// junctions choose greens with the newest policy ([`QController`]), and
 /// every junction's decision is one transition (its green rows, the green
 /// shown next, its reward, its rows at the interval's end).
 async fn run_phases_episode(
     session: &Session,
-    ob: Arc<Outbox>,
+    outbox: Arc<Outbox>,
     policy_rx: watch::Receiver<Option<Arc<LoadedPolicy>>>,
     (seed, explore, episode_id): (u64, bool, u64),
 ) -> Result<(EpisodeOutcome, u64, u64)> {
     let scenario = session.scenario.clone();
     let backend_name = session.config.backend.clone();
-    let worker_id = session.worker_id;
-    let batch_n = session.config.batch_transitions.max(1) as usize;
+    let mut batcher = Batcher::new(session, outbox, episode_id);
     tokio::task::spawn_blocking(move || -> Result<_> {
         let kind: BackendKind = backend_name.parse()?;
         let episode = PhaseEpisode::new(&scenario, scenario.config.phase_timing())?;
@@ -566,19 +610,6 @@ async fn run_phases_episode(
         let mut baseline = backend::open(kind, &scenario, seed)?;
         let mut controller = QController::new(policy_rx, explore);
         let version = controller.version();
-        let mut pending: Vec<Transition> = Vec::with_capacity(batch_n);
-        let (mut pending_version, mut last_seq, mut newest) = (0u64, 0u64, 0u64);
-        let flush = |pending: &mut Vec<Transition>, version: u64, last_seq: &mut u64| {
-            if !pending.is_empty() {
-                *last_seq = ob.push_blocking(TransitionBatch {
-                    worker_id,
-                    episode_id,
-                    policy_version: version,
-                    batch_seq: 0,
-                    transitions: std::mem::take(pending),
-                });
-            }
-        };
         let outcome = episode.run(
             agent.as_mut(),
             baseline.as_mut(),
@@ -586,29 +617,22 @@ async fn run_phases_episode(
             seed,
             &mut |s: PhaseStep| {
                 let v = version.load(std::sync::atomic::Ordering::Relaxed);
-                if v != pending_version {
-                    flush(&mut pending, pending_version, &mut last_seq);
-                    pending_version = v;
-                }
-                newest = newest.max(v);
-                for (k, features) in s.features.into_iter().enumerate() {
-                    pending.push(Transition {
+                let ts = s.features.into_iter().zip(s.next_features).enumerate().map(
+                    |(k, (features, next))| Transition {
                         state: features,
                         action: vec![s.greens[k] as f32],
                         reward: vec![s.rewards[k]],
-                        next_state: s.next_features[k].clone(),
+                        next_state: next,
                         done: s.done,
                         step: s.index,
                         baseline_state: Vec::new(),
                         baseline_next_state: Vec::new(),
-                    });
-                }
-                if pending.len() >= batch_n || s.done {
-                    flush(&mut pending, pending_version, &mut last_seq);
-                }
+                    },
+                );
+                batcher.push(v, ts, s.done);
             },
         )?;
-        flush(&mut pending, pending_version, &mut last_seq);
+        let (last_seq, newest) = batcher.finish();
         let outcome = EpisodeOutcome {
             agent: outcome.agent,
             baseline: outcome.baseline,
