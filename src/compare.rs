@@ -27,8 +27,11 @@ pub struct Args {
     pub json: bool,
     /// Also say where the built-in engine jams: every gridlock (vehicles
     /// standing 60 s or more in a cycle of waits, with what blocks whom)
-    /// its runs pass through, and both backends' teleports per seed
-    /// (`explain` in the JSON).
+    /// its runs pass through, both backends' teleports per seed, and the
+    /// edges and lanes where the two differ most: vehicles entered,
+    /// standing vehicle-seconds, mean standing vehicles, standing seconds
+    /// per vehicle and time loss, against SUMO's laneData from one more
+    /// SUMO run per seed (`explain` in the JSON).
     #[arg(long, conflicts_with = "corpus")]
     pub explain: bool,
     #[command(flatten)]

@@ -127,7 +127,8 @@ fn network_a_report_structure_and_fidelity() {
 
 /// `--explain` on the hand-built ring deadlock (teleporting off in its
 /// scenario.toml): the engine's gridlock is named with what blocks whom,
-/// and neither backend teleports; the readable form says the same.
+/// and neither backend teleports; the readable form says the same. The
+/// per-edge figures see 13 standing cars on every road on both backends.
 #[test]
 fn explain_names_the_ring_deadlock() {
     if !sumo_present() {
@@ -168,7 +169,26 @@ fn explain_names_the_ring_deadlock() {
         assert_eq!(w["reason"], "space", "{e}");
     }
     assert!(num(&gridlocks[0], "/standing_s") > 800.0, "{e}");
+    // Edge by edge: 13 cars stand on each road of the ring all run long on
+    // both backends (SUMO lets two more creep in from the junctions).
+    assert_eq!(e["period_s"], 900.0);
+    let edges = e["edges"].as_array().expect("a list");
+    for road in ["AB", "BC", "CD", "DA"] {
+        let row = edges
+            .iter()
+            .find(|r| r["id"] == road)
+            .unwrap_or_else(|| panic!("no row for {road}: {e}"));
+        for side in ["micro", "sumo"] {
+            let standing = num(row, &format!("/{side}/mean_standing"));
+            assert!((11.5..=14.0).contains(&standing), "{road} {side}: {row}");
+            assert_eq!(num(row, &format!("/{side}/departed")), 13.0, "{row}");
+        }
+    }
     let text = String::from_utf8(run(false)).expect("UTF-8");
+    assert!(
+        text.contains("edges where standing differs most") && text.contains("lanes where"),
+        "{text}"
+    );
     assert!(
         text.contains("micro: 1 gridlock (") && text.contains("'AB.0' on AB_0"),
         "{text}"

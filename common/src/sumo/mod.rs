@@ -1,5 +1,6 @@
 //! Readers (and one writer) for SUMO's file formats: `*.net.xml`, route files,
-//! additional files with induction loops, `*.sumocfg`, and the tripinfo
+//! additional files with induction loops, `*.sumocfg`, and the tripinfo and
+//! meandata (edgeData, laneData)
 //! output of a run.
 //!
 //! Every reader is strict where the input changes the traffic: an element or
@@ -8,6 +9,7 @@
 //! drawing or output (`location`, `poly`, `param`, ...) are ignored.
 
 pub mod additional;
+pub mod meandata;
 pub mod net;
 pub mod routes;
 pub mod sumocfg;

@@ -26,6 +26,7 @@
 //! the step reads and writes the same flat per-lane arrays.
 
 mod build;
+mod edge_data;
 mod gridlock;
 mod insertion;
 mod inspect;
@@ -48,6 +49,7 @@ use common::model::{DepartLane, DepartSpeed, Departure};
 
 use crate::backend::{BackendError, Simulation};
 use build::VehicleType;
+pub use edge_data::EdgeData;
 pub use gridlock::{Gridlock, Wait, WaitReason};
 pub use inspect::Crossings;
 pub use krauss::Krauss;

@@ -9,6 +9,8 @@
 //! - [`files`]: the scenario's files as SUMO options, and the detector file
 //!   greenwave writes when the scenario has none.
 //! - [`options`]: [`SumoOptions`] and [`StepMode`].
+//! - [`lane_data`]: a plain run writing SUMO's `laneData`, read back per
+//!   lane and edge (for `compare --explain`).
 //! - `sim`: [`SumoSim`], the [`crate::backend::Simulation`] over SUMO, with
 //!   what both step modes share; `interval` (the default: a few round trips
 //!   per episode step) and `per_step` (one round trip per simulation step,
@@ -20,6 +22,7 @@ pub mod client;
 pub mod codec;
 pub mod files;
 mod interval;
+pub mod lane_data;
 pub mod options;
 mod per_step;
 mod phases;
