@@ -1013,3 +1013,29 @@ fn network_a() {
 fn network_b() {
     shipped_scenario_checks("network-b");
 }
+
+/// netgenerate's turning lanes leave pieces of road shorter than a car's
+/// braking distance before the stop line (4.8 m here, 0.2 m in the
+/// corpus's case 15). A car must see the signal at the piece's end before
+/// it reaches the piece: before, the engine looked only as far as the next
+/// lane and drove through the piece and over the red line in one step
+/// (323 of 1,255 signalised crossings on red in this run).
+#[test]
+fn short_lane_before_a_signal_is_seen_in_time() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/short-turn-lanes");
+    let sc = common::scenario::load(&dir).expect("short-turn-lanes loads");
+    let short = sc
+        .net
+        .lanes
+        .iter()
+        .filter(|l| !l.id.starts_with(':') && l.length < 5.0)
+        .count();
+    assert!(short >= 16, "{short} pieces shorter than 5 m");
+    let mut sim = MicroSim::new(&sc, 1).unwrap();
+    sim.advance_to(sc.config.end).unwrap();
+    let c = sim.crossings();
+    assert_eq!(c.red, 0, "vehicles crossed on red: {c:?}");
+    assert!(c.green > 800, "{c:?}");
+    let s = sim.summary().unwrap();
+    assert!(s.vehicles_arrived > 500, "{s:?}");
+}

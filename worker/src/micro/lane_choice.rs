@@ -24,7 +24,13 @@ impl MicroSim {
     /// its route without a lane change (up to `ROUTE_LOOKAHEAD`), then the
     /// least occupied arrival lane.
     pub(super) fn choose_link(&self, v: &Vehicle, lane: u32) -> u32 {
-        let Some(next) = self.route_edge(v, v.route_idx + 1) else {
+        self.choose_link_at(v, lane, v.route_idx)
+    }
+
+    /// [`Self::choose_link`] for `lane` on route edge `idx` (the vehicle's
+    /// own edge or one ahead of it, for looking ahead).
+    pub(super) fn choose_link_at(&self, v: &Vehicle, lane: u32, idx: u32) -> u32 {
+        let Some(next) = self.route_edge(v, idx + 1) else {
             return NONE;
         };
         let mut best = NONE;
@@ -36,7 +42,7 @@ impl MicroSim {
             }
             let to = link.to_lane;
             let reach = if self.net.lanes[to as usize].allows {
-                self.route_reach(v, to, v.route_idx + 1)
+                self.route_reach(v, to, idx + 1)
             } else {
                 -1.0
             };

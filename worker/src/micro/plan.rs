@@ -2,6 +2,7 @@
 //! next speed from the state at the start of the step, before anyone moves.
 
 use super::krauss::Krauss;
+use super::network::NONE;
 use super::vehicle::{uniform, Vehicle};
 use super::MicroSim;
 
@@ -86,10 +87,15 @@ impl MicroSim {
     /// Speed bound from the lanes beyond the current one: their speed limits,
     /// their last vehicles and vehicles merging from other links into the
     /// same lane (both only for the lane's front vehicle; the others follow
-    /// their leader on the lane).
+    /// their leader on the lane). For the front vehicle it goes on past the
+    /// link's arrival lane while that lane ends within `horizon`, through
+    /// the links its route takes next, and stops at the first one it must
+    /// not pass (SUMO's `planMoveInternal` walks its lanes ahead the same
+    /// way): a junction behind a lane shorter than the braking distance
+    /// (netgenerate's turning lanes leave pieces of 0.2 m) is seen in time.
     fn look_ahead(&self, veh: &Vehicle, lane: u32, dist: f64, horizon: f64, front: bool) -> f64 {
         let dt = self.dt;
-        let link = &self.net.links[veh.link as usize];
+        let mut link = &self.net.links[veh.link as usize];
         let info = &self.net.lanes[lane as usize];
         let mut k = if info.internal {
             veh.chain as usize + 1
@@ -98,12 +104,14 @@ impl MicroSim {
         };
         let mut seen = dist;
         let mut bound = f64::INFINITY;
+        // Route index of the edge `link` leaves from.
+        let mut idx = veh.route_idx;
         loop {
             let next = link.lane_at(k);
             let next_max = self.lane_max(veh, next);
             bound = bound.min(veh.cf.free_speed(seen, next_max, dt));
             if front {
-                if next == link.to_lane {
+                if next == link.to_lane && idx == veh.route_idx {
                     bound = bound.min(self.merge_bound(veh, seen));
                 }
                 if let Some(&l) = self.lane_veh[next as usize].first() {
@@ -119,10 +127,25 @@ impl MicroSim {
                     break;
                 }
             }
+            let next_len = self.net.lanes[next as usize].length;
             if next == link.to_lane {
-                break;
+                idx += 1;
+                if !front || seen + next_len > horizon || idx + 1 >= veh.route_len {
+                    break;
+                }
+                // The arrival lane ends within the horizon: its own link.
+                let on = self.choose_link_at(veh, next, idx);
+                let at = seen + next_len;
+                if on == NONE || self.must_stop_at(veh, on, at) {
+                    bound = bound.min(veh.cf.stop_speed(veh.speed, at, next_max, dt));
+                    break;
+                }
+                link = &self.net.links[on as usize];
+                seen = at;
+                k = 0;
+                continue;
             }
-            seen += self.net.lanes[next as usize].length;
+            seen += next_len;
             if seen > horizon {
                 break;
             }
