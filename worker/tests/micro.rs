@@ -1019,7 +1019,7 @@ fn network_b() {
 /// corpus's case 15). A car must see the signal at the piece's end before
 /// it reaches the piece: before, the engine looked only as far as the next
 /// lane and drove through the piece and over the red line in one step
-/// (323 of 1,255 signalised crossings on red in this run).
+/// (273 of 1,137 signalised crossings on red in this run).
 #[test]
 fn short_lane_before_a_signal_is_seen_in_time() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/short-turn-lanes");

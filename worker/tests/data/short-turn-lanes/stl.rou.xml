@@ -54,9 +54,6 @@
     <vehicle id="t5" depart="7.50">
         <route edges="B1A1 B1A1.126.00 A1A0 A1A0.126.00 A0bottom0"/>
     </vehicle>
-    <vehicle id="t6" depart="9.00">
-        <route edges="left0A0.126.00 A0A1 A0A1.126.00 A1B1 A1B1.126.00 B1right1"/>
-    </vehicle>
     <vehicle id="t7" depart="10.50">
         <route edges="bottom0A0 bottom0A0.126.00 A0left0"/>
     </vehicle>
@@ -93,9 +90,6 @@
     <vehicle id="t18" depart="27.00">
         <route edges="right1B1 right1B1.126.00 B1A1 B1A1.126.00 A1top0"/>
     </vehicle>
-    <vehicle id="t19" depart="28.50">
-        <route edges="bottom1B0.126.00 B0bottom1"/>
-    </vehicle>
     <vehicle id="t20" depart="30.00">
         <route edges="left1A1 left1A1.126.00 A1left1"/>
     </vehicle>
@@ -120,9 +114,6 @@
     <vehicle id="t27" depart="40.50">
         <route edges="bottom0A0 bottom0A0.126.00 A0B0 A0B0.126.00 B0A0 B0A0.126.00"/>
     </vehicle>
-    <vehicle id="t28" depart="42.00">
-        <route edges="A1B1.126.00 B1B0 B1B0.126.00 B0right0"/>
-    </vehicle>
     <vehicle id="t29" depart="43.50">
         <route edges="right1B1 right1B1.126.00 B1B0 B1B0.126.00 B0bottom1"/>
     </vehicle>
@@ -140,9 +131,6 @@
     </vehicle>
     <vehicle id="t34" depart="51.00">
         <route edges="left1A1 left1A1.126.00 A1B1 A1B1.126.00 B1B0 B1B0.126.00 B0right0"/>
-    </vehicle>
-    <vehicle id="t35" depart="52.50">
-        <route edges="B0B1.126.00 B1B0 B1B0.126.00 B0right0"/>
     </vehicle>
     <vehicle id="t36" depart="54.00">
         <route edges="right0B0 right0B0.126.00 B0A0 B0A0.126.00 A0A1 A0A1.126.00 A1top0 top0A1 top0A1.126.00"/>
@@ -222,9 +210,6 @@
     <vehicle id="t61" depart="91.50">
         <route edges="bottom0A0 bottom0A0.126.00 A0B0 A0B0.126.00 B0right0"/>
     </vehicle>
-    <vehicle id="t62" depart="93.00">
-        <route edges="B0B1.126.00 B1A1 B1A1.126.00 A1A0 A1A0.126.00 A0bottom0"/>
-    </vehicle>
     <vehicle id="t63" depart="94.50">
         <route edges="bottom1B0 bottom1B0.126.00 B0A0 B0A0.126.00 A0left0"/>
     </vehicle>
@@ -255,9 +240,6 @@
     <vehicle id="t72" depart="108.00">
         <route edges="left1A1 left1A1.126.00 A1B1 A1B1.126.00 B1B0 B1B0.126.00 B0A0 B0A0.126.00"/>
     </vehicle>
-    <vehicle id="t73" depart="109.50">
-        <route edges="B1B0.126.00 B0A0 B0A0.126.00 A0bottom0"/>
-    </vehicle>
     <vehicle id="t74" depart="111.00">
         <route edges="left0A0 left0A0.126.00 A0A1 A0A1.126.00 A1left1"/>
     </vehicle>
@@ -269,9 +251,6 @@
     </vehicle>
     <vehicle id="t77" depart="115.50">
         <route edges="left1A1 left1A1.126.00 A1A0 A1A0.126.00 A0left0"/>
-    </vehicle>
-    <vehicle id="t78" depart="117.00">
-        <route edges="left1A1.126.00 A1A0 A1A0.126.00 A0bottom0"/>
     </vehicle>
     <vehicle id="t79" depart="118.50">
         <route edges="left1A1 left1A1.126.00 A1B1 A1B1.126.00 B1B0 B1B0.126.00 B0right0 right0B0 right0B0.126.00"/>
@@ -306,9 +285,6 @@
     <vehicle id="t89" depart="133.50">
         <route edges="left0A0 left0A0.126.00 A0bottom0"/>
     </vehicle>
-    <vehicle id="t90" depart="135.00">
-        <route edges="A1A0.126.00 A0A1 A0A1.126.00 A1left1"/>
-    </vehicle>
     <vehicle id="t91" depart="136.50">
         <route edges="bottom1B0 bottom1B0.126.00 B0right0"/>
     </vehicle>
@@ -324,20 +300,11 @@
     <vehicle id="t95" depart="142.50">
         <route edges="bottom1B0 bottom1B0.126.00 B0A0 B0A0.126.00 A0left0"/>
     </vehicle>
-    <vehicle id="t96" depart="144.00">
-        <route edges="bottom0A0.126.00 A0left0"/>
-    </vehicle>
     <vehicle id="t97" depart="145.50">
         <route edges="right0B0 right0B0.126.00 B0B1 B0B1.126.00 B1top1"/>
     </vehicle>
     <vehicle id="t98" depart="147.00">
         <route edges="top0A1 top0A1.126.00 A1B1 A1B1.126.00 B1B0 B1B0.126.00 B0A0"/>
-    </vehicle>
-    <vehicle id="t99" depart="148.50">
-        <route edges="right0B0.126.00 B0B1 B0B1.126.00 B1right1"/>
-    </vehicle>
-    <vehicle id="t100" depart="150.00">
-        <route edges="B1B0.126.00 B0right0"/>
     </vehicle>
     <vehicle id="t101" depart="151.50">
         <route edges="top1B1 top1B1.126.00 B1right1"/>
@@ -477,12 +444,6 @@
     <vehicle id="t146" depart="219.00">
         <route edges="bottom0A0 bottom0A0.126.00 A0A1 A0A1.126.00 A1top0"/>
     </vehicle>
-    <vehicle id="t147" depart="220.50">
-        <route edges="B1A1.126.00 A1A0"/>
-    </vehicle>
-    <vehicle id="t148" depart="222.00">
-        <route edges="B1A1.126.00 A1A0 A1A0.126.00 A0B0 A0B0.126.00 B0right0"/>
-    </vehicle>
     <vehicle id="t149" depart="223.50">
         <route edges="top0A1 top0A1.126.00 A1B1 A1B1.126.00 B1top1"/>
     </vehicle>
@@ -491,9 +452,6 @@
     </vehicle>
     <vehicle id="t151" depart="226.50">
         <route edges="right1B1 right1B1.126.00 B1B0 B1B0.126.00 B0A0 B0A0.126.00 A0left0"/>
-    </vehicle>
-    <vehicle id="t152" depart="228.00">
-        <route edges="top0A1.126.00 A1A0 A1A0.126.00 A0left0 left0A0 left0A0.126.00"/>
     </vehicle>
     <vehicle id="t153" depart="229.50">
         <route edges="bottom1B0 bottom1B0.126.00 B0B1 B0B1.126.00 B1top1"/>
@@ -510,32 +468,20 @@
     <vehicle id="t157" depart="235.50">
         <route edges="left1A1 left1A1.126.00 A1left1"/>
     </vehicle>
-    <vehicle id="t158" depart="237.00">
-        <route edges="bottom0A0.126.00 A0A1 A0A1.126.00 A1left1"/>
-    </vehicle>
     <vehicle id="t159" depart="238.50">
         <route edges="right1B1 right1B1.126.00 B1A1 B1A1.126.00 A1A0 A1A0.126.00 A0B0 A0B0.126.00"/>
     </vehicle>
     <vehicle id="t160" depart="240.00">
         <route edges="right0B0 right0B0.126.00 B0A0 B0A0.126.00 A0A1 A0A1.126.00 A1top0"/>
     </vehicle>
-    <vehicle id="t161" depart="241.50">
-        <route edges="A0B0.126.00 B0B1 B0B1.126.00 B1A1 B1A1.126.00 A1left1"/>
-    </vehicle>
     <vehicle id="t162" depart="243.00">
         <route edges="right0B0 right0B0.126.00 B0bottom1"/>
-    </vehicle>
-    <vehicle id="t163" depart="244.50">
-        <route edges="B0B1.126.00 B1right1 right1B1 right1B1.126.00"/>
     </vehicle>
     <vehicle id="t164" depart="246.00">
         <route edges="top0A1 top0A1.126.00 A1A0 A1A0.126.00 A0left0 left0A0 left0A0.126.00"/>
     </vehicle>
     <vehicle id="t165" depart="247.50">
         <route edges="bottom0A0 bottom0A0.126.00 A0A1 A0A1.126.00 A1left1"/>
-    </vehicle>
-    <vehicle id="t166" depart="249.00">
-        <route edges="A1B1.126.00 B1right1"/>
     </vehicle>
     <vehicle id="t167" depart="250.50">
         <route edges="bottom1B0 bottom1B0.126.00 B0A0 B0A0.126.00 A0bottom0"/>
@@ -558,14 +504,8 @@
     <vehicle id="t173" depart="259.50">
         <route edges="right1B1 right1B1.126.00 B1A1 B1A1.126.00 A1top0"/>
     </vehicle>
-    <vehicle id="t174" depart="261.00">
-        <route edges="B1A1.126.00 A1B1 A1B1.126.00 B1top1"/>
-    </vehicle>
     <vehicle id="t175" depart="262.50">
         <route edges="right0B0 right0B0.126.00 B0B1 B0B1.126.00 B1right1"/>
-    </vehicle>
-    <vehicle id="t176" depart="264.00">
-        <route edges="B1B0.126.00 B0B1 B0B1.126.00 B1top1"/>
     </vehicle>
     <vehicle id="t177" depart="265.50">
         <route edges="B1A1 B1A1.126.00 A1B1 A1B1.126.00 B1top1"/>
@@ -584,12 +524,6 @@
     </vehicle>
     <vehicle id="t182" depart="273.00">
         <route edges="bottom0A0 bottom0A0.126.00 A0left0"/>
-    </vehicle>
-    <vehicle id="t183" depart="274.50">
-        <route edges="B0A0.126.00 A0left0"/>
-    </vehicle>
-    <vehicle id="t184" depart="276.00">
-        <route edges="bottom1B0.126.00 B0B1 B0B1.126.00 B1A1 B1A1.126.00 A1left1"/>
     </vehicle>
     <vehicle id="t185" depart="277.50">
         <route edges="right1B1 right1B1.126.00 B1A1 B1A1.126.00 A1left1"/>
@@ -636,14 +570,8 @@
     <vehicle id="t199" depart="298.50">
         <route edges="B0B1 B0B1.126.00 B1A1 B1A1.126.00 A1A0 A1A0.126.00 A0bottom0"/>
     </vehicle>
-    <vehicle id="t200" depart="300.00">
-        <route edges="B1A1.126.00 A1B1 A1B1.126.00 B1right1"/>
-    </vehicle>
     <vehicle id="t201" depart="301.50">
         <route edges="bottom1B0 bottom1B0.126.00 B0A0 B0A0.126.00 A0left0"/>
-    </vehicle>
-    <vehicle id="t202" depart="303.00">
-        <route edges="B1B0.126.00 B0B1 B0B1.126.00 B1right1"/>
     </vehicle>
     <vehicle id="t203" depart="304.50">
         <route edges="top0A1 top0A1.126.00 A1A0 A1A0.126.00 A0B0 A0B0.126.00 B0right0"/>
@@ -675,17 +603,11 @@
     <vehicle id="t212" depart="318.00">
         <route edges="left1A1 left1A1.126.00 A1B1 A1B1.126.00 B1B0 B1B0.126.00 B0bottom1"/>
     </vehicle>
-    <vehicle id="t213" depart="319.50">
-        <route edges="bottom0A0.126.00 A0B0 A0B0.126.00 B0bottom1"/>
-    </vehicle>
     <vehicle id="t214" depart="321.00">
         <route edges="A0A1 A0A1.126.00 A1left1"/>
     </vehicle>
     <vehicle id="t215" depart="322.50">
         <route edges="bottom0A0 bottom0A0.126.00 A0A1 A0A1.126.00 A1top0"/>
-    </vehicle>
-    <vehicle id="t216" depart="324.00">
-        <route edges="A1B1.126.00 B1B0 B1B0.126.00 B0A0 B0A0.126.00 A0bottom0"/>
     </vehicle>
     <vehicle id="t217" depart="325.50">
         <route edges="bottom1B0 bottom1B0.126.00 B0A0 B0A0.126.00 A0left0"/>
@@ -762,9 +684,6 @@
     <vehicle id="t241" depart="361.50">
         <route edges="right1B1 right1B1.126.00 B1A1 B1A1.126.00 A1B1"/>
     </vehicle>
-    <vehicle id="t242" depart="363.00">
-        <route edges="B1A1.126.00 A1left1"/>
-    </vehicle>
     <vehicle id="t243" depart="364.50">
         <route edges="right1B1 right1B1.126.00 B1B0 B1B0.126.00 B0A0 B0A0.126.00 A0left0"/>
     </vehicle>
@@ -777,9 +696,6 @@
     <vehicle id="t246" depart="369.00">
         <route edges="left1A1 left1A1.126.00 A1B1 A1B1.126.00 B1B0 B1B0.126.00 B0right0"/>
     </vehicle>
-    <vehicle id="t247" depart="370.50">
-        <route edges="right1B1.126.00 B1B0 B1B0.126.00 B0right0"/>
-    </vehicle>
     <vehicle id="t248" depart="372.00">
         <route edges="right0B0 right0B0.126.00 B0A0 B0A0.126.00 A0bottom0"/>
     </vehicle>
@@ -791,9 +707,6 @@
     </vehicle>
     <vehicle id="t251" depart="376.50">
         <route edges="right0B0 right0B0.126.00 B0A0 B0A0.126.00 A0B0"/>
-    </vehicle>
-    <vehicle id="t252" depart="378.00">
-        <route edges="B0B1.126.00 B1A1 B1A1.126.00 A1left1"/>
     </vehicle>
     <vehicle id="t253" depart="379.50">
         <route edges="right1B1 right1B1.126.00 B1B0 B1B0.126.00 B0right0"/>
@@ -812,9 +725,6 @@
     </vehicle>
     <vehicle id="t258" depart="387.00">
         <route edges="top1B1 top1B1.126.00 B1top1"/>
-    </vehicle>
-    <vehicle id="t259" depart="388.50">
-        <route edges="A0B0.126.00 B0B1 B0B1.126.00 B1A1 B1A1.126.00 A1top0"/>
     </vehicle>
     <vehicle id="t260" depart="390.00">
         <route edges="top0A1 top0A1.126.00 A1A0 A1A0.126.00 A0left0 left0A0 left0A0.126.00"/>
@@ -873,9 +783,6 @@
     <vehicle id="t278" depart="417.00">
         <route edges="left0A0 left0A0.126.00 A0A1 A0A1.126.00 A1top0"/>
     </vehicle>
-    <vehicle id="t279" depart="418.50">
-        <route edges="top1B1.126.00 B1B0 B1B0.126.00 B0bottom1"/>
-    </vehicle>
     <vehicle id="t280" depart="420.00">
         <route edges="left0A0 left0A0.126.00 A0A1 A0A1.126.00 A1top0"/>
     </vehicle>
@@ -896,9 +803,6 @@
     </vehicle>
     <vehicle id="t286" depart="429.00">
         <route edges="left0A0 left0A0.126.00 A0B0 A0B0.126.00 B0B1 B0B1.126.00 B1top1"/>
-    </vehicle>
-    <vehicle id="t287" depart="430.50">
-        <route edges="top0A1.126.00 A1B1 A1B1.126.00 B1right1"/>
     </vehicle>
     <vehicle id="t288" depart="432.00">
         <route edges="right0B0 right0B0.126.00 B0B1 B0B1.126.00 B1top1"/>
@@ -929,9 +833,6 @@
     </vehicle>
     <vehicle id="t297" depart="445.50">
         <route edges="top1B1 top1B1.126.00 B1A1 B1A1.126.00 A1B1 A1B1.126.00"/>
-    </vehicle>
-    <vehicle id="t298" depart="447.00">
-        <route edges="right0B0.126.00 B0A0 B0A0.126.00 A0A1 A0A1.126.00 A1left1"/>
     </vehicle>
     <vehicle id="t299" depart="448.50">
         <route edges="right0B0 right0B0.126.00 B0A0 B0A0.126.00 A0A1 A0A1.126.00 A1top0"/>
@@ -972,9 +873,6 @@
     <vehicle id="t311" depart="466.50">
         <route edges="left0A0 left0A0.126.00 A0A1 A0A1.126.00 A1left1"/>
     </vehicle>
-    <vehicle id="t312" depart="468.00">
-        <route edges="B0B1.126.00 B1A1 B1A1.126.00 A1left1"/>
-    </vehicle>
     <vehicle id="t313" depart="469.50">
         <route edges="top1B1 top1B1.126.00 B1B0 B1B0.126.00 B0A0 B0A0.126.00 A0bottom0"/>
     </vehicle>
@@ -995,9 +893,6 @@
     </vehicle>
     <vehicle id="t319" depart="478.50">
         <route edges="top0A1 top0A1.126.00 A1A0 A1A0.126.00 A0bottom0"/>
-    </vehicle>
-    <vehicle id="t320" depart="480.00">
-        <route edges="A1A0.126.00 A0B0 A0B0.126.00 B0right0"/>
     </vehicle>
     <vehicle id="t321" depart="481.50">
         <route edges="top1B1 top1B1.126.00 B1A1 B1A1.126.00 A1top0"/>
@@ -1029,9 +924,6 @@
     <vehicle id="t330" depart="495.00">
         <route edges="left1A1 left1A1.126.00 A1B1 A1B1.126.00 B1B0 B1B0.126.00 B0bottom1"/>
     </vehicle>
-    <vehicle id="t331" depart="496.50">
-        <route edges="A1B1.126.00 B1right1"/>
-    </vehicle>
     <vehicle id="t332" depart="498.00">
         <route edges="bottom1B0 bottom1B0.126.00 B0B1 B0B1.126.00 B1top1"/>
     </vehicle>
@@ -1061,9 +953,6 @@
     </vehicle>
     <vehicle id="t341" depart="511.50">
         <route edges="top1B1 top1B1.126.00 B1B0 B1B0.126.00 B0right0"/>
-    </vehicle>
-    <vehicle id="t342" depart="513.00">
-        <route edges="top0A1.126.00 A1top0"/>
     </vehicle>
     <vehicle id="t343" depart="514.50">
         <route edges="bottom1B0 bottom1B0.126.00 B0B1 B0B1.126.00 B1A1 B1A1.126.00 A1A0 A1A0.126.00"/>
@@ -1128,9 +1017,6 @@
     <vehicle id="t363" depart="544.50">
         <route edges="bottom0A0 bottom0A0.126.00 A0bottom0"/>
     </vehicle>
-    <vehicle id="t364" depart="546.00">
-        <route edges="B0B1.126.00 B1A1 B1A1.126.00 A1top0"/>
-    </vehicle>
     <vehicle id="t365" depart="547.50">
         <route edges="top1B1 top1B1.126.00 B1top1"/>
     </vehicle>
@@ -1170,9 +1056,6 @@
     <vehicle id="t377" depart="565.50">
         <route edges="top0A1 top0A1.126.00 A1top0"/>
     </vehicle>
-    <vehicle id="t378" depart="567.00">
-        <route edges="B0A0.126.00 A0A1 A0A1.126.00 A1top0"/>
-    </vehicle>
     <vehicle id="t379" depart="568.50">
         <route edges="left0A0 left0A0.126.00 A0B0 A0B0.126.00 B0B1 B0B1.126.00 B1top1"/>
     </vehicle>
@@ -1184,9 +1067,6 @@
     </vehicle>
     <vehicle id="t382" depart="573.00">
         <route edges="left0A0 left0A0.126.00 A0A1 A0A1.126.00 A1B1 A1B1.126.00 B1right1"/>
-    </vehicle>
-    <vehicle id="t383" depart="574.50">
-        <route edges="right1B1.126.00 B1A1 B1A1.126.00 A1A0 A1A0.126.00 A0bottom0"/>
     </vehicle>
     <vehicle id="t384" depart="576.00">
         <route edges="A1B1 A1B1.126.00 B1B0 B1B0.126.00 B0A0 B0A0.126.00 A0bottom0"/>
@@ -1248,9 +1128,6 @@
     <vehicle id="t403" depart="604.50">
         <route edges="top0A1 top0A1.126.00 A1A0 A1A0.126.00 A0bottom0"/>
     </vehicle>
-    <vehicle id="t404" depart="606.00">
-        <route edges="bottom0A0.126.00 A0A1 A0A1.126.00 A1B1 A1B1.126.00 B1right1"/>
-    </vehicle>
     <vehicle id="t405" depart="607.50">
         <route edges="bottom1B0 bottom1B0.126.00 B0A0 B0A0.126.00 A0bottom0"/>
     </vehicle>
@@ -1259,9 +1136,6 @@
     </vehicle>
     <vehicle id="t407" depart="610.50">
         <route edges="left0A0 left0A0.126.00 A0B0 A0B0.126.00 B0right0 right0B0 right0B0.126.00"/>
-    </vehicle>
-    <vehicle id="t408" depart="612.00">
-        <route edges="top0A1.126.00 A1B1 A1B1.126.00 B1right1 right1B1 right1B1.126.00"/>
     </vehicle>
     <vehicle id="t409" depart="613.50">
         <route edges="bottom1B0 bottom1B0.126.00 B0A0 B0A0.126.00 A0bottom0"/>
@@ -1320,9 +1194,6 @@
     <vehicle id="t427" depart="640.50">
         <route edges="top0A1 top0A1.126.00 A1B1 A1B1.126.00 B1top1"/>
     </vehicle>
-    <vehicle id="t428" depart="642.00">
-        <route edges="A1B1.126.00 B1A1 B1A1.126.00 A1left1"/>
-    </vehicle>
     <vehicle id="t429" depart="643.50">
         <route edges="bottom0A0 bottom0A0.126.00 A0left0"/>
     </vehicle>
@@ -1362,14 +1233,8 @@
     <vehicle id="t441" depart="661.50">
         <route edges="right1B1 right1B1.126.00 B1B0 B1B0.126.00 B0A0 B0A0.126.00 A0left0"/>
     </vehicle>
-    <vehicle id="t442" depart="663.00">
-        <route edges="bottom1B0.126.00 B0A0 B0A0.126.00 A0left0"/>
-    </vehicle>
     <vehicle id="t443" depart="664.50">
         <route edges="top0A1 top0A1.126.00 A1B1 A1B1.126.00 B1B0 B1B0.126.00 B0bottom1"/>
-    </vehicle>
-    <vehicle id="t444" depart="666.00">
-        <route edges="B0B1.126.00 B1A1 B1A1.126.00 A1A0 A1A0.126.00 A0bottom0"/>
     </vehicle>
     <vehicle id="t445" depart="667.50">
         <route edges="left0A0 left0A0.126.00 A0B0 A0B0.126.00 B0bottom1"/>
@@ -1386,9 +1251,6 @@
     <vehicle id="t449" depart="673.50">
         <route edges="bottom1B0 bottom1B0.126.00 B0B1 B0B1.126.00 B1top1"/>
     </vehicle>
-    <vehicle id="t450" depart="675.00">
-        <route edges="bottom1B0.126.00 B0bottom1"/>
-    </vehicle>
     <vehicle id="t451" depart="676.50">
         <route edges="left0A0 left0A0.126.00 A0A1 A0A1.126.00 A1top0"/>
     </vehicle>
@@ -1400,9 +1262,6 @@
     </vehicle>
     <vehicle id="t454" depart="681.00">
         <route edges="right1B1 right1B1.126.00 B1B0 B1B0.126.00 B0A0 B0A0.126.00 A0left0"/>
-    </vehicle>
-    <vehicle id="t455" depart="682.50">
-        <route edges="A0A1.126.00 A1B1 A1B1.126.00 B1top1"/>
     </vehicle>
     <vehicle id="t456" depart="684.00">
         <route edges="left0A0 left0A0.126.00 A0A1 A0A1.126.00 A1B1 A1B1.126.00 B1right1"/>
@@ -1436,9 +1295,6 @@
     </vehicle>
     <vehicle id="t466" depart="699.00">
         <route edges="top0A1 top0A1.126.00 A1B1 A1B1.126.00 B1B0 B1B0.126.00 B0bottom1 bottom1B0 bottom1B0.126.00"/>
-    </vehicle>
-    <vehicle id="t467" depart="700.50">
-        <route edges="bottom0A0.126.00 A0bottom0"/>
     </vehicle>
     <vehicle id="t468" depart="702.00">
         <route edges="top1B1 top1B1.126.00 B1A1 B1A1.126.00 A1left1 left1A1 left1A1.126.00"/>
@@ -1476,9 +1332,6 @@
     <vehicle id="t479" depart="718.50">
         <route edges="right1B1 right1B1.126.00 B1top1"/>
     </vehicle>
-    <vehicle id="t480" depart="720.00">
-        <route edges="A1B1.126.00 B1B0 B1B0.126.00 B0bottom1"/>
-    </vehicle>
     <vehicle id="t481" depart="721.50">
         <route edges="right1B1 right1B1.126.00 B1A1 B1A1.126.00 A1A0 A1A0.126.00 A0bottom0"/>
     </vehicle>
@@ -1493,9 +1346,6 @@
     </vehicle>
     <vehicle id="t485" depart="727.50">
         <route edges="left0A0 left0A0.126.00 A0B0 A0B0.126.00 B0bottom1"/>
-    </vehicle>
-    <vehicle id="t486" depart="729.00">
-        <route edges="left0A0.126.00 A0B0 A0B0.126.00 B0right0"/>
     </vehicle>
     <vehicle id="t487" depart="730.50">
         <route edges="left1A1 left1A1.126.00 A1top0"/>
@@ -1632,9 +1482,6 @@
     <vehicle id="t531" depart="796.50">
         <route edges="right0B0 right0B0.126.00 B0right0"/>
     </vehicle>
-    <vehicle id="t532" depart="798.00">
-        <route edges="bottom1B0.126.00 B0A0 B0A0.126.00 A0A1"/>
-    </vehicle>
     <vehicle id="t533" depart="799.50">
         <route edges="A1B1 A1B1.126.00 B1B0 B1B0.126.00 B0A0 B0A0.126.00 A0left0"/>
     </vehicle>
@@ -1646,9 +1493,6 @@
     </vehicle>
     <vehicle id="t536" depart="804.00">
         <route edges="bottom0A0 bottom0A0.126.00 A0left0"/>
-    </vehicle>
-    <vehicle id="t537" depart="805.50">
-        <route edges="right0B0.126.00 B0A0 B0A0.126.00 A0bottom0"/>
     </vehicle>
     <vehicle id="t538" depart="807.00">
         <route edges="A0A1 A0A1.126.00 A1left1"/>
@@ -1710,9 +1554,6 @@
     <vehicle id="t557" depart="835.50">
         <route edges="top1B1 top1B1.126.00 B1B0 B1B0.126.00 B0A0 B0A0.126.00 A0left0"/>
     </vehicle>
-    <vehicle id="t558" depart="837.00">
-        <route edges="bottom0A0.126.00 A0B0 A0B0.126.00 B0bottom1"/>
-    </vehicle>
     <vehicle id="t559" depart="838.50">
         <route edges="left1A1 left1A1.126.00 A1B1 A1B1.126.00 B1B0 B1B0.126.00 B0right0"/>
     </vehicle>
@@ -1727,9 +1568,6 @@
     </vehicle>
     <vehicle id="t563" depart="844.50">
         <route edges="top0A1 top0A1.126.00 A1A0 A1A0.126.00 A0B0 A0B0.126.00 B0right0"/>
-    </vehicle>
-    <vehicle id="t564" depart="846.00">
-        <route edges="A0A1.126.00 A1B1 A1B1.126.00 B1right1"/>
     </vehicle>
     <vehicle id="t565" depart="847.50">
         <route edges="right1B1 right1B1.126.00 B1A1 B1A1.126.00 A1top0"/>
@@ -1814,9 +1652,6 @@
     </vehicle>
     <vehicle id="t592" depart="888.00">
         <route edges="left0A0 left0A0.126.00 A0left0"/>
-    </vehicle>
-    <vehicle id="t593" depart="889.50">
-        <route edges="A1A0.126.00 A0bottom0"/>
     </vehicle>
     <vehicle id="t594" depart="891.00">
         <route edges="right1B1 right1B1.126.00 B1B0 B1B0.126.00 B0right0"/>
