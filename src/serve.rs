@@ -21,8 +21,8 @@ pub struct RunFlags {
     #[arg(long)]
     pub scenario: String,
     /// Algorithm: ddpg (the paper's), qlearning, random, fixed, webster
-    /// (all `splits` mode) or dqn (`phases` mode). `train` defaults to dqn,
-    /// `learner` to ddpg.
+    /// (all `splits` mode), dqn, max-pressure or greedy (`phases` mode).
+    /// `train` defaults to dqn, `learner` to ddpg.
     #[arg(long)]
     pub algo: Option<String>,
     /// Simulation backend the workers run: micro or sumo.

@@ -175,6 +175,43 @@ fn dqn_trains_through_learner_and_workers_and_replays_in_phases_mode() {
     );
 }
 
+/// The training-free phase rules run through the same pipeline: nothing
+/// learned, every decision streamed, and the recorded run replays exactly
+/// what `simulate --mode phases --controller RULE` does on the same seed.
+#[test]
+fn max_pressure_and_greedy_run_through_the_pipeline() {
+    let dir = tempfile::tempdir().unwrap();
+    for algo in [Algo::MaxPressure, Algo::Greedy] {
+        let state = dir.path().join(algo.name());
+        let s = train(algo, &state, 5);
+        assert_eq!(s["finished"], true, "{s}");
+        assert_eq!(u(&s, "learner_steps"), 0, "{s}");
+        assert_eq!(u(&s, "transitions_received"), 5 * 370, "{s}");
+        assert!(
+            s["recent_delay_change_pct"].as_f64().unwrap() < -20.0,
+            "{s}"
+        );
+        let replay = simulate_policy(&state, 11);
+        let out = Command::new(exe())
+            .args([
+                "simulate",
+                "--scenario",
+                "network-a",
+                "--mode",
+                "phases",
+                "--json",
+            ])
+            .args(["--seed", "11", "--controller", algo.name()])
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        let direct: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(replay["algo"], algo.name());
+        assert_eq!(replay["agent"], direct["agent"], "{algo}");
+        assert_eq!(replay["switches"], direct["switches"], "{algo}");
+    }
+}
+
 /// `greenwave train` without --algo (or a config naming one) trains the
 /// `phases` learner; a config that names its algorithm keeps it.
 #[test]

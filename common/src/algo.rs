@@ -25,6 +25,12 @@ pub enum Algo {
     /// Double DQN choosing each junction's next green (`phases` mode), one
     /// network shared by every junction.
     Dqn,
+    /// `phases` mode, training-free: the allowed green with the largest
+    /// pressure (`crate::classic::max_pressure`).
+    MaxPressure,
+    /// `phases` mode, training-free: the allowed green with the most
+    /// vehicles queued or approaching (`crate::classic::greedy`).
+    Greedy,
 }
 
 /// How a run controls its junctions.
@@ -67,13 +73,15 @@ impl FromStr for ControlMode {
 
 impl Algo {
     /// Every algorithm, in the order lists and experiments show them.
-    pub const ALL: [Algo; 6] = [
+    pub const ALL: [Algo; 8] = [
         Algo::Ddpg,
         Algo::QLearning,
         Algo::Random,
         Algo::Fixed,
         Algo::Webster,
         Algo::Dqn,
+        Algo::MaxPressure,
+        Algo::Greedy,
     ];
 
     /// The paper's comparison: every algorithm of the `splits` mode.
@@ -94,20 +102,25 @@ impl Algo {
             Algo::Fixed => "fixed",
             Algo::Webster => "webster",
             Algo::Dqn => "dqn",
+            Algo::MaxPressure => "max-pressure",
+            Algo::Greedy => "greedy",
         }
     }
 
     /// The control mode this algorithm's policies act in.
     pub const fn mode(self) -> ControlMode {
         match self {
-            Algo::Dqn => ControlMode::Phases,
+            Algo::Dqn | Algo::MaxPressure | Algo::Greedy => ControlMode::Phases,
             _ => ControlMode::Splits,
         }
     }
 
     /// Whether this is one of the non-learning controllers of the comparison.
     pub const fn is_baseline(self) -> bool {
-        matches!(self, Algo::Random | Algo::Fixed | Algo::Webster)
+        matches!(
+            self,
+            Algo::Random | Algo::Fixed | Algo::Webster | Algo::MaxPressure | Algo::Greedy
+        )
     }
 
     /// Every name, comma-separated, for messages.
@@ -168,17 +181,26 @@ mod tests {
         }
         assert_eq!(
             "sarsa".parse::<Algo>().unwrap_err().to_string(),
-            "sarsa: unknown algorithm, expected one of ddpg, qlearning, random, fixed, webster, dqn"
+            "sarsa: unknown algorithm, expected one of ddpg, qlearning, random, fixed, webster, dqn, max-pressure, greedy"
         );
         assert!(serde_json::from_str::<Algo>("\"DDPG\"").is_err());
         assert_eq!(format!("{:<6}|", Algo::Fixed), "fixed |");
         let baselines: Vec<Algo> = Algo::ALL.into_iter().filter(|a| a.is_baseline()).collect();
-        assert_eq!(baselines, [Algo::Random, Algo::Fixed, Algo::Webster]);
+        assert_eq!(
+            baselines,
+            [
+                Algo::Random,
+                Algo::Fixed,
+                Algo::Webster,
+                Algo::MaxPressure,
+                Algo::Greedy
+            ]
+        );
         let phases: Vec<Algo> = Algo::ALL
             .into_iter()
             .filter(|a| a.mode() == ControlMode::Phases)
             .collect();
-        assert_eq!(phases, [Algo::Dqn]);
+        assert_eq!(phases, [Algo::Dqn, Algo::MaxPressure, Algo::Greedy]);
         assert!(Algo::SPLITS.iter().all(|a| a.mode() == ControlMode::Splits));
         for m in [ControlMode::Splits, ControlMode::Phases] {
             assert_eq!(m.name().parse::<ControlMode>(), Ok(m));

@@ -62,6 +62,8 @@ fn color_of(algo: &str, index: usize) -> RGBColor {
         Ok(Algo::Fixed) => RGBColor(20, 20, 20),
         Ok(Algo::Webster) => RGBColor(44, 160, 44),
         Ok(Algo::Dqn) => RGBColor(214, 39, 40),
+        Ok(Algo::MaxPressure) => RGBColor(148, 103, 189),
+        Ok(Algo::Greedy) => RGBColor(23, 190, 207),
         Err(_) => {
             const OTHERS: [RGBColor; 5] = [
                 RGBColor(214, 39, 40),

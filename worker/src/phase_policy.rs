@@ -1,6 +1,7 @@
-//! The `phases` controller of a learning run: every junction picks its next
-//! green with the newest published DQN network (`common::qnet`), from its
-//! block of green rows, ε-greedily on explore episodes. Like the `splits`
+//! The `phases` controller of a run through the learner: every junction
+//! picks its next green with the newest published DQN network
+//! (`common::qnet`), from its block of green rows, ε-greedily on explore
+//! episodes — or, in a max-pressure or greedy run, by that rule. Like the `splits`
 //! controller it reads the policy from a watch channel and never waits on
 //! the network; before the first policy arrives the junctions run their own
 //! programs.
@@ -8,6 +9,7 @@
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 
+use common::algo::Algo;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use tokio::sync::watch;
@@ -52,14 +54,22 @@ impl PhaseController for QController {
             return vec![None; junctions.len()];
         };
         self.version.store(p.version, Ordering::Relaxed);
-        let PolicyModel::Q(q) = &p.model else {
-            // Only a dqn run's policies reach this controller (decode checks
-            // the algorithm); anything else keeps the own programs.
-            return vec![None; junctions.len()];
-        };
-        junctions
-            .iter()
-            .map(|j| q.choose(j.features, self.explore, &mut self.rng))
-            .collect()
+        match &p.model {
+            PolicyModel::Q(q) => junctions
+                .iter()
+                .map(|j| q.choose(j.features, self.explore, &mut self.rng))
+                .collect(),
+            PolicyModel::PhaseRule(Algo::Greedy) => junctions
+                .iter()
+                .map(|j| common::classic::greedy(j.program, j.readings, j.allowed))
+                .collect(),
+            PolicyModel::PhaseRule(_) => junctions
+                .iter()
+                .map(|j| common::classic::max_pressure(j.program, j.readings, j.allowed))
+                .collect(),
+            // Only a phases run's policies reach this controller (decode
+            // checks the algorithm); anything else keeps the own programs.
+            _ => vec![None; junctions.len()],
+        }
     }
 }

@@ -35,6 +35,8 @@ pub enum PolicyModel {
     Baseline(BaselinePolicy),
     /// DQN's network of the `phases` mode (run by `crate::phase_policy`).
     Q(QPolicy),
+    /// A training-free `phases` rule: max-pressure or greedy.
+    PhaseRule(Algo),
 }
 
 #[derive(Debug, Clone)]
@@ -72,6 +74,16 @@ pub fn decode(
             PolicyModel::QTables(t)
         }
         Algo::Dqn => PolicyModel::Q(QPolicy::from_bytes(bytes)?),
+        Algo::MaxPressure | Algo::Greedy => {
+            let named: Algo = serde_json::from_slice(bytes)
+                .map_err(|e| format!("policy for algorithm '{algo}': {e}"))?;
+            if named != algo {
+                return Err(format!(
+                    "policy bytes are for '{named}', the run's algorithm is '{algo}'"
+                ));
+            }
+            PolicyModel::PhaseRule(algo)
+        }
         Algo::Random | Algo::Fixed | Algo::Webster => {
             let p: BaselinePolicy = serde_json::from_slice(bytes)
                 .map_err(|e| format!("policy for algorithm '{algo}': {e}"))?;
@@ -243,9 +255,9 @@ impl Controller for PolicyController {
             }
             // A `phases` policy chooses greens, not splits: the episode of
             // a dqn run is a `PhaseEpisode`, never this one.
-            PolicyModel::Baseline(BaselinePolicy::Fixed) | PolicyModel::Q(_) => {
-                return unchanged(p.version)
-            }
+            PolicyModel::Baseline(BaselinePolicy::Fixed)
+            | PolicyModel::Q(_)
+            | PolicyModel::PhaseRule(_) => return unchanged(p.version),
             PolicyModel::Baseline(BaselinePolicy::Random) => {
                 let factors: Vec<f64> = (0..n).map(|_| self.rng.gen::<f64>()).collect();
                 let (v, d) = self.adjusted(&factors);

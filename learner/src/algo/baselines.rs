@@ -100,7 +100,7 @@ impl Baseline {
             Algo::Random => BaselinePolicy::Random,
             Algo::Fixed => BaselinePolicy::Fixed,
             Algo::Webster => BaselinePolicy::Webster(webster_plan(scenario, layout)),
-            Algo::Ddpg | Algo::QLearning | Algo::Dqn => {
+            Algo::Ddpg | Algo::QLearning | Algo::Dqn | Algo::MaxPressure | Algo::Greedy => {
                 bail!("'{algo}' is not a baseline; expected random, fixed or webster")
             }
         };
@@ -139,6 +139,52 @@ impl Algorithm for Baseline {
         Ok(serde_json::to_vec(&self.policy)?)
     }
     /// Nothing changes while training: the state is rebuilt from the scenario.
+    fn save_state(&self) -> Result<Vec<u8>> {
+        Ok(Vec::new())
+    }
+    fn load_state(&mut self, _bytes: &[u8]) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// The training-free `phases` controllers (max-pressure, greedy): the
+/// workers apply the rule from each junction's detectors; the learner only
+/// schedules and records. The policy bytes name the rule.
+pub struct PhaseRule {
+    algo: Algo,
+}
+
+impl PhaseRule {
+    pub fn new(algo: Algo) -> Result<PhaseRule> {
+        if !matches!(algo, Algo::MaxPressure | Algo::Greedy) {
+            bail!("'{algo}' is not a phase rule; expected max-pressure or greedy");
+        }
+        Ok(PhaseRule { algo })
+    }
+}
+
+impl Algorithm for PhaseRule {
+    fn algo(&self) -> Algo {
+        self.algo
+    }
+    fn learns(&self) -> bool {
+        false
+    }
+    fn batch_size(&self) -> usize {
+        1
+    }
+    fn warmup(&self) -> usize {
+        0
+    }
+    fn updates_per_policy(&self) -> u64 {
+        1
+    }
+    fn update(&mut self, _batch: &Batch, _gamma: f64) -> Result<StepStats> {
+        Ok(StepStats::default())
+    }
+    fn policy_bytes(&self) -> Result<Vec<u8>> {
+        Ok(serde_json::to_vec(&self.algo)?)
+    }
     fn save_state(&self) -> Result<Vec<u8>> {
         Ok(Vec::new())
     }
