@@ -309,6 +309,22 @@ pub(crate) struct SimMeasures {
     mean_delay_s: f64,
 }
 
+/// The readable lines of a paired run: the agent's and the baseline's measures.
+pub(crate) fn write_pair(
+    out: &mut impl std::io::Write,
+    agent: &SimMeasures,
+    baseline: &SimMeasures,
+) -> std::io::Result<()> {
+    for (name, m) in [("agent", agent), ("baseline", baseline)] {
+        writeln!(
+            out,
+            "  {name:<8} mean delay {:>7.1} s, mean travel time {:>7.1} s, {} arrived, {} still driving, {} never inserted",
+            m.mean_delay_s, m.mean_travel_time_s, m.vehicles_arrived, m.vehicles_unfinished, m.vehicles_waiting
+        )?;
+    }
+    Ok(())
+}
+
 impl From<&common::measures::TripSummary> for SimMeasures {
     fn from(s: &common::measures::TripSummary) -> Self {
         SimMeasures {
@@ -411,13 +427,7 @@ fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) ->
         report.steps,
         report.wall_seconds
     )?;
-    for (name, m) in [("agent", &report.agent), ("baseline", &report.baseline)] {
-        writeln!(
-            out,
-            "  {name:<8} mean delay {:>7.1} s, mean travel time {:>7.1} s, {} arrived, {} still driving, {} never inserted",
-            m.mean_delay_s, m.mean_travel_time_s, m.vehicles_arrived, m.vehicles_unfinished, m.vehicles_waiting
-        )?;
-    }
+    write_pair(&mut out, &report.agent, &report.baseline)?;
     writeln!(
         out,
         "  delay change {:+.1} %, average reward {:+.5}",

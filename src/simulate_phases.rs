@@ -192,13 +192,7 @@ pub fn run(args: &Args, scenario: &Scenario) -> Result<()> {
         report.switches,
         report.wall_seconds
     )?;
-    for (name, m) in [("agent", &outcome.agent), ("baseline", &outcome.baseline)] {
-        writeln!(
-            out,
-            "  {name:<8} mean delay {:>7.1} s, mean travel time {:>7.1} s, {} arrived, {} still driving, {} never inserted",
-            m.mean_delay_s, m.mean_travel_time_s, m.vehicles_arrived, m.vehicles_unfinished, m.vehicles_waiting
-        )?;
-    }
+    crate::simulate::write_pair(&mut out, &report.agent, &report.baseline)?;
     writeln!(
         out,
         "  delay change {:+.1} %, average reward {:+.3} halting vehicles per junction",

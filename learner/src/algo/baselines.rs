@@ -88,82 +88,40 @@ pub fn webster_plan(scenario: &Scenario, layout: &PhaseLayout) -> WebsterPlan {
     }
 }
 
-/// A controller the learner publishes but never trains.
+/// A controller the learner publishes but never trains: one of the
+/// `splits` baselines (its policy sent as JSON) or a `phases` rule,
+/// max-pressure or greedy, which the workers apply from each junction's
+/// detectors (the policy bytes name the rule).
 pub struct Baseline {
-    policy: BaselinePolicy,
+    algo: Algo,
+    /// The `splits` baseline's policy; `None` for a `phases` rule.
+    policy: Option<BaselinePolicy>,
 }
 
 impl Baseline {
     /// The baseline `algo` names, set up for `scenario`.
     pub fn new(algo: Algo, scenario: &Scenario, layout: &PhaseLayout) -> Result<Baseline> {
         let policy = match algo {
-            Algo::Random => BaselinePolicy::Random,
-            Algo::Fixed => BaselinePolicy::Fixed,
-            Algo::Webster => BaselinePolicy::Webster(webster_plan(scenario, layout)),
-            Algo::Ddpg | Algo::QLearning | Algo::Dqn | Algo::MaxPressure | Algo::Greedy => {
-                bail!("'{algo}' is not a baseline; expected random, fixed or webster")
+            Algo::Random => Some(BaselinePolicy::Random),
+            Algo::Fixed => Some(BaselinePolicy::Fixed),
+            Algo::Webster => Some(BaselinePolicy::Webster(webster_plan(scenario, layout))),
+            Algo::MaxPressure | Algo::Greedy => None,
+            Algo::Ddpg | Algo::QLearning | Algo::Dqn => {
+                bail!(
+                    "'{algo}' is not a baseline; expected random, fixed, webster, max-pressure or greedy"
+                )
             }
         };
-        Ok(Baseline { policy })
+        Ok(Baseline { algo, policy })
     }
 
-    pub fn policy(&self) -> &BaselinePolicy {
-        &self.policy
+    /// The `splits` baseline's policy (`None` for a `phases` rule).
+    pub fn policy(&self) -> Option<&BaselinePolicy> {
+        self.policy.as_ref()
     }
 }
 
 impl Algorithm for Baseline {
-    fn algo(&self) -> Algo {
-        match self.policy {
-            BaselinePolicy::Random => Algo::Random,
-            BaselinePolicy::Fixed => Algo::Fixed,
-            BaselinePolicy::Webster(_) => Algo::Webster,
-        }
-    }
-    fn learns(&self) -> bool {
-        false
-    }
-    fn batch_size(&self) -> usize {
-        1
-    }
-    fn warmup(&self) -> usize {
-        0
-    }
-    fn updates_per_policy(&self) -> u64 {
-        1
-    }
-    fn update(&mut self, _batch: &Batch, _gamma: f64) -> Result<StepStats> {
-        Ok(StepStats::default())
-    }
-    fn policy_bytes(&self) -> Result<Vec<u8>> {
-        Ok(serde_json::to_vec(&self.policy)?)
-    }
-    /// Nothing changes while training: the state is rebuilt from the scenario.
-    fn save_state(&self) -> Result<Vec<u8>> {
-        Ok(Vec::new())
-    }
-    fn load_state(&mut self, _bytes: &[u8]) -> Result<()> {
-        Ok(())
-    }
-}
-
-/// The training-free `phases` controllers (max-pressure, greedy): the
-/// workers apply the rule from each junction's detectors; the learner only
-/// schedules and records. The policy bytes name the rule.
-pub struct PhaseRule {
-    algo: Algo,
-}
-
-impl PhaseRule {
-    pub fn new(algo: Algo) -> Result<PhaseRule> {
-        if !matches!(algo, Algo::MaxPressure | Algo::Greedy) {
-            bail!("'{algo}' is not a phase rule; expected max-pressure or greedy");
-        }
-        Ok(PhaseRule { algo })
-    }
-}
-
-impl Algorithm for PhaseRule {
     fn algo(&self) -> Algo {
         self.algo
     }
@@ -183,8 +141,12 @@ impl Algorithm for PhaseRule {
         Ok(StepStats::default())
     }
     fn policy_bytes(&self) -> Result<Vec<u8>> {
-        Ok(serde_json::to_vec(&self.algo)?)
+        Ok(match &self.policy {
+            Some(p) => serde_json::to_vec(p)?,
+            None => serde_json::to_vec(&self.algo)?,
+        })
     }
+    /// Nothing changes while training: the state is rebuilt from the scenario.
     fn save_state(&self) -> Result<Vec<u8>> {
         Ok(Vec::new())
     }
@@ -227,7 +189,7 @@ mod tests {
         let b = Baseline::new(Algo::Webster, &sc, &layout).unwrap();
         assert_eq!(b.algo(), Algo::Webster);
         let back: BaselinePolicy = serde_json::from_slice(&b.policy_bytes().unwrap()).unwrap();
-        assert_eq!(&back, b.policy());
+        assert_eq!(Some(&back), b.policy());
         assert!(!Baseline::new(Algo::Fixed, &sc, &layout).unwrap().learns());
         assert!(Baseline::new(Algo::Ddpg, &sc, &layout).is_err());
     }

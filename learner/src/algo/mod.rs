@@ -21,7 +21,7 @@ use common::phase::PhaseLayout;
 /// The one list of algorithms, shared with the worker and the command line.
 pub use common::algo::{Algo, UnknownAlgo};
 
-use self::baselines::{Baseline, PhaseRule};
+use self::baselines::Baseline;
 use self::config::DdpgConfig;
 use self::ddpg::Ddpg;
 use self::dqn::{Dqn, DqnConfig};
@@ -105,8 +105,7 @@ pub fn make(
         Algo::Ddpg => Box::new(Ddpg::new(n_det, layout, ddpg)?),
         Algo::QLearning => Box::new(QLearning::new(scenario, layout, qlearning)?),
         Algo::Dqn => Box::new(Dqn::new(scenario, dqn)?),
-        Algo::MaxPressure | Algo::Greedy => Box::new(PhaseRule::new(algo)?),
-        Algo::Random | Algo::Fixed | Algo::Webster => {
+        Algo::Random | Algo::Fixed | Algo::Webster | Algo::MaxPressure | Algo::Greedy => {
             Box::new(Baseline::new(algo, scenario, layout)?)
         }
     })
