@@ -1,7 +1,7 @@
 //! `greenwave`: train traffic-light controllers with DDPG, as a distributed
 //! actor–learner service. One binary, one subcommand per job.
 
-mod catalog;
+use common::catalog;
 mod compare;
 mod corpus;
 mod engine_support;

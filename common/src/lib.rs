@@ -4,11 +4,14 @@
 //! traffic measures, and the algorithms by name.
 //!
 //! Nothing here does network I/O or reads a clock; the readers only read the
-//! files they are pointed at.
+//! files they are pointed at, and the scenario catalog (`catalog`) writes
+//! only the built-in scenarios into its cache folder.
 
 pub mod actor;
 pub mod algo;
+pub mod catalog;
 pub mod classic;
+pub mod detector_groups;
 pub mod error;
 pub mod lane_area;
 pub mod measures;

@@ -82,6 +82,143 @@ pub fn speed_scores(scenario: &Scenario, intervals: &[DetectorInterval]) -> Vec<
         .collect()
 }
 
+/// A paired `splits` episode in progress ([`SplitsCursor::start`]): the
+/// state and readings at the next episode step and the sums for the
+/// outcome. [`run_paired`] loops over it with a controller; a caller that
+/// decides itself (an environment stepped from outside) calls
+/// [`SplitsCursor::input`] and [`SplitsCursor::step`].
+#[derive(Debug, Clone)]
+pub struct SplitsCursor {
+    intervals: Vec<DetectorInterval>,
+    state: Vec<f32>,
+    base_state: Vec<f32>,
+    /// Simulated time of the next step's start.
+    t: f64,
+    index: u32,
+    reward_sum: f64,
+}
+
+impl SplitsCursor {
+    /// Starts a paired episode at the scenario's begin: `agent` and
+    /// `baseline` must be fresh simulations of the same scenario and seed.
+    pub fn start(
+        scenario: &Scenario,
+        agent: &mut dyn Simulation,
+        baseline: &mut dyn Simulation,
+    ) -> Result<SplitsCursor, BackendError> {
+        // Before anything moves, every road is empty: the readings say so.
+        let intervals = agent.take_detector_intervals()?;
+        let state = speed_scores(scenario, &intervals);
+        let base_state = speed_scores(scenario, &baseline.take_detector_intervals()?);
+        Ok(SplitsCursor {
+            intervals,
+            state,
+            base_state,
+            t: scenario.config.begin,
+            index: 0,
+            reward_sum: 0.0,
+        })
+    }
+
+    /// What a controller sees at the next step.
+    pub fn input(&self) -> StepInput<'_> {
+        StepInput {
+            state: &self.state,
+            baseline_state: &self.base_state,
+            intervals: &self.intervals,
+        }
+    }
+
+    /// Whether the scenario's end is reached.
+    pub fn finished(&self, scenario: &Scenario) -> bool {
+        self.t >= scenario.config.end - 1e-9
+    }
+
+    /// Steps taken so far.
+    pub fn steps(&self) -> u32 {
+        self.index
+    }
+
+    /// One episode step: sets the agent's durations from `action`, advances
+    /// both simulations one episode step and returns its transition.
+    pub fn step(
+        &mut self,
+        scenario: &Scenario,
+        layout: &PhaseLayout,
+        agent: &mut dyn Simulation,
+        baseline: &mut dyn Simulation,
+        action: Action,
+    ) -> Result<Step, BackendError> {
+        let cfg = &scenario.config;
+        if let Some(durations) = &action.durations {
+            if durations.len() != layout.tls.len() {
+                return Err(BackendError::Invalid(format!(
+                    "controller gave durations for {} traffic lights, expected {}",
+                    durations.len(),
+                    layout.tls.len()
+                )));
+            }
+            for (tl, d) in layout.tls.iter().zip(durations) {
+                agent.set_phase_durations(tl.tl_index, d)?;
+            }
+        }
+        let next_t = (self.t + cfg.episode_step).min(cfg.end);
+        agent.advance_to(next_t)?;
+        baseline.advance_to(next_t)?;
+        let a = agent.take_detector_intervals()?;
+        let b = baseline.take_detector_intervals()?;
+        let next_state = speed_scores(scenario, &a);
+        let base_scores = speed_scores(scenario, &b);
+        let reward: Vec<f32> = (0..scenario.detectors.len())
+            .map(|i| {
+                detector_reward(
+                    a[i].count,
+                    f64::from(next_state[i]),
+                    f64::from(base_scores[i]),
+                ) as f32
+            })
+            .collect();
+        self.reward_sum += reward.iter().map(|r| f64::from(*r)).sum::<f64>();
+        let done = next_t >= cfg.end - 1e-9;
+        let step = Step {
+            index: self.index,
+            state: std::mem::replace(&mut self.state, next_state.clone()),
+            action: action.values,
+            reward,
+            next_state,
+            done,
+            policy_version: action.policy_version,
+            baseline_state: std::mem::replace(&mut self.base_state, base_scores.clone()),
+            baseline_next_state: base_scores,
+        };
+        self.intervals = a;
+        self.index += 1;
+        self.t = next_t;
+        Ok(step)
+    }
+
+    /// The episode's outcome so far (final once finished).
+    pub fn outcome(
+        &self,
+        scenario: &Scenario,
+        agent: &mut dyn Simulation,
+        baseline: &mut dyn Simulation,
+    ) -> Result<EpisodeOutcome, BackendError> {
+        let n_det = scenario.detectors.len();
+        let steps = self.index;
+        Ok(EpisodeOutcome {
+            agent: agent.summary()?,
+            baseline: baseline.summary()?,
+            avg_reward: if steps == 0 || n_det == 0 {
+                0.0
+            } else {
+                self.reward_sum / (steps as f64 * n_det as f64)
+            },
+            steps,
+        })
+    }
+}
+
 /// Runs one paired episode from the scenario's begin to its end.
 // Each argument is one independent part of the episode (two simulations, a
 // controller, the seed, the mode, the sink); a struct would only rename them.
@@ -96,78 +233,13 @@ pub fn run_paired(
     explore: bool,
     on_step: &mut dyn FnMut(Step),
 ) -> Result<EpisodeOutcome, BackendError> {
-    let n_det = scenario.detectors.len();
-    let cfg = &scenario.config;
     controller.begin_episode(seed, explore);
-    // Before anything moves, every road is empty: the readings say so.
-    let mut intervals = agent.take_detector_intervals()?;
-    let mut state = speed_scores(scenario, &intervals);
-    let mut base_state = speed_scores(scenario, &baseline.take_detector_intervals()?);
-    let mut t = cfg.begin;
-    let mut index = 0u32;
-    let mut reward_sum = 0.0f64;
-    while t < cfg.end - 1e-9 {
-        let action = controller.act(&StepInput {
-            state: &state,
-            baseline_state: &base_state,
-            intervals: &intervals,
-        });
-        if let Some(durations) = &action.durations {
-            if durations.len() != layout.tls.len() {
-                return Err(BackendError::Invalid(format!(
-                    "controller gave durations for {} traffic lights, expected {}",
-                    durations.len(),
-                    layout.tls.len()
-                )));
-            }
-            for (tl, d) in layout.tls.iter().zip(durations) {
-                agent.set_phase_durations(tl.tl_index, d)?;
-            }
-        }
-        let next_t = (t + cfg.episode_step).min(cfg.end);
-        agent.advance_to(next_t)?;
-        baseline.advance_to(next_t)?;
-        let a = agent.take_detector_intervals()?;
-        let b = baseline.take_detector_intervals()?;
-        let next_state = speed_scores(scenario, &a);
-        let base_scores = speed_scores(scenario, &b);
-        let reward: Vec<f32> = (0..n_det)
-            .map(|i| {
-                detector_reward(
-                    a[i].count,
-                    f64::from(next_state[i]),
-                    f64::from(base_scores[i]),
-                ) as f32
-            })
-            .collect();
-        reward_sum += reward.iter().map(|r| f64::from(*r)).sum::<f64>();
-        let done = next_t >= cfg.end - 1e-9;
-        on_step(Step {
-            index,
-            state: std::mem::replace(&mut state, next_state.clone()),
-            action: action.values,
-            reward,
-            next_state,
-            done,
-            policy_version: action.policy_version,
-            baseline_state: std::mem::replace(&mut base_state, base_scores.clone()),
-            baseline_next_state: base_scores,
-        });
-        intervals = a;
-        index += 1;
-        t = next_t;
+    let mut c = SplitsCursor::start(scenario, agent, baseline)?;
+    while !c.finished(scenario) {
+        let action = controller.act(&c.input());
+        on_step(c.step(scenario, layout, agent, baseline, action)?);
     }
-    let steps = index;
-    Ok(EpisodeOutcome {
-        agent: agent.summary()?,
-        baseline: baseline.summary()?,
-        avg_reward: if steps == 0 || n_det == 0 {
-            0.0
-        } else {
-            reward_sum / (steps as f64 * n_det as f64)
-        },
-        steps,
-    })
+    c.outcome(scenario, agent, baseline)
 }
 
 /// Leaves every phase at its own duration.

@@ -110,6 +110,19 @@ pub struct PhaseOutcome {
     pub switches: u64,
 }
 
+/// What an environment needs to size a junction's spaces before the
+/// episode starts ([`PhaseEpisode::shapes`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct JunctionShape {
+    pub id: String,
+    /// Index into `Net::tl_logics`.
+    pub tl: usize,
+    /// Greens it can pick from.
+    pub greens: usize,
+    /// Length of its observation vector.
+    pub observation: usize,
+}
+
 /// Where a junction reads its lanes: the detector nearest the junction on
 /// each lane its greens use (as [`JunctionReadings::from_steps`] picks).
 #[derive(Debug, Clone)]
@@ -262,6 +275,33 @@ pub struct PhaseEpisode {
 /// What one junction shows at a decision: (green, elapsed s, switching).
 type Shown = (usize, f64, bool);
 
+/// A paired `phases` episode in progress ([`PhaseEpisode::start`]): what
+/// each junction shows and observes at the next decision, and the sums
+/// for the outcome. [`PhaseEpisode::run`] loops over it with a
+/// controller; a caller that decides itself (an environment stepped from
+/// outside) calls [`PhaseEpisode::views`] and [`PhaseEpisode::step`].
+#[derive(Debug, Clone)]
+pub struct PhaseCursor {
+    /// Per junction, the green last given to it, if any.
+    targets: Vec<Option<usize>>,
+    shown: Vec<Shown>,
+    obs: Vec<Vec<f32>>,
+    readings: Vec<JunctionReadings>,
+    allowed: Vec<Vec<bool>>,
+    features: Vec<Vec<f32>>,
+    /// Decisions taken so far.
+    index: u32,
+    switches: u64,
+    reward_sum: f64,
+}
+
+impl PhaseCursor {
+    /// Decisions taken so far.
+    pub fn decisions(&self) -> u32 {
+        self.index
+    }
+}
+
 impl PhaseEpisode {
     /// Checks `timing` against the scenario's step length.
     pub fn new(scenario: &Scenario, timing: PhaseTiming) -> Result<PhaseEpisode, BackendError> {
@@ -290,6 +330,32 @@ impl PhaseEpisode {
     /// Each junction's traffic light (index into `Net::tl_logics`).
     pub fn tls(&self) -> Vec<usize> {
         self.junctions.iter().map(|j| j.tl).collect()
+    }
+
+    /// Each junction's traffic-light id, greens and observation length
+    /// (what [`JunctionView::observation`] holds), in junction order.
+    pub fn shapes(&self) -> Vec<JunctionShape> {
+        self.junctions
+            .iter()
+            .map(|j| JunctionShape {
+                id: j.id.clone(),
+                tl: j.tl,
+                greens: j.program.greens.len(),
+                observation: (j.incoming.len() + j.outgoing.len()) * LANE_FEATURES
+                    + j.program.greens.len()
+                    + 1,
+            })
+            .collect()
+    }
+
+    /// Rows of every junction's block of green rows ([`JunctionView::features`]).
+    pub fn max_greens(&self) -> usize {
+        self.max_greens
+    }
+
+    /// The timing the episode decides by.
+    pub fn timing(&self) -> PhaseTiming {
+        self.timing
     }
 
     /// What each junction shows now in `sim`; `targets[j]` is the green
@@ -368,6 +434,167 @@ impl PhaseEpisode {
         (readings, allowed, features)
     }
 
+    /// Starts a paired episode at the simulations' current time (the
+    /// scenario's begin): reads both simulations' detectors once and what
+    /// each junction shows. `agent` and `baseline` must be fresh
+    /// simulations of the same scenario and seed.
+    pub fn start(
+        &self,
+        agent: &mut dyn Simulation,
+        baseline: &mut dyn Simulation,
+    ) -> Result<PhaseCursor, BackendError> {
+        let targets: Vec<Option<usize>> = vec![None; self.junctions.len()];
+        let a_steps = agent.lane_area_steps()?;
+        baseline.lane_area_steps()?;
+        let shown = self.shown(agent, &targets)?;
+        let obs = self.observations(&a_steps, &shown);
+        let (readings, allowed, features) = self.decision_inputs(&a_steps, &shown);
+        Ok(PhaseCursor {
+            targets,
+            shown,
+            obs,
+            readings,
+            allowed,
+            features,
+            index: 0,
+            switches: 0,
+            reward_sum: 0.0,
+        })
+    }
+
+    /// What each junction looks like at the cursor's next decision, in
+    /// junction order.
+    pub fn views<'a>(&'a self, c: &'a PhaseCursor) -> Vec<JunctionView<'a>> {
+        (0..self.junctions.len())
+            .map(|k| JunctionView {
+                id: &self.junctions[k].id,
+                program: &self.junctions[k].program,
+                green: c.shown[k].0,
+                elapsed: c.shown[k].1,
+                switching: c.shown[k].2,
+                readings: &c.readings[k],
+                allowed: &c.allowed[k],
+                observation: &c.obs[k],
+                features: &c.features[k],
+            })
+            .collect()
+    }
+
+    /// One decision: applies `wanted` (per junction, a green or `None` to
+    /// keep; see [`PhaseController::decide`]) through the guards, advances
+    /// both simulations one decision interval and returns its transition.
+    /// The episode ends when `agent.finished()`.
+    pub fn step(
+        &self,
+        c: &mut PhaseCursor,
+        agent: &mut dyn Simulation,
+        baseline: &mut dyn Simulation,
+        wanted: Vec<Option<usize>>,
+    ) -> Result<PhaseStep, BackendError> {
+        let n = self.junctions.len();
+        let dt = agent.step_length();
+        let interval = f64::from(self.timing.decision_steps(dt)) * dt;
+        if wanted.len() != n {
+            return Err(BackendError::Invalid(format!(
+                "phase controller gave {} decisions, expected one per junction ({n})",
+                wanted.len()
+            )));
+        }
+        let mut applied = vec![None; n];
+        let mut greens = Vec::with_capacity(n);
+        for (k, j) in self.junctions.iter().enumerate() {
+            let n_greens = j.program.greens.len();
+            let (green, elapsed, _) = c.shown[k];
+            let choice = match wanted[k] {
+                Some(w) if w >= n_greens => {
+                    return Err(BackendError::Invalid(format!(
+                        "traffic light '{}': phase controller chose green {w}, it has {n_greens} greens (0 to {})",
+                        j.id,
+                        n_greens - 1
+                    )))
+                }
+                Some(w) => Some(self.timing.guard(green, elapsed, w, n_greens)),
+                // A held green only ends by a decision: max green makes one.
+                None if c.targets[k].is_some() => {
+                    Some(self.timing.guard(green, elapsed, green, n_greens))
+                }
+                None => None,
+            };
+            if let Some(g) = choice {
+                if g != green {
+                    c.switches += 1;
+                }
+                agent.select_green(j.tl, j.program.greens[g].phase)?;
+                c.targets[k] = Some(g);
+            }
+            applied[k] = choice;
+            greens.push(choice.unwrap_or(green));
+        }
+        let time = agent.time();
+        let until = (time + interval).min(self.end);
+        // SUMO closes its connection at the end: the last interval is
+        // read one simulation step before it.
+        let read_at = if until >= self.end - 1e-9 {
+            (self.end - dt).max(time)
+        } else {
+            until
+        };
+        agent.advance_to(read_at)?;
+        baseline.advance_to(read_at)?;
+        let a_steps = agent.lane_area_steps()?;
+        let b_steps = baseline.lane_area_steps()?;
+        let rewards: Vec<f32> = self
+            .junctions
+            .iter()
+            .map(|j| j.halting_in(&b_steps) as f32 - j.halting_in(&a_steps) as f32)
+            .collect();
+        c.reward_sum += rewards.iter().map(|r| f64::from(*r)).sum::<f64>();
+        c.shown = self.shown(agent, &c.targets)?;
+        let next_obs = self.observations(&a_steps, &c.shown);
+        let next_inputs = self.decision_inputs(&a_steps, &c.shown);
+        if read_at < until {
+            agent.advance_to(until)?;
+            baseline.advance_to(until)?;
+        }
+        let step = PhaseStep {
+            index: c.index,
+            time,
+            observations: std::mem::replace(&mut c.obs, next_obs.clone()),
+            wanted,
+            applied,
+            rewards,
+            next_observations: next_obs,
+            features: std::mem::replace(&mut c.features, next_inputs.2.clone()),
+            greens,
+            next_features: next_inputs.2,
+            done: agent.finished(),
+        };
+        (c.readings, c.allowed) = (next_inputs.0, next_inputs.1);
+        c.index += 1;
+        Ok(step)
+    }
+
+    /// The episode's outcome so far (final once `agent.finished()`).
+    pub fn outcome(
+        &self,
+        c: &PhaseCursor,
+        agent: &mut dyn Simulation,
+        baseline: &mut dyn Simulation,
+    ) -> Result<PhaseOutcome, BackendError> {
+        let n = self.junctions.len();
+        Ok(PhaseOutcome {
+            agent: agent.summary()?,
+            baseline: baseline.summary()?,
+            avg_reward: if c.index == 0 || n == 0 {
+                0.0
+            } else {
+                c.reward_sum / (f64::from(c.index) * n as f64)
+            },
+            decisions: c.index,
+            switches: c.switches,
+        })
+    }
+
     /// Runs the paired episode from the simulations' current time (the
     /// scenario's begin) to the end. `agent` and `baseline` must be fresh
     /// simulations of the same scenario and seed.
@@ -379,120 +606,12 @@ impl PhaseEpisode {
         seed: u64,
         on_step: &mut dyn FnMut(PhaseStep),
     ) -> Result<PhaseOutcome, BackendError> {
-        let n = self.junctions.len();
-        let dt = agent.step_length();
-        let interval = f64::from(self.timing.decision_steps(dt)) * dt;
         controller.begin_episode(seed);
-        let mut targets: Vec<Option<usize>> = vec![None; n];
-        let mut a_steps = agent.lane_area_steps()?;
-        baseline.lane_area_steps()?;
-        let mut shown = self.shown(agent, &targets)?;
-        let mut obs = self.observations(&a_steps, &shown);
-        let (mut readings, mut allowed, mut features) = self.decision_inputs(&a_steps, &shown);
-        let (mut index, mut switches, mut reward_sum) = (0u32, 0u64, 0.0f64);
+        let mut c = self.start(agent, baseline)?;
         while !agent.finished() {
-            let views: Vec<JunctionView<'_>> = (0..n)
-                .map(|k| JunctionView {
-                    id: &self.junctions[k].id,
-                    program: &self.junctions[k].program,
-                    green: shown[k].0,
-                    elapsed: shown[k].1,
-                    switching: shown[k].2,
-                    readings: &readings[k],
-                    allowed: &allowed[k],
-                    observation: &obs[k],
-                    features: &features[k],
-                })
-                .collect();
-            let wanted = controller.decide(&views);
-            if wanted.len() != n {
-                return Err(BackendError::Invalid(format!(
-                    "phase controller gave {} decisions, expected one per junction ({n})",
-                    wanted.len()
-                )));
-            }
-            let mut applied = vec![None; n];
-            let mut greens = Vec::with_capacity(n);
-            for (k, j) in self.junctions.iter().enumerate() {
-                let n_greens = j.program.greens.len();
-                let (green, elapsed, _) = shown[k];
-                let choice = match wanted[k] {
-                    Some(w) if w >= n_greens => {
-                        return Err(BackendError::Invalid(format!(
-                            "traffic light '{}': phase controller chose green {w}, it has {n_greens} greens (0 to {})",
-                            j.id,
-                            n_greens - 1
-                        )))
-                    }
-                    Some(w) => Some(self.timing.guard(green, elapsed, w, n_greens)),
-                    // A held green only ends by a decision: max green makes one.
-                    None if targets[k].is_some() => {
-                        Some(self.timing.guard(green, elapsed, green, n_greens))
-                    }
-                    None => None,
-                };
-                if let Some(g) = choice {
-                    if g != green {
-                        switches += 1;
-                    }
-                    agent.select_green(j.tl, j.program.greens[g].phase)?;
-                    targets[k] = Some(g);
-                }
-                applied[k] = choice;
-                greens.push(choice.unwrap_or(green));
-            }
-            let time = agent.time();
-            let until = (time + interval).min(self.end);
-            // SUMO closes its connection at the end: the last interval is
-            // read one simulation step before it.
-            let read_at = if until >= self.end - 1e-9 {
-                (self.end - dt).max(time)
-            } else {
-                until
-            };
-            agent.advance_to(read_at)?;
-            baseline.advance_to(read_at)?;
-            a_steps = agent.lane_area_steps()?;
-            let b_steps = baseline.lane_area_steps()?;
-            let rewards: Vec<f32> = self
-                .junctions
-                .iter()
-                .map(|j| j.halting_in(&b_steps) as f32 - j.halting_in(&a_steps) as f32)
-                .collect();
-            reward_sum += rewards.iter().map(|r| f64::from(*r)).sum::<f64>();
-            shown = self.shown(agent, &targets)?;
-            let next_obs = self.observations(&a_steps, &shown);
-            let next_inputs = self.decision_inputs(&a_steps, &shown);
-            if read_at < until {
-                agent.advance_to(until)?;
-                baseline.advance_to(until)?;
-            }
-            on_step(PhaseStep {
-                index,
-                time,
-                observations: std::mem::replace(&mut obs, next_obs.clone()),
-                wanted,
-                applied,
-                rewards,
-                next_observations: next_obs,
-                features: std::mem::replace(&mut features, next_inputs.2.clone()),
-                greens,
-                next_features: next_inputs.2,
-                done: agent.finished(),
-            });
-            (readings, allowed) = (next_inputs.0, next_inputs.1);
-            index += 1;
+            let wanted = controller.decide(&self.views(&c));
+            on_step(self.step(&mut c, agent, baseline, wanted)?);
         }
-        Ok(PhaseOutcome {
-            agent: agent.summary()?,
-            baseline: baseline.summary()?,
-            avg_reward: if index == 0 || n == 0 {
-                0.0
-            } else {
-                reward_sum / (f64::from(index) * n as f64)
-            },
-            decisions: index,
-            switches,
-        })
+        self.outcome(&c, agent, baseline)
     }
 }

@@ -18,8 +18,8 @@ use std::path::{Component, Path, PathBuf};
 use anyhow::{bail, Context, Result};
 use include_dir::{include_dir, Dir};
 
-static NETWORK_A: Dir<'static> = include_dir!("$CARGO_MANIFEST_DIR/scenarios/network-a");
-static NETWORK_B: Dir<'static> = include_dir!("$CARGO_MANIFEST_DIR/scenarios/network-b");
+static NETWORK_A: Dir<'static> = include_dir!("$CARGO_MANIFEST_DIR/../scenarios/network-a");
+static NETWORK_B: Dir<'static> = include_dir!("$CARGO_MANIFEST_DIR/../scenarios/network-b");
 
 /// The scenarios compiled into the binary, by name.
 static BUILTINS: &[(&str, &Dir<'static>)] = &[("network-a", &NETWORK_A), ("network-b", &NETWORK_B)];
