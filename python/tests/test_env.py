@@ -69,11 +69,9 @@ def test_gymnasium_env_checker(mode):
     env.close()
 
 
-@pytest.mark.parametrize("mode", MODES)
-@pytest.mark.parametrize("observation", ["lanes", "greens"])
+# splits observes the induction loops only: its observation is always "lanes".
+@pytest.mark.parametrize("mode,observation", [("phases", "lanes"), ("phases", "greens"), ("splits", "lanes")])
 def test_pettingzoo_parallel_api(mode, observation):
-    if mode == "splits" and observation == "greens":
-        pytest.skip("splits observes the induction loops only")
     env = GreenwaveParallelEnv("network-b", mode=mode, observation=observation)
     assert len(env.possible_agents) >= 2
     parallel_api_test(env, num_cycles=40)
