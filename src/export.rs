@@ -131,6 +131,14 @@ pub fn export(state_dir: &Path, out: &Path, scenario: Option<&str>, best: bool) 
     let scenario =
         common::scenario::load(&dir).with_context(|| format!("loading scenario '{spec}'"))?;
     let run = trained::load_policy(state_dir, &scenario, best)?;
+    if let Some(window) = run.own_program {
+        bail!(
+            "{}: no evaluation window of this run beat the own program (the best averaged {window:+.1} % \
+             delay change), so the kept best is the scenario's own timings: there is no trained policy \
+             to export with --best (without --best: the last checkpoint's)",
+            state_dir.display()
+        );
+    }
     let sidecar = sidecar_path(out);
     if sidecar == out {
         bail!(

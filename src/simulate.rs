@@ -367,14 +367,25 @@ fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) ->
         return crate::simulate_phases::run(args, scenario);
     }
     let layout = PhaseLayout::from_scenario(scenario);
-    let policy = worker::policy::decode(
-        trained.identity.algo.name(),
-        trained.policy_version,
-        &trained.policy_bytes,
-        &layout,
-    )
-    .map_err(|e| anyhow::anyhow!("{}: the trained policy: {e}", state_dir.display()))?;
-    let mut controller = worker::policy::PolicyController::fixed_policy(layout.clone(), policy);
+    let mut controller: Box<dyn worker::episode::Controller> = match trained.own_program {
+        // No evaluation window beat the own program: it is the kept best.
+        Some(_) => Box::new(worker::episode::FixedController {
+            n_actions: layout.n_actions(),
+        }),
+        None => {
+            let policy = worker::policy::decode(
+                trained.identity.algo.name(),
+                trained.policy_version,
+                &trained.policy_bytes,
+                &layout,
+            )
+            .map_err(|e| anyhow::anyhow!("{}: the trained policy: {e}", state_dir.display()))?;
+            Box::new(worker::policy::PolicyController::fixed_policy(
+                layout.clone(),
+                policy,
+            ))
+        }
+    };
     let started = Instant::now();
     let mut agent = backend::open(args.backend, scenario, args.seed)?;
     let mut baseline = backend::open(args.backend, scenario, args.seed)?;
@@ -383,7 +394,7 @@ fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) ->
         &layout,
         agent.as_mut(),
         baseline.as_mut(),
-        &mut controller,
+        controller.as_mut(),
         args.seed,
         false,
         &mut |_| {},
@@ -427,6 +438,12 @@ fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) ->
         report.steps,
         report.wall_seconds
     )?;
+    if let Some(window) = trained.own_program {
+        writeln!(
+            out,
+            "  the kept best is the own program: no evaluation window of the run beat it (best {window:+.1} %)"
+        )?;
+    }
     write_pair(&mut out, &report.agent, &report.baseline)?;
     writeln!(
         out,

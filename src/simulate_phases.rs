@@ -108,6 +108,14 @@ fn trained_controller(
                 .join(", ")
         );
     }
+    if trained.own_program.is_some() {
+        // No evaluation window beat the own program: it is the kept best.
+        return Ok((
+            Box::new(worker::phase_control::OwnProgram),
+            algo,
+            trained.policy_version,
+        ));
+    }
     let layout = PhaseLayout::from_scenario(scenario);
     let policy = decode(
         algo.name(),

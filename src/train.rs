@@ -306,6 +306,14 @@ fn print_summary(s: &proto::Status, state_dir: &Path) -> Result<()> {
             s.best_policy_version,
             state_dir.display()
         );
+    } else if s.best_at_episode > 0 {
+        println!(
+            "best stretch of evaluations: mean delay change {:+.1} % by episode {}: no stretch beat the own timings, \
+             so none of the run's policies is kept and policy-best:{} runs the own timings",
+            s.best_delay_change_pct,
+            s.best_at_episode,
+            state_dir.display()
+        );
     }
     println!(
         "transitions {} received, {} rejected; gamma now {:.3}",

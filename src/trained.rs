@@ -22,6 +22,10 @@ pub struct Trained {
     pub learner_steps: u64,
     /// The policy as workers receive it (for DDPG: the target actor as safetensors).
     pub policy_bytes: Vec<u8>,
+    /// `Some(best window's mean delay change)` when the kept best is the
+    /// scenario's own program: no evaluation window of the run beat it, so
+    /// `policy-best` runs the own timings (`policy_bytes` is empty).
+    pub own_program: Option<f64>,
 }
 
 /// Checks that `scenario` is the one the run trained on.
@@ -130,11 +134,13 @@ pub fn load(dir: &Path, scenario: &Scenario) -> Result<Trained> {
         policy_version,
         learner_steps,
         policy_bytes,
+        own_program: None,
     })
 }
 
 /// The policy the learner kept for the run's best stretch of evaluations
-/// (the lowest mean delay change over a full window of evaluation episodes).
+/// (the lowest mean delay change over a full window of evaluation episodes),
+/// or the own program when no window beat it (`Trained::own_program`).
 pub fn load_best(dir: &Path, scenario: &Scenario) -> Result<Trained> {
     let (store, identity) = open_run(dir, scenario)?;
     let best = store.load_best_policy()?.ok_or_else(|| {
@@ -145,11 +151,13 @@ pub fn load_best(dir: &Path, scenario: &Scenario) -> Result<Trained> {
             learner::server::state::RECENT_EVALS
         )
     })?;
+    let own_program = best.bytes.is_empty().then_some(best.info.delay_change_pct);
     Ok(Trained {
         identity,
         policy_version: best.info.policy_version,
         learner_steps: best.info.learner_steps,
         policy_bytes: best.bytes,
+        own_program,
     })
 }
 

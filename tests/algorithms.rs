@@ -321,3 +321,72 @@ fn the_learner_keeps_the_policy_of_the_best_evaluation_window() {
         Some(u(&s2["best"], "policy_version"))
     );
 }
+
+#[test]
+fn a_run_that_never_beats_the_own_program_keeps_none_and_policy_best_runs_it() {
+    // Random splits on network-b are far worse than its own program: no
+    // evaluation window beats it, so no policy of the run is kept.
+    let dir = tempfile::tempdir().unwrap();
+    let state = dir.path().join("random-b");
+    let out = Command::new(exe())
+        .args(["train", "--scenario", "network-b", "--algo", "random"])
+        .args([
+            "--workers",
+            "1",
+            "--episodes",
+            "24",
+            "--eval-every",
+            "2",
+            "--json",
+        ])
+        .arg("--state-dir")
+        .arg(&state)
+        .output()
+        .expect("greenwave runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let best = &s["best"];
+    let window = best["delay_change_pct"].as_f64().unwrap();
+    assert!(window > 0.0, "random splits beat network-b's program? {s}");
+    assert_eq!(best["policy_kept"], false, "{s}");
+    assert_eq!(u(best, "policy_version"), 0, "{s}");
+    assert!(u(best, "at_episode") >= 20, "{s}");
+
+    // policy-best runs the own timings: exactly the baseline.
+    let run = |json: bool| {
+        let mut c = Command::new(exe());
+        c.args([
+            "simulate",
+            "--scenario",
+            "network-b",
+            "--seed",
+            "3",
+            "--controller",
+        ])
+        .arg(format!("policy-best:{}", state.display()));
+        if json {
+            c.arg("--json");
+        }
+        let out = c.output().unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let r: serde_json::Value = serde_json::from_str(&run(true)).unwrap();
+    assert_eq!(r["delay_change_pct"].as_f64(), Some(0.0), "{r}");
+    assert_eq!(r["agent"], r["baseline"], "{r}");
+    assert_eq!(u(&r, "policy_version"), 0, "{r}");
+    let text = run(false);
+    assert!(
+        text.contains("the kept best is the own program")
+            && text.contains(&format!("{window:+.1} %")),
+        "{text}"
+    );
+}

@@ -254,7 +254,10 @@ pub fn status_json(s: &proto::Status) -> serde_json::Value {
         "gamma": s.gamma,
         "recent_avg_reward": s.recent_avg_reward,
         "recent_delay_change_pct": s.recent_delay_change_pct,
-        "best": (s.best_policy_version > 0).then(|| json!({
+        // The best evaluation window so far; `policy_kept` is false while no
+        // window has beaten the own program (policy-best runs it then).
+        "best": (s.best_at_episode > 0).then(|| json!({
+            "policy_kept": s.best_policy_version > 0,
             "policy_version": s.best_policy_version,
             "at_episode": s.best_at_episode,
             "delay_change_pct": s.best_delay_change_pct,

@@ -33,30 +33,48 @@ pub struct LearnerService {
 type BoxStream<T> = Pin<Box<dyn Stream<Item = Result<T, Status>> + Send + 'static>>;
 
 /// Keeps the policy published now as the run's best: the evaluation window
-/// that just ended has the lowest mean delay change so far. Called with the
-/// state locked, so concurrent reports replace the best in order; the write
-/// is flushed by the caller. A failed write is logged and leaves the previous
-/// best; training goes on either way.
+/// that just ended has the lowest mean delay change so far. Only a window
+/// that beats the own program (mean delay change below 0, what the paired
+/// baseline scores by construction) keeps its policy; until one does, the
+/// record keeps the best window's figures with no policy (version 0, no
+/// bytes), and `policy-best` runs the own program: a run never hands on a
+/// policy that did worse than doing nothing. Called with the state locked,
+/// so concurrent reports replace the best in order; the write is flushed by
+/// the caller. A failed write is logged and leaves the previous best;
+/// training goes on either way.
 fn keep_best(s: &Shared, st: &mut State, at_episode: u64, avg_reward: f64, delay_change_pct: f64) {
     let published = s.policy.borrow().clone();
+    let beats_own = delay_change_pct < 0.0;
     let best = BestPolicy {
         info: BestInfo {
-            policy_version: published.version,
+            policy_version: if beats_own { published.version } else { 0 },
             at_episode,
             learner_steps: st.counters.learner_steps,
             delay_change_pct,
             avg_reward,
         },
-        bytes: published.bytes.clone(),
+        bytes: if beats_own {
+            published.bytes.clone()
+        } else {
+            Vec::new()
+        },
     };
     match s.store.save_best_policy(&best) {
         Ok(()) => {
-            tracing::info!(
-                version = best.info.policy_version,
-                episode = at_episode,
-                delay_change_pct,
-                "best evaluation window so far: policy kept"
-            );
+            if beats_own {
+                tracing::info!(
+                    version = best.info.policy_version,
+                    episode = at_episode,
+                    delay_change_pct,
+                    "best evaluation window so far: policy kept"
+                );
+            } else {
+                tracing::info!(
+                    episode = at_episode,
+                    delay_change_pct,
+                    "best evaluation window so far does not beat the own program: no policy kept"
+                );
+            }
             st.best = Some(best.info);
         }
         Err(e) => tracing::warn!("keeping the best policy failed: {e:#}"),
