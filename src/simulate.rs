@@ -35,6 +35,9 @@ pub enum Controller {
     /// Random factors in [0, 1] per controlled phase every episode step,
     /// through the cycle-preserving phase adjustment.
     Random,
+    /// Webster's splits from the last episode step's loop counts, through
+    /// the same adjustment, against a baseline on the own timings.
+    Webster,
     /// The trained policy of a learner's state directory, without
     /// exploration, against a baseline on the scenario's own timings.
     Policy(PathBuf),
@@ -53,6 +56,7 @@ impl Controller {
         match self {
             Controller::Fixed => "fixed",
             Controller::Random => "random",
+            Controller::Webster => "webster",
             Controller::Policy(_) => "policy",
             Controller::PolicyBest(_) => "policy-best",
             Controller::MaxPressure => "max-pressure",
@@ -76,13 +80,14 @@ impl std::str::FromStr for Controller {
         match s {
             "fixed" => Ok(Controller::Fixed),
             "random" => Ok(Controller::Random),
+            "webster" => Ok(Controller::Webster),
             "max-pressure" => Ok(Controller::MaxPressure),
             "greedy" => Ok(Controller::Greedy),
             _ => match (s.strip_prefix("policy:"), s.strip_prefix("policy-best:")) {
                 (Some(dir), _) if !dir.is_empty() => Ok(Controller::Policy(PathBuf::from(dir))),
                 (_, Some(dir)) if !dir.is_empty() => Ok(Controller::PolicyBest(PathBuf::from(dir))),
                 _ => Err(format!(
-                    "'{s}': expected fixed, random, max-pressure, greedy, policy:STATE_DIR or policy-best:STATE_DIR"
+                    "'{s}': expected fixed, random, webster, max-pressure, greedy, policy:STATE_DIR or policy-best:STATE_DIR"
                 )),
             },
         }
@@ -97,10 +102,11 @@ pub struct Args {
     /// Simulation backend.
     #[arg(long, value_parser = backend_parser(), default_value = "micro")]
     pub backend: BackendKind,
-    /// Who sets the phase durations: fixed, random, policy:STATE_DIR (a
-    /// trained run's policy, reported against the scenario's own timings) or
-    /// policy-best:STATE_DIR (the policy it kept for its best evaluations);
-    /// with --mode phases: max-pressure, greedy, fixed or random.
+    /// Who sets the phase durations: fixed, random, webster (reported
+    /// against the own timings), policy:STATE_DIR (a trained run's policy,
+    /// reported against the scenario's own timings) or policy-best:STATE_DIR
+    /// (the policy it kept for its best evaluations); with --mode phases:
+    /// max-pressure, greedy, fixed or random.
     #[arg(long, default_value = "fixed")]
     pub controller: Controller,
     /// splits (phase durations, the paper's) or phases (acyclic phase
@@ -172,6 +178,7 @@ pub fn run(args: Args) -> Result<()> {
             "--controller {} selects phases: it needs --mode phases",
             args.controller.name()
         ),
+        Controller::Webster => return run_webster(&args, &scenario),
         Controller::Fixed | Controller::Random => {}
     }
     let report = run_once(&scenario, args.backend, &args.controller, args.seed)?;
@@ -386,6 +393,78 @@ fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) ->
             ))
         }
     };
+    let label = format!(
+        "{}:{}",
+        if best { "policy-best" } else { "policy" },
+        state_dir.display()
+    );
+    let origin = format!(
+        "{} policy v{} from {}",
+        trained.identity.algo,
+        trained.policy_version,
+        state_dir.display()
+    );
+    let note = trained.own_program.map(|window| {
+        format!("the kept best is the own program: no evaluation window of the run beat it (best {window:+.1} %)")
+    });
+    run_against_own(
+        args,
+        scenario,
+        controller.as_mut(),
+        Labels {
+            controller: label,
+            algo: trained.identity.algo,
+            policy_version: trained.policy_version,
+            origin,
+            note,
+        },
+    )
+}
+
+/// Webster's splits in the agent simulation, the own timings in the
+/// baseline simulation, same seed.
+fn run_webster(args: &Args, scenario: &Scenario) -> Result<()> {
+    let layout = PhaseLayout::from_scenario(scenario);
+    let plan = learner::algo::baselines::webster_plan(scenario, &layout);
+    let bytes = serde_json::to_vec(&common::policies::BaselinePolicy::Webster(plan))?;
+    let policy = worker::policy::decode(Algo::Webster.name(), 1, &bytes, &layout)
+        .map_err(|e| anyhow::anyhow!("scenario '{}': webster: {e}", scenario.config.name))?;
+    let mut controller = worker::policy::PolicyController::fixed_policy(layout, policy);
+    run_against_own(
+        args,
+        scenario,
+        &mut controller,
+        Labels {
+            controller: "webster".into(),
+            algo: Algo::Webster,
+            policy_version: 1,
+            origin: "webster's splits from each episode step's loop counts".into(),
+            note: None,
+        },
+    )
+}
+
+/// What a paired run's report says of its controller.
+struct Labels {
+    controller: String,
+    algo: Algo,
+    policy_version: u64,
+    /// Who decided, for the readable report.
+    origin: String,
+    /// A line to add to the readable report.
+    note: Option<String>,
+}
+
+/// Runs `controller` (no exploration) in the agent simulation and the
+/// scenario's own timings in the baseline simulation, same seed, and
+/// prints the report.
+fn run_against_own(
+    args: &Args,
+    scenario: &Scenario,
+    controller: &mut dyn worker::episode::Controller,
+    labels: Labels,
+) -> Result<()> {
+    let layout = PhaseLayout::from_scenario(scenario);
     let started = Instant::now();
     let mut agent = backend::open(args.backend, scenario, args.seed)?;
     let mut baseline = backend::open(args.backend, scenario, args.seed)?;
@@ -394,7 +473,7 @@ fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) ->
         &layout,
         agent.as_mut(),
         baseline.as_mut(),
-        controller.as_mut(),
+        controller,
         args.seed,
         false,
         &mut |_| {},
@@ -402,13 +481,9 @@ fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) ->
     let report = PolicyReport {
         scenario: scenario.config.name.clone(),
         backend: args.backend.name(),
-        controller: format!(
-            "{}:{}",
-            if best { "policy-best" } else { "policy" },
-            state_dir.display()
-        ),
-        algo: trained.identity.algo,
-        policy_version: trained.policy_version,
+        controller: labels.controller,
+        algo: labels.algo,
+        policy_version: labels.policy_version,
         seed: args.seed,
         steps: outcome.steps,
         wall_seconds: started.elapsed().as_secs_f64(),
@@ -428,21 +503,16 @@ fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) ->
     }
     writeln!(
         out,
-        "{} on {}: {} policy v{} from {} (no exploration) vs the own timings, seed {}, {} steps, {:.3} s wall",
+        "{} on {}: {} (no exploration) vs the own timings, seed {}, {} steps, {:.3} s wall",
         report.scenario,
         report.backend,
-        report.algo,
-        report.policy_version,
-        state_dir.display(),
+        labels.origin,
         report.seed,
         report.steps,
         report.wall_seconds
     )?;
-    if let Some(window) = trained.own_program {
-        writeln!(
-            out,
-            "  the kept best is the own program: no evaluation window of the run beat it (best {window:+.1} %)"
-        )?;
+    if let Some(note) = &labels.note {
+        writeln!(out, "  {note}")?;
     }
     write_pair(&mut out, &report.agent, &report.baseline)?;
     writeln!(

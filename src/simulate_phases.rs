@@ -142,6 +142,10 @@ pub fn run(args: &Args, scenario: &Scenario) -> Result<()> {
             let (c, algo, v) = trained_controller(scenario, dir, best)?;
             (c, Some(algo), Some(v))
         }
+        Controller::Webster => bail!(
+            "--controller webster re-splits each junction's cycle: it runs in --mode splits; \
+             --mode phases takes max-pressure, greedy, fixed, random or a trained phases run"
+        ),
         _ => (worker::phase_control::phase_controller(name)?, None, None),
     };
     let started = Instant::now();

@@ -1,6 +1,7 @@
 //! `greenwave simulate --mode phases` end to end: the report against the
 //! own program, the never-selecting identity, and the errors that name
-//! the flag or controller to change.
+//! the flag or controller to change; and `--controller webster`, the
+//! paired splits report of a controller that needs no training.
 
 use std::process::Command;
 
@@ -71,4 +72,29 @@ fn phases_mode_errors_name_what_to_change() {
     assert!(e.contains("--max-green sets it") && e.contains("70"), "{e}");
     let e = err(&["--mode", "phases", "--controller", "webster"]);
     assert!(e.contains("webster") && e.contains("max-pressure"), "{e}");
+}
+
+#[test]
+fn webster_reports_against_the_own_timings() {
+    let out = simulate(&["--controller", "webster", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let w: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(w["controller"], "webster", "{w}");
+    assert_eq!(w["steps"].as_u64(), Some(30), "{w}");
+    // The baseline is the own timings (`simulate --controller fixed`).
+    let out = simulate(&["--json"]);
+    let fixed: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(w["baseline"]["mean_delay_s"], fixed["mean_delay_s"], "{w}");
+    // network-a's own splits are far from its flows: Webster's cut delay.
+    assert!(w["delay_change_pct"].as_f64().unwrap() < -5.0, "{w}");
+    let out = simulate(&["--controller", "webster"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("webster's splits") && text.contains("delay change"),
+        "{text}"
+    );
 }
