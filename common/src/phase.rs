@@ -134,6 +134,25 @@ impl PhaseLayout {
             .collect()
     }
 
+    /// Each controlled phase's new duration over its own (in action order),
+    /// from every phase's durations in layout order ([`PhaseLayout::adjust`]'s
+    /// output): the ratios a transition stores as its action.
+    pub fn ratios(&self, durations: &[Vec<f64>]) -> Vec<f32> {
+        self.tls
+            .iter()
+            .zip(durations)
+            .flat_map(|(t, new)| {
+                t.durations
+                    .iter()
+                    .zip(new)
+                    .zip(&t.controlled)
+                    .filter(|(_, c)| **c)
+                    .map(|((own, new), _)| (new / own) as f32)
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    }
+
     /// The factors that leave every phase at its own duration (a_p ∝ d_p).
     pub fn identity_factors(&self) -> Vec<f64> {
         self.tls

@@ -55,6 +55,7 @@ def make_engine(
     scenario: str,
     backend: str = "micro",
     mode: str = "phases",
+    observation: str = "lanes",
     decision_interval: Optional[float] = None,
     min_green: Optional[float] = None,
     max_green: Optional[float] = None,
@@ -66,6 +67,7 @@ def make_engine(
         scenario,
         backend=backend,
         mode=mode,
+        observation=observation,
         decision_interval=decision_interval,
         min_green=min_green,
         max_green=max_green,
@@ -76,15 +78,33 @@ class _Paired:
     """What both environments share: the engine, its description, and the
     conversion of its observations, actions and end-of-episode measures."""
 
-    def __init__(self, engine: Engine, observation: str):
+    @classmethod
+    def open(cls, scenario, backend, mode, observation, decision_interval, min_green, max_green, render_mode):
+        """What both environments' constructors do with their arguments."""
+        if render_mode is not None:
+            raise ValueError(f"render_mode {render_mode!r}: greenwave's environments do not render")
         if observation not in _OBSERVATIONS:
             raise ValueError(f"observation {observation!r}: expected 'lanes' or 'greens'")
+        if mode == "splits":
+            if observation != "lanes":
+                raise ValueError(
+                    f"observation {observation!r}: splits observes the induction loops' speed scores ('lanes')"
+                )
+        engine = make_engine(scenario, backend, mode, observation, decision_interval, min_green, max_green)
+        return cls(engine)
+
+    def __init__(self, engine: Engine):
         self.engine = engine
         self.info = engine.describe()
         self.mode = self.info["mode"]
-        self.observation = observation
         self.junctions = self.info["junctions"]
         self.ids = [j["id"] for j in self.junctions]
+        # Where each junction's observation lies in the engine's buffer.
+        if self.mode == "splits":
+            self.picks = [np.asarray(self.junction_detectors(k), dtype=np.intp) for k in range(len(self.junctions))]
+        else:
+            ends = np.cumsum([j["obs_size"] for j in self.junctions])
+            self.spans = [slice(int(e - j["obs_size"]), int(e)) for e, j in zip(ends, self.junctions)]
         if self.mode == "splits":
             sizes = [j["actions"] for j in self.junctions]
             self.action_slices = []
@@ -97,24 +117,27 @@ class _Paired:
     # -- observations ------------------------------------------------------
 
     def junction_obs_space(self, k: int) -> spaces.Box:
+        n = len(self.picks[k]) if self.mode == "splits" else self.junctions[k]["obs_size"]
         if self.mode == "splits":
-            n = len(self.junction_detectors(k))
             return spaces.Box(0.0, 1.0, shape=(n,), dtype=np.float32)
-        if self.observation == "greens":
-            n = self.info["max_greens"] * self.info["green_features"]
-            return spaces.Box(-np.inf, np.inf, shape=(n,), dtype=np.float32)
-        return spaces.Box(0.0, np.inf, shape=(self.junctions[k]["observation"],), dtype=np.float32)
+        # Green rows hold pressures, which may be negative.
+        low = -np.inf if self.info["observation"] == "greens" else 0.0
+        return spaces.Box(low, np.inf, shape=(n,), dtype=np.float32)
 
     def junction_detectors(self, k: int) -> list:
         dets = self.junctions[k]["detectors"]
         return dets if dets else list(range(len(self.info["detectors"])))
 
-    def junction_obs(self, obs: dict, k: int) -> np.ndarray:
+    @staticmethod
+    def flat(out: dict) -> np.ndarray:
+        """The engine's observation buffer as one float32 array (a copy the
+        caller owns)."""
+        return np.frombuffer(out["obs"], dtype=np.float32).copy()
+
+    def junction_obs(self, flat: np.ndarray, k: int) -> np.ndarray:
         if self.mode == "splits":
-            state = obs["state"]
-            return np.asarray([state[d] for d in self.junction_detectors(k)], dtype=np.float32)
-        key = "features" if self.observation == "greens" else "observations"
-        return np.asarray(obs[key][k], dtype=np.float32)
+            return flat[self.picks[k]]
+        return flat[self.spans[k]]
 
     # -- actions -------------------------------------------------------------
 
@@ -192,11 +215,8 @@ class GreenwaveEnv(gymnasium.Env):
         max_green: Optional[float] = None,
         render_mode: Optional[str] = None,
     ):
-        if render_mode is not None:
-            raise ValueError(f"render_mode {render_mode!r}: greenwave's environments do not render")
-        self._p = _Paired(
-            make_engine(scenario, backend, mode, decision_interval, min_green, max_green),
-            observation,
+        self._p = _Paired.open(
+            scenario, backend, mode, observation, decision_interval, min_green, max_green, render_mode
         )
         p = self._p
         n = len(p.junctions)
@@ -227,21 +247,15 @@ class GreenwaveEnv(gymnasium.Env):
             return self._p.identity.copy()
         return np.asarray([j["greens"] for j in self._p.junctions], dtype=np.int64)
 
-    def _observe(self, obs: dict) -> np.ndarray:
-        if self._p.mode == "splits":
-            return np.asarray(obs["state"], dtype=np.float32)
-        return np.concatenate(
-            [self._p.junction_obs(obs, k) for k in range(len(self._p.junctions))]
-        ).astype(np.float32)
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         super().reset(seed=seed)
         engine_seed = seed if seed is not None else _engine_seed(self.np_random)
         if engine_seed < 0:
             raise ValueError(f"seed {engine_seed}: expected a non-negative integer")
-        obs = self._p.engine.reset(int(engine_seed))
-        self._obs, self._done = obs, False
-        return self._observe(obs), {"time": obs["time"], "seed": int(engine_seed)}
+        out = self._p.engine.reset(int(engine_seed))
+        self._obs, self._done = out, False
+        return self._p.flat(out), {"time": out["time"], "seed": int(engine_seed)}
 
     def step(self, action):
         if self._obs is None:
@@ -261,13 +275,13 @@ class GreenwaveEnv(gymnasium.Env):
                 )
             out = p.engine.step(phases=[p.phase_choice(k, arr[k]) for k in range(n)])
             reward = float(np.sum(out["rewards"]))
-        self._obs, self._done = out["observation"], out["done"]
-        info = {"rewards": list(out["rewards"]), "time": out["observation"]["time"]}
+        self._obs, self._done = out, out["done"]
+        info = {"rewards": out["rewards"], "time": out["time"]}
         if p.mode == "phases":
             info["applied"] = out["applied"]
         if out["done"]:
             info.update(p.measures(out["outcome"]))
-        return self._observe(out["observation"]), reward, False, bool(out["done"]), info
+        return self._p.flat(out), reward, False, bool(out["done"]), info
 
     def close(self):
         self._p.engine.close()
@@ -296,11 +310,8 @@ class GreenwaveParallelEnv(ParallelEnv):
         max_green: Optional[float] = None,
         render_mode: Optional[str] = None,
     ):
-        if render_mode is not None:
-            raise ValueError(f"render_mode {render_mode!r}: greenwave's environments do not render")
-        self._p = _Paired(
-            make_engine(scenario, backend, mode, decision_interval, min_green, max_green),
-            observation,
+        self._p = _Paired.open(
+            scenario, backend, mode, observation, decision_interval, min_green, max_green, render_mode
         )
         p = self._p
         # In splits a junction without a controlled phase has nothing to decide.
@@ -342,8 +353,9 @@ class GreenwaveParallelEnv(ParallelEnv):
             return {a: p.identity[p.action_slices[k]].copy() for a, k in self._index.items()}
         return {a: p.junctions[k]["greens"] for a, k in self._index.items()}
 
-    def _observations(self, obs: dict) -> dict:
-        return {a: self._p.junction_obs(obs, k) for a, k in self._index.items()}
+    def _observations(self, out: dict) -> dict:
+        flat = self._p.flat(out)
+        return {a: self._p.junction_obs(flat, k) for a, k in self._index.items()}
 
     def reset(self, seed: Optional[int] = None, options: Optional[dict] = None):
         if seed is not None:
@@ -353,11 +365,11 @@ class GreenwaveParallelEnv(ParallelEnv):
             engine_seed = _engine_seed(self._rng)
         if engine_seed < 0:
             raise ValueError(f"seed {engine_seed}: expected a non-negative integer")
-        obs = self._p.engine.reset(engine_seed)
-        self._obs = obs
+        out = self._p.engine.reset(engine_seed)
+        self._obs = out
         self.agents = list(self.possible_agents)
-        infos = {a: {"time": obs["time"], "seed": engine_seed} for a in self.agents}
-        return self._observations(obs), infos
+        infos = {a: {"time": out["time"], "seed": engine_seed} for a in self.agents}
+        return self._observations(out), infos
 
     def step(self, actions: dict):
         p = self._p
@@ -393,13 +405,13 @@ class GreenwaveParallelEnv(ParallelEnv):
             per_agent = {
                 a: (float(out["rewards"][k]), None) for a, k in self._index.items()
             }
-        self._obs = out["observation"]
+        self._obs = out
         done = bool(out["done"])
-        obs = self._observations(out["observation"])
+        obs = self._observations(out)
         rewards = {a: r for a, (r, _) in per_agent.items()}
         infos: dict = {}
         for a, (_, vals) in per_agent.items():
-            infos[a] = {"time": out["observation"]["time"]}
+            infos[a] = {"time": out["time"]}
             if vals is not None:
                 infos[a]["rewards"] = vals
             if p.mode == "phases":
@@ -413,10 +425,11 @@ class GreenwaveParallelEnv(ParallelEnv):
         return obs, rewards, terminations, truncations, infos
 
     def state(self) -> np.ndarray:
-        """Every junction's observation, concatenated."""
+        """The whole observation: every junction's, concatenated (`phases`),
+        or every loop's speed score (`splits`)."""
         if self._obs is None:
             raise GreenwaveError("state() before reset(): call reset() first")
-        return np.concatenate(list(self._observations(self._obs).values())).astype(np.float32)
+        return self._p.flat(self._obs)
 
     def render(self):
         return None

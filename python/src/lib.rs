@@ -23,7 +23,7 @@ use common::phase::PhaseLayout;
 use common::phase_features::{FEATURE_NAMES, GREEN_FEATURES};
 use pyo3::exceptions::{PyException, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyBytes, PyDict};
 use worker::backend::{self, BackendError, BackendKind, Simulation};
 use worker::episode::{Action, SplitsCursor, Step};
 use worker::phase_episode::{PhaseCursor, PhaseEpisode, PhaseStep, LANE_FEATURES};
@@ -40,6 +40,17 @@ pyo3::create_exception!(
 enum Mode {
     Splits,
     Phases,
+}
+
+/// A `phases` junction's observation as `reset` and `step` return it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Observation {
+    /// [`worker::phase_episode::JunctionView::observation`]: per lane
+    /// detector values, the green shown, the seconds shown.
+    Lanes,
+    /// [`worker::phase_episode::JunctionView::features`]: the green rows
+    /// greenwave's `dqn` reads.
+    Greens,
 }
 
 enum Cursor {
@@ -66,6 +77,9 @@ struct Engine {
     layout: PhaseLayout,
     /// The `phases` episode (its junctions and timing); `None` in `splits`.
     phases: Option<PhaseEpisode>,
+    /// `phases`: what `reset` and `step` return as each junction's
+    /// observation.
+    observation: Observation,
     running: Mutex<Option<Running>>,
 }
 
@@ -94,10 +108,10 @@ impl Engine {
         self.phases.as_ref().expect("phases mode has its episode")
     }
 
-    /// The observation at the cursor: `phases`: per junction its
-    /// observation, green rows, green shown and allowed greens; `splits`:
-    /// the agent's and the baseline's speed scores per detector.
-    fn observation<'py>(&self, py: Python<'py>, run: &Running) -> PyResult<Bound<'py, PyDict>> {
+    /// Everything at the cursor: `phases`: per junction its observation,
+    /// green rows, green shown and allowed greens; `splits`: the agent's and
+    /// the baseline's speed scores per detector.
+    fn view_of<'py>(&self, py: Python<'py>, run: &Running) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
         match &run.cursor {
             Cursor::Splits(c) => {
@@ -119,6 +133,39 @@ impl Engine {
         }
         d.set_item("time", run.agent.time())?;
         Ok(d)
+    }
+
+    /// The observation at the cursor as one buffer of native-endian f32:
+    /// `splits`: every detector's speed score; `phases`: every junction's
+    /// observation (`Observation`), concatenated in junction order
+    /// (`describe()["junctions"][k]["obs_size"]` values each). Python reads
+    /// it with one `numpy.frombuffer`, without a float object per value.
+    fn obs_bytes<'py>(&self, py: Python<'py>, run: &Running) -> Bound<'py, PyBytes> {
+        let mut out: Vec<u8> = Vec::new();
+        let mut put = |xs: &[f32]| {
+            for x in xs {
+                out.extend_from_slice(&x.to_ne_bytes());
+            }
+        };
+        match &run.cursor {
+            Cursor::Splits(c) => put(c.input().state),
+            Cursor::Phases(c) => {
+                for v in self.phases().views(c) {
+                    put(match self.observation {
+                        Observation::Lanes => v.observation,
+                        Observation::Greens => v.features,
+                    });
+                }
+            }
+        }
+        PyBytes::new(py, &out)
+    }
+
+    /// What `reset` and `step` return of the cursor: the observation
+    /// buffer and the simulated time.
+    fn observe<'py>(&self, py: Python<'py>, run: &Running, d: &Bound<'py, PyDict>) -> PyResult<()> {
+        d.set_item("obs", self.obs_bytes(py, run))?;
+        d.set_item("time", run.agent.time())
     }
 
     /// Checks a `splits` action: one finite, non-negative factor per
@@ -148,21 +195,7 @@ impl Engine {
             )));
         }
         let durations = self.layout.adjust(&factors);
-        let values = self
-            .layout
-            .tls
-            .iter()
-            .zip(&durations)
-            .flat_map(|(t, new)| {
-                t.durations
-                    .iter()
-                    .zip(new)
-                    .zip(&t.controlled)
-                    .filter(|(_, c)| **c)
-                    .map(|((own, new), _)| (new / own) as f32)
-                    .collect::<Vec<_>>()
-            })
-            .collect();
+        let values = self.layout.ratios(&durations);
         Ok(Action {
             values,
             durations: Some(durations),
@@ -226,11 +259,12 @@ impl Engine {
     /// control `mode` (`splits` or `phases`); the `phases` timing defaults
     /// to the scenario's.
     #[new]
-    #[pyo3(signature = (scenario, backend = "micro", mode = "phases", decision_interval = None, min_green = None, max_green = None))]
+    #[pyo3(signature = (scenario, backend = "micro", mode = "phases", observation = "lanes", decision_interval = None, min_green = None, max_green = None))]
     fn new(
         scenario: &str,
         backend: &str,
         mode: &str,
+        observation: &str,
         decision_interval: Option<f64>,
         min_green: Option<f64>,
         max_green: Option<f64>,
@@ -247,6 +281,20 @@ impl Engine {
                 )))
             }
         };
+        let observation = match observation {
+            "lanes" => Observation::Lanes,
+            "greens" => Observation::Greens,
+            other => {
+                return Err(PyValueError::new_err(format!(
+                    "observation '{other}': expected lanes or greens"
+                )))
+            }
+        };
+        if mode == Mode::Splits && observation == Observation::Greens {
+            return Err(PyValueError::new_err(
+                "observation 'greens' is the phases mode's: splits observes the induction loops' speed scores",
+            ));
+        }
         let dir = common::catalog::resolve(scenario)
             .map_err(|e| PyValueError::new_err(format!("{e:#}")))?;
         let scenario = common::scenario::load(&dir)
@@ -287,6 +335,7 @@ impl Engine {
             mode,
             layout,
             phases,
+            observation,
             running: Mutex::new(None),
         })
     }
@@ -326,6 +375,7 @@ impl Engine {
                             "detectors",
                             junction_detectors(&self.scenario, t.tl_index, usize::MAX),
                         )?;
+                        j.set_item("obs_size", self.scenario.detectors.len())?;
                         Ok(j)
                     })
                     .collect::<PyResult<_>>()?
@@ -334,6 +384,13 @@ impl Engine {
                 let ep = self.phases();
                 let timing = ep.timing();
                 d.set_item("mode", "phases")?;
+                d.set_item(
+                    "observation",
+                    match self.observation {
+                        Observation::Lanes => "lanes",
+                        Observation::Greens => "greens",
+                    },
+                )?;
                 d.set_item("seconds_per_step", timing.decision_interval)?;
                 d.set_item("min_green", timing.min_green)?;
                 d.set_item("max_green", timing.max_green)?;
@@ -348,6 +405,13 @@ impl Engine {
                         j.set_item("id", &s.id)?;
                         j.set_item("greens", s.greens)?;
                         j.set_item("observation", s.observation)?;
+                        j.set_item(
+                            "obs_size",
+                            match self.observation {
+                                Observation::Lanes => s.observation,
+                                Observation::Greens => ep.max_greens() * GREEN_FEATURES,
+                            },
+                        )?;
                         Ok(j)
                     })
                     .collect::<PyResult<_>>()?
@@ -384,9 +448,10 @@ impl Engine {
                 })
             })
             .map_err(invalid)?;
-        let obs = self.observation(py, &run)?;
+        let d = PyDict::new(py);
+        self.observe(py, &run, &d)?;
         *slot = Some(run);
-        Ok(obs)
+        Ok(d)
     }
 
     /// One step. `splits`: `factors`, one per controlled phase (the
@@ -453,12 +518,24 @@ impl Engine {
             }
             _ => unreachable!("the cursor follows the engine's mode"),
         };
-        let obs = self.observation(py, run)?;
-        d.set_item("observation", obs)?;
+        self.observe(py, run, &d)?;
         if run.done {
             d.set_item("outcome", self.outcome_of(py, run)?)?;
         }
         Ok(d)
+    }
+
+    /// Everything the cursor shows now, as lists (`phases`: per junction
+    /// its observation, green rows, green shown, allowed greens; `splits`:
+    /// the agent's and the baseline's speed scores).
+    fn view<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let slot = self.running.lock().expect("engine lock");
+        let Some(run) = slot.as_ref() else {
+            return Err(GreenwaveError::new_err(
+                "view() before reset(): start an episode with reset(seed) first",
+            ));
+        };
+        self.view_of(py, run)
     }
 
     /// The running episode's measures so far (agent, baseline, mean reward,

@@ -92,6 +92,27 @@ def test_spaces_follow_the_scenario():
     assert all(greens.observation_space(a).shape == (width,) for a in greens.possible_agents)
 
 
+def test_the_observation_buffer_is_what_the_junctions_show():
+    from greenwave._engine import Engine
+
+    for observation, key in (("lanes", "observations"), ("greens", "features")):
+        engine = Engine("resco/cologne8", mode="phases", observation=observation)
+        n = len(engine.describe()["junctions"])
+        engine.reset(2)
+        for _ in range(20):
+            out = engine.step(phases=[None] * n)
+        view = engine.view()
+        flat = np.frombuffer(out["obs"], dtype=np.float32)
+        np.testing.assert_array_equal(flat, np.concatenate([np.float32(v) for v in view[key]]))
+        assert out["time"] == view["time"] > 25200
+    splits = Engine("network-b", mode="splits")
+    splits.reset(2)
+    out = splits.step(splits=None)
+    np.testing.assert_array_equal(
+        np.frombuffer(out["obs"], dtype=np.float32), np.float32(splits.view()["state"])
+    )
+
+
 # -- identity: the own timings earn 0 and measure what simulate measures -------
 
 
@@ -236,6 +257,8 @@ def test_an_unknown_scenario_is_named():
         GreenwaveEnv("network-a", mode="cyclic")
     with pytest.raises(ValueError, match="observation"):
         GreenwaveParallelEnv("network-a", observation="pixels")
+    with pytest.raises(ValueError, match="splits observes"):
+        GreenwaveEnv("network-a", mode="splits", observation="greens")
 
 
 def test_a_bad_timing_is_named():

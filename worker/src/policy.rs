@@ -163,22 +163,7 @@ impl PolicyController {
     /// Durations from phase-adjustment weights, and the ratios they give.
     fn adjusted(&self, weights: &[f64]) -> (Vec<f32>, Vec<Vec<f64>>) {
         let durations = self.layout.adjust(weights);
-        let ratios = self
-            .layout
-            .tls
-            .iter()
-            .zip(&durations)
-            .flat_map(|(t, new)| {
-                t.durations
-                    .iter()
-                    .zip(new)
-                    .zip(&t.controlled)
-                    .filter(|(_, c)| **c)
-                    .map(|((own, new), _)| (new / own) as f32)
-                    .collect::<Vec<_>>()
-            })
-            .collect();
-        (ratios, durations)
+        (self.layout.ratios(&durations), durations)
     }
 
     fn q_action(&mut self, t: &QTables, input: &StepInput<'_>) -> (Vec<f32>, Vec<Vec<f64>>) {
