@@ -202,7 +202,9 @@ pub struct LaneAreaCollector {
     halting: Vec<(u64, i64)>,
     next_halting: Vec<(u64, i64)>,
     seen_now: Vec<Seen>,
-    interval: IntervalSums,
+    /// The interval's sums; `None` for a collector whose caller reads last
+    /// steps only ([`LaneAreaCollector::last_steps_only`]).
+    interval: Option<IntervalSums>,
 }
 
 /// One counted vehicle of the current step.
@@ -241,7 +243,18 @@ impl LaneAreaCollector {
             halting: Vec::new(),
             next_halting: Vec::new(),
             seen_now: Vec::new(),
-            interval: IntervalSums::default(),
+            interval: Some(IntervalSums::default()),
+        }
+    }
+
+    /// A collector for a caller that reads only last steps (the `phases`
+    /// mode's observations): no interval sums, so no set of every vehicle
+    /// seen to grow by a lookup per vehicle and step. Its last steps are the
+    /// same as [`LaneAreaCollector::new`]'s.
+    pub fn last_steps_only(detector: &LaneAreaDetector) -> Self {
+        LaneAreaCollector {
+            interval: None,
+            ..LaneAreaCollector::new(detector)
         }
     }
 
@@ -284,7 +297,9 @@ impl LaneAreaCollector {
             covered += length_on;
             speed_time += v.speed * t;
             time += t;
-            self.interval.seen.insert(v.key);
+            if let Some(sums) = &mut self.interval {
+                sums.seen.insert(v.key);
+            }
             self.seen_now.push(Seen {
                 key: v.key,
                 dist_to_end: e - v.front,
@@ -335,34 +350,27 @@ impl LaneAreaCollector {
         close(&mut run, &mut out);
         std::mem::swap(&mut self.halting, &mut self.next_halting);
 
-        let sums = &mut self.interval;
-        sums.steps += 1;
-        sums.halting += u64::from(out.halting_number);
-        sums.occupancy += out.occupancy_pct;
-        sums.max_jam_sum += longest;
-        sums.max_jam = sums.max_jam.max(longest);
-        sums.speed_time += speed_time;
-        sums.time += time;
+        if let Some(sums) = &mut self.interval {
+            sums.steps += 1;
+            sums.halting += u64::from(out.halting_number);
+            sums.occupancy += out.occupancy_pct;
+            sums.max_jam_sum += longest;
+            sums.max_jam = sums.max_jam.max(longest);
+            sums.speed_time += speed_time;
+            sums.time += time;
+        }
         out
     }
 
-    /// Starts a new interval without computing the old one's aggregate,
-    /// keeping the memory it used (for callers that only read last steps:
-    /// the set of vehicles seen would otherwise grow for the whole run).
-    pub fn clear_interval(&mut self) {
-        let seen = &mut self.interval.seen;
-        seen.clear();
-        let seen = std::mem::take(seen);
-        self.interval = IntervalSums {
-            seen,
-            ..IntervalSums::default()
-        };
-    }
-
     /// The aggregate since the last call (or since the start), which starts
-    /// a new interval. Halting times carry over, as in SUMO.
+    /// a new interval. Halting times carry over, as in SUMO. All zero for a
+    /// [`LaneAreaCollector::last_steps_only`] collector.
     pub fn take_interval(&mut self) -> LaneAreaInterval {
-        let sums = std::mem::take(&mut self.interval);
+        let sums = self
+            .interval
+            .as_mut()
+            .map(std::mem::take)
+            .unwrap_or_default();
         let per_step = |x: f64| {
             if sums.steps == 0 {
                 0.0

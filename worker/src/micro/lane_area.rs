@@ -85,7 +85,7 @@ impl LaneAreas {
             collectors: scenario
                 .lane_area_detectors
                 .iter()
-                .map(LaneAreaCollector::new)
+                .map(LaneAreaCollector::last_steps_only)
                 .collect(),
             last: vec![LaneAreaStep::default(); sites.len()],
             sites,
@@ -148,11 +148,6 @@ impl MicroSim {
             let step_start = self.time() - self.dt;
             self.measure_lane_areas(step_start);
         }
-        // Only last steps are read: drop the interval sums as they go.
-        self.lane_area
-            .collectors
-            .iter_mut()
-            .for_each(LaneAreaCollector::clear_interval);
         self.lane_area.last.clone()
     }
 }
