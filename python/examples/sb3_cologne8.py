@@ -110,7 +110,7 @@ def main() -> None:
     print(f"training PPO on {SCENARIO} (phases, micro) for {args.minutes:g} min with {args.envs} environments")
     t0 = time.monotonic()
     model.learn(total_timesteps=10**9, callback=Budget(args.minutes * 60))
-    print(f"trained {model.num_timesteps} steps ({model.num_timesteps / 360:.0f} episodes) in {time.monotonic() - t0:.0f} s")
+    print(f"trained {model.num_timesteps} steps in {time.monotonic() - t0:.0f} s")
     norm.training = False
     venv.close()
 
