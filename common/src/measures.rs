@@ -543,15 +543,19 @@ mod tests {
     }
 
     #[test]
-    fn clearing_an_interval_keeps_halting_times() {
-        let mut c = LaneAreaCollector::new(&detector(0.0, 100.0));
+    fn a_last_steps_only_collector_reads_the_same_last_steps() {
+        let d = detector(0.0, 100.0);
+        let (mut full, mut last) = (
+            LaneAreaCollector::new(&d),
+            LaneAreaCollector::last_steps_only(&d),
+        );
         let a = car(1, 100.0, 100.0, 0.0);
-        c.step(&[a], 1.0);
-        c.clear_interval();
-        let i = c.take_interval();
-        assert_eq!((i.steps, i.vehicles_seen), (0, 0));
-        // Halted 2 s in a row: jammed, as without the clearing.
-        assert_eq!(c.step(&[a], 1.0).jam_length_vehicles, 1);
+        let b = car(2, 60.0, 61.0, 1.0);
+        for vehicles in [vec![a], vec![a, b], vec![a, b], vec![b], vec![]] {
+            assert_eq!(full.step(&vehicles, 1.0), last.step(&vehicles, 1.0));
+        }
+        assert_eq!(full.take_interval().steps, 5);
+        assert_eq!(last.take_interval(), LaneAreaInterval::default());
     }
 
     #[test]
