@@ -84,7 +84,7 @@ pub fn export(run: &Trained, scenario: &Scenario, out: &Path, sidecar: &Path) ->
         })
         .filter(|j| !j.greens.is_empty())
         .collect();
-    let timing = scenario.config.phase_timing();
+    let timing = run.timing.apply(scenario.config.phase_timing());
     let meta = DqnSidecar {
         format: "greenwave-dqn-network/1".into(),
         algo: run.identity.algo.to_string(),

@@ -14,7 +14,7 @@ use serde::Serialize;
 use common::algo::{Algo, ControlMode};
 use common::model::Scenario;
 use common::phase::PhaseLayout;
-use common::phases::PhaseTiming;
+use common::phases::{PhaseTiming, TimingOverride};
 use worker::phase_episode::{PhaseController, PhaseEpisode};
 use worker::phase_policy::QController;
 use worker::policy::decode;
@@ -53,38 +53,23 @@ struct PhasesReport {
     baseline: SimMeasures,
 }
 
-/// The scenario's timing with the command line's settings over it,
-/// checked; an error names the flag or scenario.toml key to change.
-fn timing(args: &Args, scenario: &Scenario) -> Result<PhaseTiming> {
-    let mut t = scenario.config.phase_timing();
-    let flags = [
-        ("decision_interval", args.decision_interval),
-        ("min_green", args.min_green),
-        ("max_green", args.max_green),
-    ];
-    for (key, value) in flags {
-        if let Some(v) = value {
-            match key {
-                "decision_interval" => t.decision_interval = v,
-                "min_green" => t.min_green = v,
-                _ => t.max_green = v,
-            }
-        }
+/// The command line's timing flags.
+fn flags(args: &Args) -> TimingOverride {
+    TimingOverride {
+        decision_interval: args.decision_interval,
+        min_green: args.min_green,
+        max_green: args.max_green,
     }
-    if let Err(e) = t.validate(scenario.config.step_length) {
-        let on_command_line = flags.iter().any(|(k, v)| *k == e.setting && v.is_some());
-        let source = if on_command_line {
-            format!("--{}", e.setting.replace('_', "-"))
-        } else {
-            format!(
-                "{} from scenario.toml or the default (--{} sets it)",
-                e.setting,
-                e.setting.replace('_', "-")
-            )
-        };
-        bail!("scenario '{}': {source}: {e}", scenario.config.name);
-    }
-    Ok(t)
+}
+
+/// The scenario's timing with `run`'s (a trained run's) and the command
+/// line's settings over it, checked; an error names the flag or
+/// scenario.toml key to change.
+fn timing(args: &Args, scenario: &Scenario, run: &TimingOverride) -> Result<PhaseTiming> {
+    flags(args)
+        .over(run)
+        .timing_for(scenario)
+        .map_err(|e| anyhow::anyhow!(e))
 }
 
 /// The trained `phases` policy of a run's state directory, as a controller
@@ -93,7 +78,7 @@ fn trained_controller(
     scenario: &Scenario,
     state_dir: &Path,
     best: bool,
-) -> Result<(Box<dyn PhaseController + Send>, Algo, u64)> {
+) -> Result<(Box<dyn PhaseController + Send>, Algo, u64, TimingOverride)> {
     let trained = crate::trained::load_policy(state_dir, scenario, best)?;
     let algo = trained.identity.algo;
     if algo.mode() != ControlMode::Phases {
@@ -114,6 +99,7 @@ fn trained_controller(
             Box::new(worker::phase_control::OwnProgram),
             algo,
             trained.policy_version,
+            trained.timing,
         ));
     }
     let layout = PhaseLayout::from_scenario(scenario);
@@ -129,25 +115,31 @@ fn trained_controller(
         Box::new(QController::new(rx, false)),
         algo,
         trained.policy_version,
+        trained.timing,
     ))
 }
 
 pub fn run(args: &Args, scenario: &Scenario) -> Result<()> {
     let name = args.controller.name();
-    let timing = timing(args, scenario)?;
-    let episode = PhaseEpisode::new(scenario, timing)?;
-    let (mut controller, algo, policy_version) = match &args.controller {
+    let (mut controller, algo, policy_version, run_timing) = match &args.controller {
         Controller::Policy(dir) | Controller::PolicyBest(dir) => {
             let best = matches!(args.controller, Controller::PolicyBest(_));
-            let (c, algo, v) = trained_controller(scenario, dir, best)?;
-            (c, Some(algo), Some(v))
+            let (c, algo, v, t) = trained_controller(scenario, dir, best)?;
+            (c, Some(algo), Some(v), t)
         }
         Controller::Webster => bail!(
             "--controller webster re-splits each junction's cycle: it runs in --mode splits; \
              --mode phases takes max-pressure, greedy, fixed, random or a trained phases run"
         ),
-        _ => (worker::phase_control::phase_controller(name)?, None, None),
+        _ => (
+            worker::phase_control::phase_controller(name)?,
+            None,
+            None,
+            TimingOverride::default(),
+        ),
     };
+    let timing = timing(args, scenario, &run_timing)?;
+    let episode = PhaseEpisode::new(scenario, timing)?;
     let started = Instant::now();
     let mut agent = backend::open(args.backend, scenario, args.seed)?;
     let mut baseline = backend::open(args.backend, scenario, args.seed)?;

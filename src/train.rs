@@ -138,6 +138,15 @@ pub fn run(mut args: Args) -> Result<()> {
     if let Some(c) = &args.run.config {
         cmd.arg("--config").arg(c);
     }
+    for (flag, value) in [
+        ("--decision-interval", cfg.phases.decision_interval),
+        ("--min-green", cfg.phases.min_green),
+        ("--max-green", cfg.phases.max_green),
+    ] {
+        if let Some(v) = value {
+            cmd.arg(flag).arg(v.to_string());
+        }
+    }
     let mut learner = Owned {
         name: "learner".into(),
         child: cmd

@@ -12,6 +12,7 @@ use std::path::Path;
 use anyhow::{bail, Context, Result};
 use common::model::Scenario;
 use common::phase::PhaseLayout;
+use common::phases::TimingOverride;
 use learner::server::config::LearnerConfig;
 use learner::server::store::{RunIdentity, Store};
 
@@ -26,6 +27,19 @@ pub struct Trained {
     /// scenario's own program: no evaluation window of the run beat it, so
     /// `policy-best` runs the own timings (`policy_bytes` is empty).
     pub own_program: Option<f64>,
+    /// The run's changes to the scenario's `phases` timing (its learner's
+    /// `--decision-interval`, `--min-green`, `--max-green`): a replay of its
+    /// policy decides as the run did.
+    pub timing: TimingOverride,
+}
+
+/// The `phases` timing the run's learner recorded (none for a run from
+/// before timing could be set, or a `splits` run).
+fn recorded_timing(store: &Store) -> Result<TimingOverride> {
+    Ok(store
+        .learner_config::<LearnerConfig>()?
+        .map(|c| c.phases)
+        .unwrap_or_default())
 }
 
 /// Checks that `scenario` is the one the run trained on.
@@ -135,6 +149,7 @@ pub fn load(dir: &Path, scenario: &Scenario) -> Result<Trained> {
         learner_steps,
         policy_bytes,
         own_program: None,
+        timing: recorded_timing(&store)?,
     })
 }
 
@@ -152,12 +167,14 @@ pub fn load_best(dir: &Path, scenario: &Scenario) -> Result<Trained> {
         )
     })?;
     let own_program = best.bytes.is_empty().then_some(best.info.delay_change_pct);
+    let timing = recorded_timing(&store)?;
     Ok(Trained {
         identity,
         policy_version: best.info.policy_version,
         learner_steps: best.info.learner_steps,
         policy_bytes: best.bytes,
         own_program,
+        timing,
     })
 }
 

@@ -390,3 +390,76 @@ fn a_run_that_never_beats_the_own_program_keeps_none_and_policy_best_runs_it() {
         "{text}"
     );
 }
+
+#[test]
+fn the_phases_timing_flags_reach_the_workers_the_replay_and_the_export() {
+    let dir = tempfile::tempdir().unwrap();
+    let state = dir.path().join("dqn-20s");
+    let timing = [
+        "--decision-interval",
+        "20",
+        "--min-green",
+        "10",
+        "--max-green",
+        "80",
+    ];
+    let s = train_with(Algo::Dqn, &state, 3, &timing);
+    // What a decision every 20 s gives on network-a, one junction.
+    let out = Command::new(exe())
+        .args([
+            "simulate",
+            "--scenario",
+            "network-a",
+            "--mode",
+            "phases",
+            "--json",
+        ])
+        .args(timing)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let fixed: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let decisions = u(&fixed, "decisions");
+    assert!((170..=200).contains(&decisions), "{fixed}");
+    assert_eq!(u(&s, "transitions_received"), 3 * decisions, "{s}");
+    // A replay of the run decides as the run did, without the flags.
+    let r = simulate_policy(&state, 5);
+    assert_eq!(r["decision_interval_s"].as_f64(), Some(20.0), "{r}");
+    assert_eq!(r["min_green_s"].as_f64(), Some(10.0), "{r}");
+    assert_eq!(r["max_green_s"].as_f64(), Some(80.0), "{r}");
+    assert_eq!(u(&r, "decisions"), decisions, "{r}");
+    let meta = export(&state, &dir.path().join("n.safetensors"), &[]);
+    assert_eq!(meta["decision_interval_s"].as_f64(), Some(20.0), "{meta}");
+
+    // Errors name the flag; splits algorithms take none of them.
+    let fails = |algo: &str, extra: &[&str]| {
+        let out = Command::new(exe())
+            .args([
+                "train",
+                "--scenario",
+                "network-a",
+                "--algo",
+                algo,
+                "--episodes",
+                "1",
+            ])
+            .args(extra)
+            .arg("--state-dir")
+            .arg(dir.path().join(format!("bad-{algo}")))
+            .output()
+            .unwrap();
+        assert!(!out.status.success(), "{algo} {extra:?}");
+        String::from_utf8_lossy(&out.stderr).into_owned()
+    };
+    let e = fails("ddpg", &["--decision-interval", "20"]);
+    assert!(
+        e.contains("--decision-interval") && e.contains("phases"),
+        "{e}"
+    );
+    let e = fails("dqn", &["--max-green", "5"]);
+    assert!(e.contains("--max-green") && e.contains("5"), "{e}");
+}

@@ -290,6 +290,72 @@ impl Default for PhaseTiming {
     }
 }
 
+/// Changes to a scenario's `phases` timing (`--decision-interval`,
+/// `--min-green`, `--max-green`; a learner's `[phases]` section): each value
+/// set replaces the scenario's (its scenario.toml's, else the default).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TimingOverride {
+    pub decision_interval: Option<f64>,
+    pub min_green: Option<f64>,
+    pub max_green: Option<f64>,
+}
+
+impl TimingOverride {
+    /// Whether it changes nothing.
+    pub fn is_empty(&self) -> bool {
+        *self == TimingOverride::default()
+    }
+
+    /// `base` with the values set here in place of its own.
+    pub fn apply(&self, base: PhaseTiming) -> PhaseTiming {
+        PhaseTiming {
+            decision_interval: self.decision_interval.unwrap_or(base.decision_interval),
+            min_green: self.min_green.unwrap_or(base.min_green),
+            max_green: self.max_green.unwrap_or(base.max_green),
+        }
+    }
+
+    /// This override over `below` (what is set here wins).
+    pub fn over(&self, below: &TimingOverride) -> TimingOverride {
+        TimingOverride {
+            decision_interval: self.decision_interval.or(below.decision_interval),
+            min_green: self.min_green.or(below.min_green),
+            max_green: self.max_green.or(below.max_green),
+        }
+    }
+
+    /// Whether `setting` (a [`PhaseTiming`] field name) is set here.
+    pub fn sets(&self, setting: &str) -> bool {
+        match setting {
+            "decision_interval" => self.decision_interval.is_some(),
+            "min_green" => self.min_green.is_some(),
+            "max_green" => self.max_green.is_some(),
+            _ => false,
+        }
+    }
+
+    /// The scenario's timing with this override, checked against its step
+    /// length; an error names the flag (`--min-green`) when the value came
+    /// from here, else the scenario.toml key and the flag that sets it.
+    pub fn timing_for(&self, scenario: &crate::model::Scenario) -> Result<PhaseTiming, String> {
+        let t = self.apply(scenario.config.phase_timing());
+        t.validate(scenario.config.step_length).map_err(|e| {
+            let flag = format!("--{}", e.setting.replace('_', "-"));
+            let source = if self.sets(e.setting) {
+                flag
+            } else {
+                format!(
+                    "{} from scenario.toml or the default ({flag} sets it)",
+                    e.setting
+                )
+            };
+            format!("scenario '{}': {source}: {e}", scenario.config.name)
+        })?;
+        Ok(t)
+    }
+}
+
 /// A [`PhaseTiming`] setting that cannot be used, with what it must be.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TimingError {

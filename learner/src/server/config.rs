@@ -63,6 +63,10 @@ pub struct LearnerConfig {
     pub qlearning: QLearningConfig,
     /// Settings of `--algo dqn` (its discount factor is `ddpg.gamma`'s schedule).
     pub dqn: DqnConfig,
+    /// The `phases` mode's timing over the scenario's (`[phases]`:
+    /// `decision_interval`, `min_green`, `max_green`; the flags of the same
+    /// names); the workers decide by it.
+    pub phases: common::phases::TimingOverride,
 }
 
 impl Default for LearnerConfig {
@@ -88,6 +92,7 @@ impl Default for LearnerConfig {
             ddpg: DdpgConfig::default(),
             qlearning: QLearningConfig::default(),
             dqn: DqnConfig::default(),
+            phases: Default::default(),
         }
     }
 }

@@ -47,6 +47,19 @@ pub(super) fn resume(
         ),
         _ => {}
     }
+    // The timing the workers decide by, checked before anything starts.
+    let timing = match mode {
+        ControlMode::Phases => cfg
+            .phases
+            .timing_for(scenario)
+            .map_err(|e| anyhow::anyhow!(e))?,
+        ControlMode::Splits if !cfg.phases.is_empty() => bail!(
+            "--algo {} re-splits cycles (splits mode): --decision-interval, --min-green and \
+             --max-green ([phases]) are for the phases mode's algorithms",
+            cfg.algo
+        ),
+        ControlMode::Splits => scenario.config.phase_timing(),
+    };
     let files = scenario_files(scenario)?;
 
     let store = Store::open(state_dir)?;
@@ -100,6 +113,7 @@ pub(super) fn resume(
             scenario: scenario.config.name.clone(),
             backend: cfg.backend.clone(),
             mode,
+            timing,
             dims,
             batch_transitions: cfg.batch_transitions,
             noise: serde_json::to_string(&cfg.ddpg.noise)?,

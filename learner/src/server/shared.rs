@@ -33,6 +33,8 @@ pub struct RunInfo {
     pub backend: String,
     /// How the run's policies control the junctions.
     pub mode: ControlMode,
+    /// The `phases` mode's timing (the scenario's with the run's settings over it).
+    pub timing: common::phases::PhaseTiming,
     /// The widths of the run's transitions.
     pub dims: Dims,
     pub batch_transitions: u32,

@@ -5,7 +5,9 @@ use std::sync::Arc;
 
 use anyhow::Result;
 use common::actor::NoiseConfig;
-use proto::{Transition, TransitionBatch};
+use common::model::Scenario;
+use common::phases::{PhaseTiming, TimingOverride};
+use proto::{RunConfig, Transition, TransitionBatch};
 use tokio::sync::watch;
 
 use super::{Outbox, Session};
@@ -129,6 +131,18 @@ pub(super) async fn run_splits_episode(
     .await?
 }
 
+/// The timing the learner set ([`RunConfig`]'s, each 0 there: the
+/// scenario's own).
+fn run_timing(config: &RunConfig, scenario: &Scenario) -> PhaseTiming {
+    let set = |v: f64| (v > 0.0).then_some(v);
+    TimingOverride {
+        decision_interval: set(config.decision_interval),
+        min_green: set(config.min_green),
+        max_green: set(config.max_green),
+    }
+    .apply(scenario.config.phase_timing())
+}
+
 /// One `phases` episode of a learning run on a blocking thread: the
 /// junctions choose greens with the newest policy ([`QController`]), and
 /// every junction's decision is one transition (its green rows, the green
@@ -141,10 +155,11 @@ pub(super) async fn run_phases_episode(
 ) -> Result<(EpisodeOutcome, u64, u64)> {
     let scenario = session.scenario.clone();
     let backend_name = session.config.backend.clone();
+    let timing = run_timing(&session.config, &scenario);
     let mut batcher = Batcher::new(session, outbox, episode_id);
     tokio::task::spawn_blocking(move || -> Result<_> {
         let kind: BackendKind = backend_name.parse()?;
-        let episode = PhaseEpisode::new(&scenario, scenario.config.phase_timing())?;
+        let episode = PhaseEpisode::new(&scenario, timing)?;
         let mut agent = backend::open(kind, &scenario, seed)?;
         let mut baseline = backend::open(kind, &scenario, seed)?;
         let mut controller = QController::new(policy_rx, explore);
