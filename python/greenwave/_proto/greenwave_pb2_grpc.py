@@ -5,7 +5,7 @@ import warnings
 
 from . import greenwave_pb2 as greenwave__pb2
 
-GRPC_GENERATED_VERSION = '1.86.0'
+GRPC_GENERATED_VERSION = '1.80.0'
 GRPC_VERSION = grpc.__version__
 _version_not_supported = False
 
@@ -25,7 +25,7 @@ if _version_not_supported:
     )
 
 
-class LearnerStub:
+class LearnerStub(object):
     """Missing associated documentation comment in .proto file."""
 
     def __init__(self, channel):
@@ -71,7 +71,7 @@ class LearnerStub:
                 _registered_method=True)
 
 
-class LearnerServicer:
+class LearnerServicer(object):
     """Missing associated documentation comment in .proto file."""
 
     def Join(self, request, context):
@@ -172,7 +172,7 @@ def add_LearnerServicer_to_server(servicer, server):
 
 
  # This class is part of an EXPERIMENTAL API.
-class Learner:
+class Learner(object):
     """Missing associated documentation comment in .proto file."""
 
     @staticmethod
