@@ -48,6 +48,9 @@ from greenwave._engine import Engine, GreenwaveError
 
 __all__ = ["GreenwaveEnv", "GreenwaveParallelEnv", "GreenwaveError", "make_engine"]
 
+# Registered below for gymnasium.make.
+ENV_ID = "greenwave/Junctions-v0"
+
 _OBSERVATIONS = ("lanes", "greens")
 
 
@@ -436,3 +439,7 @@ class GreenwaveParallelEnv(ParallelEnv):
 
     def close(self):
         self._p.engine.close()
+
+
+# gymnasium.make("greenwave/Junctions-v0", scenario="resco/cologne8", mode="phases", ...)
+gymnasium.register(id=ENV_ID, entry_point="greenwave.env:GreenwaveEnv")

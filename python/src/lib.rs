@@ -169,7 +169,8 @@ impl Engine {
     }
 
     /// Checks a `splits` action: one finite, non-negative factor per
-    /// controlled phase, not all of one junction zero.
+    /// controlled phase (a junction whose factors are all zero keeps its own
+    /// durations, as `PhaseLayout::adjust` says).
     fn splits_action(&self, factors: Option<Vec<f64>>) -> PyResult<Action> {
         let n = self.layout.n_actions();
         let Some(factors) = factors else {

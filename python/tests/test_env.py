@@ -78,6 +78,15 @@ def test_pettingzoo_parallel_api(mode, observation):
     env.close()
 
 
+def test_gymnasium_make_finds_the_environment():
+    env = gymnasium.make(env_mod.ENV_ID, scenario="network-a", mode="splits")
+    obs, _ = env.reset(seed=1)
+    assert obs.shape == env.observation_space.shape
+    _, reward, _, _, _ = env.step(env.unwrapped.identity_action())
+    assert reward == 0.0
+    env.close()
+
+
 def test_spaces_follow_the_scenario():
     env = GreenwaveEnv("resco/cologne8", mode="phases")
     junctions = env.description["junctions"]
