@@ -17,11 +17,22 @@ fn train(algo: Algo, state: &Path, episodes: u64) -> serde_json::Value {
 }
 
 fn train_with(algo: Algo, state: &Path, episodes: u64, extra: &[&str]) -> serde_json::Value {
+    train_on("network-a", algo, state, episodes, extra)
+}
+
+/// `greenwave train --json` on `scenario` with one worker; returns the final status.
+fn train_on(
+    scenario: &str,
+    algo: Algo,
+    state: &Path,
+    episodes: u64,
+    extra: &[&str],
+) -> serde_json::Value {
     let out = Command::new(exe())
         .args([
             "train",
             "--scenario",
-            "network-a",
+            scenario,
             "--algo",
             algo.name(),
             "--workers",
@@ -57,19 +68,35 @@ fn simulate_policy(state: &Path, seed: u64) -> serde_json::Value {
 }
 
 fn simulate_controller(controller: &str, seed: u64) -> serde_json::Value {
+    simulate(&[
+        "--scenario",
+        "network-a",
+        "--seed",
+        &seed.to_string(),
+        "--controller",
+        controller,
+        "--json",
+    ])
+}
+
+/// `greenwave simulate ARGS` must succeed; its output, as JSON when ARGS
+/// hold `--json` (else as a string value).
+fn simulate(args: &[&str]) -> serde_json::Value {
     let out = Command::new(exe())
-        .args(["simulate", "--scenario", "network-a", "--json", "--seed"])
-        .arg(seed.to_string())
-        .arg("--controller")
-        .arg(controller)
+        .arg("simulate")
+        .args(args)
         .output()
         .expect("greenwave runs");
     assert!(
         out.status.success(),
-        "simulate: {}",
+        "simulate {args:?}: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    serde_json::from_slice(&out.stdout).expect("simulate --json prints JSON")
+    if args.contains(&"--json") {
+        serde_json::from_slice(&out.stdout).expect("simulate --json prints JSON")
+    } else {
+        serde_json::Value::String(String::from_utf8(out.stdout).unwrap())
+    }
 }
 
 /// `greenwave export` of a run's actor to `out`; returns the sidecar beside it.
@@ -192,20 +219,17 @@ fn max_pressure_and_greedy_run_through_the_pipeline() {
             "{s}"
         );
         let replay = simulate_policy(&state, 11);
-        let out = Command::new(exe())
-            .args([
-                "simulate",
-                "--scenario",
-                "network-a",
-                "--mode",
-                "phases",
-                "--json",
-            ])
-            .args(["--seed", "11", "--controller", algo.name()])
-            .output()
-            .unwrap();
-        assert!(out.status.success());
-        let direct: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let direct = simulate(&[
+            "--scenario",
+            "network-a",
+            "--mode",
+            "phases",
+            "--json",
+            "--seed",
+            "11",
+            "--controller",
+            algo.name(),
+        ]);
         assert_eq!(replay["algo"], algo.name());
         assert_eq!(replay["agent"], direct["agent"], "{algo}");
         assert_eq!(replay["switches"], direct["switches"], "{algo}");
@@ -284,16 +308,32 @@ fn the_learner_keeps_the_policy_of_the_best_evaluation_window() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("no best policy kept yet"), "{err}");
 
-    // Continued to 30 episodes: 15 evaluations, so windows of 10 complete.
+    // Continued to 30 episodes: 15 evaluations, so windows of 10 complete,
+    // the first at the 10th evaluation, and the record is the best so far.
     let s = train_with(Algo::Ddpg, &state, 30, &["--eval-every", "2"]);
+    let first = &s["best"];
+    assert!(
+        (20..=30).contains(&u(first, "at_episode")),
+        "the 10th evaluation is episode 20: {s}"
+    );
+    assert!(
+        first["delay_change_pct"].as_f64().unwrap()
+            <= s["recent_delay_change_pct"].as_f64().unwrap() + 1e-9,
+        "{s}"
+    );
+
+    // Continued to 80 episodes: DDPG has learned a better split of
+    // network-a's cycles than its own (−18 to −19 % here), so a window beats
+    // the own program and its policy is kept. (Until one does, nothing is:
+    // a_run_that_never_beats_the_own_program_keeps_none_….)
+    let s = train_with(Algo::Ddpg, &state, 80, &["--eval-every", "2"]);
     let best = &s["best"];
+    assert_eq!(best["policy_kept"], true, "{s}");
     let version = u(best, "policy_version");
     let at = u(best, "at_episode");
     let delay = best["delay_change_pct"].as_f64().unwrap();
-    assert!(
-        (20..=30).contains(&at),
-        "the 10th evaluation is episode 20: {s}"
-    );
+    assert!(delay < 0.0, "{s}");
+    assert!((20..=80).contains(&at), "{s}");
     assert!(version >= 1 && version <= u(&s, "policy_version"), "{s}");
     // The kept window is the best so far, so no worse than the last one.
     assert!(
@@ -305,13 +345,13 @@ fn the_learner_keeps_the_policy_of_the_best_evaluation_window() {
     assert_eq!(r["controller"], format!("policy-best:{}", state.display()));
 
     // A resumed run starts from the kept best: it only ever improves.
-    let s2 = train_with(Algo::Ddpg, &state, 40, &["--eval-every", "2"]);
+    let s2 = train_with(Algo::Ddpg, &state, 90, &["--eval-every", "2"]);
     let delay2 = s2["best"]["delay_change_pct"].as_f64().unwrap();
     assert!(delay2 <= delay + 1e-9, "{s} then {s2}");
     if u(&s2["best"], "policy_version") == version {
         assert_eq!(u(&s2["best"], "at_episode"), at, "{s2}");
     } else {
-        assert!(delay2 < delay && u(&s2["best"], "at_episode") > 30, "{s2}");
+        assert!(delay2 < delay && u(&s2["best"], "at_episode") > 80, "{s2}");
     }
 
     // export --best writes the kept policy.
@@ -328,27 +368,13 @@ fn a_run_that_never_beats_the_own_program_keeps_none_and_policy_best_runs_it() {
     // evaluation window beats it, so no policy of the run is kept.
     let dir = tempfile::tempdir().unwrap();
     let state = dir.path().join("random-b");
-    let out = Command::new(exe())
-        .args(["train", "--scenario", "network-b", "--algo", "random"])
-        .args([
-            "--workers",
-            "1",
-            "--episodes",
-            "24",
-            "--eval-every",
-            "2",
-            "--json",
-        ])
-        .arg("--state-dir")
-        .arg(&state)
-        .output()
-        .expect("greenwave runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let s = train_on(
+        "network-b",
+        Algo::Random,
+        &state,
+        24,
+        &["--eval-every", "2"],
     );
-    let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let best = &s["best"];
     let window = best["delay_change_pct"].as_f64().unwrap();
     assert!(window > 0.0, "random splits beat network-b's program? {s}");
@@ -357,33 +383,24 @@ fn a_run_that_never_beats_the_own_program_keeps_none_and_policy_best_runs_it() {
     assert!(u(best, "at_episode") >= 20, "{s}");
 
     // policy-best runs the own timings: exactly the baseline.
-    let run = |json: bool| {
-        let mut c = Command::new(exe());
-        c.args([
-            "simulate",
+    let controller = format!("policy-best:{}", state.display());
+    let run = |extra: &[&str]| {
+        let own = [
             "--scenario",
             "network-b",
             "--seed",
             "3",
             "--controller",
-        ])
-        .arg(format!("policy-best:{}", state.display()));
-        if json {
-            c.arg("--json");
-        }
-        let out = c.output().unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        String::from_utf8(out.stdout).unwrap()
+            &controller,
+        ];
+        simulate(&[&own[..], extra].concat())
     };
-    let r: serde_json::Value = serde_json::from_str(&run(true)).unwrap();
+    let r = run(&["--json"]);
     assert_eq!(r["delay_change_pct"].as_f64(), Some(0.0), "{r}");
     assert_eq!(r["agent"], r["baseline"], "{r}");
     assert_eq!(u(&r, "policy_version"), 0, "{r}");
-    let text = run(false);
+    let text = run(&[]);
+    let text = text.as_str().unwrap();
     assert!(
         text.contains("the kept best is the own program")
             && text.contains(&format!("{window:+.1} %")),
@@ -405,24 +422,8 @@ fn the_phases_timing_flags_reach_the_workers_the_replay_and_the_export() {
     ];
     let s = train_with(Algo::Dqn, &state, 3, &timing);
     // What a decision every 20 s gives on network-a, one junction.
-    let out = Command::new(exe())
-        .args([
-            "simulate",
-            "--scenario",
-            "network-a",
-            "--mode",
-            "phases",
-            "--json",
-        ])
-        .args(timing)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let fixed: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let phases = ["--scenario", "network-a", "--mode", "phases", "--json"];
+    let fixed = simulate(&[&phases[..], &timing].concat());
     let decisions = u(&fixed, "decisions");
     assert!((170..=200).contains(&decisions), "{fixed}");
     assert_eq!(u(&s, "transitions_received"), 3 * decisions, "{s}");
