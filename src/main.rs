@@ -15,6 +15,7 @@ mod serve;
 mod simulate;
 mod simulate_phases;
 mod sumo_options;
+mod timing_flags;
 mod train;
 mod trained;
 

@@ -40,16 +40,8 @@ pub struct RunFlags {
     /// Every n-th episode is an evaluation without noise on fixed seeds.
     #[arg(long)]
     pub eval_every: Option<u64>,
-    /// `phases` mode: seconds between decisions (else the config's
-    /// [phases], else scenario.toml's, else 10).
-    #[arg(long)]
-    pub decision_interval: Option<f64>,
-    /// `phases` mode: shortest green in s (else [phases], scenario.toml, 5).
-    #[arg(long)]
-    pub min_green: Option<f64>,
-    /// `phases` mode: longest green in s (else [phases], scenario.toml, 60).
-    #[arg(long)]
-    pub max_green: Option<f64>,
+    #[command(flatten)]
+    pub timing: crate::timing_flags::TimingFlags,
 }
 
 impl RunFlags {
@@ -73,12 +65,7 @@ impl RunFlags {
         if let Some(e) = self.eval_every {
             cfg.eval_every = e;
         }
-        cfg.phases = common::phases::TimingOverride {
-            decision_interval: self.decision_interval,
-            min_green: self.min_green,
-            max_green: self.max_green,
-        }
-        .over(&cfg.phases);
+        cfg.phases = self.timing.overrides().over(&cfg.phases);
         if cfg.backend.parse::<BackendKind>().is_err() {
             anyhow::bail!("--backend {}: expected micro or sumo", cfg.backend);
         }

@@ -113,15 +113,8 @@ pub struct Args {
     /// selection, reported against the scenario's own program).
     #[arg(long, value_enum, default_value = "splits")]
     pub mode: Mode,
-    /// --mode phases: seconds between decisions (else scenario.toml's, else 10).
-    #[arg(long)]
-    pub decision_interval: Option<f64>,
-    /// --mode phases: shortest green in s (else scenario.toml's, else 5).
-    #[arg(long)]
-    pub min_green: Option<f64>,
-    /// --mode phases: longest green in s (else scenario.toml's, else 60).
-    #[arg(long)]
-    pub max_green: Option<f64>,
+    #[command(flatten)]
+    pub timing: crate::timing_flags::TimingFlags,
     /// Random seed (flows, drivers, the random controller).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,

@@ -53,20 +53,12 @@ struct PhasesReport {
     baseline: SimMeasures,
 }
 
-/// The command line's timing flags.
-fn flags(args: &Args) -> TimingOverride {
-    TimingOverride {
-        decision_interval: args.decision_interval,
-        min_green: args.min_green,
-        max_green: args.max_green,
-    }
-}
-
 /// The scenario's timing with `run`'s (a trained run's) and the command
 /// line's settings over it, checked; an error names the flag or
 /// scenario.toml key to change.
 fn timing(args: &Args, scenario: &Scenario, run: &TimingOverride) -> Result<PhaseTiming> {
-    flags(args)
+    args.timing
+        .overrides()
         .over(run)
         .timing_for(scenario)
         .map_err(|e| anyhow::anyhow!(e))

@@ -149,7 +149,7 @@ pub fn load(dir: &Path, scenario: &Scenario) -> Result<Trained> {
         learner_steps,
         policy_bytes,
         own_program: None,
-        timing: recorded_timing(&store)?,
+        timing: config.phases,
     })
 }
 
