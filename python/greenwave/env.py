@@ -51,8 +51,6 @@ __all__ = ["GreenwaveEnv", "GreenwaveParallelEnv", "GreenwaveError", "make_engin
 # Registered below for gymnasium.make.
 ENV_ID = "greenwave/Junctions-v0"
 
-_OBSERVATIONS = ("lanes", "greens")
-
 
 def make_engine(
     scenario: str,
@@ -86,13 +84,7 @@ class _Paired:
         """What both environments' constructors do with their arguments."""
         if render_mode is not None:
             raise ValueError(f"render_mode {render_mode!r}: greenwave's environments do not render")
-        if observation not in _OBSERVATIONS:
-            raise ValueError(f"observation {observation!r}: expected 'lanes' or 'greens'")
-        if mode == "splits":
-            if observation != "lanes":
-                raise ValueError(
-                    f"observation {observation!r}: splits observes the induction loops' speed scores ('lanes')"
-                )
+        # The engine checks the mode, the observation and their pairing.
         engine = make_engine(scenario, backend, mode, observation, decision_interval, min_green, max_green)
         return cls(engine)
 

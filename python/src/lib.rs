@@ -26,7 +26,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 use worker::backend::{self, BackendError, BackendKind, Simulation};
 use worker::episode::{Action, SplitsCursor, Step};
-use worker::phase_episode::{PhaseCursor, PhaseEpisode, PhaseStep, LANE_FEATURES};
+use worker::phase_episode::{JunctionShape, PhaseCursor, PhaseEpisode, PhaseStep, LANE_FEATURES};
 
 pyo3::create_exception!(
     _engine,
@@ -80,6 +80,9 @@ struct Engine {
     /// `phases`: what `reset` and `step` return as each junction's
     /// observation.
     observation: Observation,
+    /// `phases`: each junction's id and sizes (`PhaseEpisode::shapes`, read
+    /// once: every step checks its action against them); empty in `splits`.
+    shapes: Vec<JunctionShape>,
     running: Mutex<Option<Running>>,
 }
 
@@ -207,7 +210,7 @@ impl Engine {
     /// Checks a `phases` action: per junction a green index below its
     /// greens, or `None` to keep.
     fn phases_action(&self, wanted: &[Option<i64>]) -> PyResult<Vec<Option<usize>>> {
-        let shapes = self.phases().shapes();
+        let shapes = &self.shapes;
         if wanted.len() != shapes.len() {
             return Err(PyValueError::new_err(format!(
                 "phases action has {} entries, expected one per junction ({}: {})",
@@ -222,7 +225,7 @@ impl Engine {
         }
         wanted
             .iter()
-            .zip(&shapes)
+            .zip(shapes)
             .map(|(w, s)| match *w {
                 None => Ok(None),
                 Some(g) if g >= 0 && (g as usize) < s.greens => Ok(Some(g as usize)),
@@ -335,6 +338,10 @@ impl Engine {
             backend,
             mode,
             layout,
+            shapes: phases
+                .as_ref()
+                .map(PhaseEpisode::shapes)
+                .unwrap_or_default(),
             phases,
             observation,
             running: Mutex::new(None),
@@ -399,7 +406,7 @@ impl Engine {
                 d.set_item("feature_names", FEATURE_NAMES.to_vec())?;
                 d.set_item("green_features", GREEN_FEATURES)?;
                 d.set_item("lane_features", LANE_FEATURES)?;
-                ep.shapes()
+                self.shapes
                     .iter()
                     .map(|s| {
                         let j = PyDict::new(py);
