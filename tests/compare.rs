@@ -258,6 +258,7 @@ fn generated_corpus_case_end_to_end() {
         .as_str()
         .unwrap()
         .contains("netgenerate"));
+    trips_route_as_duarouter(&dir);
 
     for backend in ["micro", "sumo"] {
         assert_eq!(num(case, &format!("/{backend}/sim_seconds")), 900.0);
@@ -282,6 +283,35 @@ fn generated_corpus_case_end_to_end() {
         num(case, "/rel_diff/mean_delay").abs()
     );
     assert_eq!(r["errors"]["cases"], 0);
+}
+
+/// randomTrips' trips of a kept case, routed by greenwave at load time,
+/// take the routes SUMO's duarouter gave them (`build/routes.rou.xml`).
+fn trips_route_as_duarouter(dir: &std::path::Path) {
+    use common::model::Demand;
+    use common::sumo::routes::read_routes;
+    let net = common::sumo::net::read_net(&dir.join("case.net.xml")).unwrap();
+    let (mut trips, mut routed) = (Demand::default(), Demand::default());
+    read_routes(&dir.join("build/trips.xml"), &net, &mut trips).unwrap();
+    read_routes(&dir.join("build/routes.rou.xml"), &net, &mut routed).unwrap();
+    let duarouter: std::collections::HashMap<&str, &Vec<usize>> = routed
+        .items
+        .iter()
+        .map(|i| (i.id.as_str(), &i.route))
+        .collect();
+    let differ: Vec<&str> = trips
+        .items
+        .iter()
+        .filter(|t| duarouter.get(t.id.as_str()) != Some(&&t.route))
+        .map(|t| t.id.as_str())
+        .collect();
+    assert!(trips.items.len() >= 20, "{} trips", trips.items.len());
+    assert!(
+        differ.is_empty(),
+        "{} of {} trips routed otherwise than by duarouter: {differ:?}",
+        differ.len(),
+        trips.items.len()
+    );
 }
 
 /// A seed whose case 0 is a small network: a 2×2 grid of traffic lights,

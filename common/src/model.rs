@@ -242,8 +242,14 @@ pub struct DemandItem {
     pub id: String,
     /// Index into `Demand::vtypes`.
     pub vtype: usize,
-    /// The route as edge indices (trips are routed at load time).
+    /// The route as edge indices (trips: the fastest route on an empty
+    /// network, see [`crate::router`]).
     pub route: Vec<usize>,
+    /// A trip's stops as edge indices: origin, vias..., destination; empty
+    /// for an item with an explicit route. SUMO routes trips again when
+    /// they depart, on the travel times of the moment; so does the
+    /// built-in engine.
+    pub trip_stops: Vec<usize>,
     pub kind: DemandKind,
     pub depart_lane: DepartLane,
     pub depart_speed: DepartSpeed,

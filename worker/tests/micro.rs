@@ -125,6 +125,7 @@ fn flow_item(id: &str, route: Vec<usize>, depart_lane: DepartLane) -> DemandItem
         id: id.into(),
         vtype: 0,
         route,
+        trip_stops: Vec::new(),
         kind: DemandKind::Flow {
             begin: 0.0,
             end: 1800.0,

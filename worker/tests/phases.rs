@@ -116,6 +116,7 @@ fn crossing(vph: (f64, f64)) -> Scenario {
         id: id.into(),
         vtype: 0,
         route,
+        trip_stops: Vec::new(),
         kind: DemandKind::Flow {
             begin: 0.0,
             end: 1800.0,

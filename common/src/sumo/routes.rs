@@ -289,7 +289,12 @@ impl<'a> RouteReader<'a> {
 
     /// The route of a vehicle, trip or flow: `route=`, an embedded `<route>`,
     /// or `from`/`to`/`via` routed on the network.
-    fn item_route(&mut self, f: &XmlFile, node: Node) -> Result<Vec<usize>, ScenarioError> {
+    /// The item's route, and for a trip its stops (origin, vias..., destination).
+    fn item_route(
+        &mut self,
+        f: &XmlFile,
+        node: Node,
+    ) -> Result<(Vec<usize>, Vec<usize>), ScenarioError> {
         let mut embedded = None;
         for child in node.children().filter(Node::is_element) {
             match child.tag_name().name() {
@@ -335,10 +340,11 @@ impl<'a> RouteReader<'a> {
         let named = node.attribute("route");
         let od = node.has_attribute("from") || node.has_attribute("to");
         match (named, embedded, od) {
-            (Some(r), None, false) => self.routes.get(r).cloned().ok_or_else(|| {
-                f.error(node, format!("attribute `route`=\"{r}\" names no route defined in the route files"))
-            }),
-            (None, Some(edges), false) => Ok(edges),
+            (Some(r), None, false) => match self.routes.get(r) {
+                Some(route) => Ok((route.clone(), Vec::new())),
+                None => Err(f.error(node, format!("attribute `route`=\"{r}\" names no route defined in the route files"))),
+            },
+            (None, Some(edges), false) => Ok((edges, Vec::new())),
             (None, None, true) => self.route_od(f, node),
             (None, None, false) => Err(f.error(
                 node,
@@ -351,7 +357,11 @@ impl<'a> RouteReader<'a> {
         }
     }
 
-    fn route_od(&mut self, f: &XmlFile, node: Node) -> Result<Vec<usize>, ScenarioError> {
+    fn route_od(
+        &mut self,
+        f: &XmlFile,
+        node: Node,
+    ) -> Result<(Vec<usize>, Vec<usize>), ScenarioError> {
         let edge = |attr: &str, id: &str| -> Result<usize, ScenarioError> {
             let e = self.net.edge(id).ok_or_else(|| {
                 f.error(node, format!("attribute `{attr}` names edge \"{id}\", which does not exist in the network"))
@@ -375,7 +385,7 @@ impl<'a> RouteReader<'a> {
             }
         }
         stops.push(to);
-        self.router.route_via(&stops).map_err(|(a, b)| {
+        let route = self.router.route_via(&stops).map_err(|(a, b)| {
             let (a, b) = (&self.net.edges[a].id, &self.net.edges[b].id);
             let whole = format!(
                 "\"{}\" to \"{}\"",
@@ -386,7 +396,8 @@ impl<'a> RouteReader<'a> {
             } else {
                 f.error(node, format!("destination unreachable: no route from edge \"{a}\" to edge \"{b}\" for passenger cars"))
             }
-        })
+        })?;
+        Ok((route, stops))
     }
 
     fn read_vehicle(
@@ -559,7 +570,7 @@ impl<'a> RouteReader<'a> {
         node: Node,
         id: String,
         vtype: usize,
-        route: Vec<usize>,
+        (route, trip_stops): (Vec<usize>, Vec<usize>),
         kind: DemandKind,
     ) -> Result<DemandItem, ScenarioError> {
         let first = &self.net.edges[route[0]];
@@ -642,6 +653,7 @@ impl<'a> RouteReader<'a> {
             id,
             vtype,
             route,
+            trip_stops,
             kind,
             depart_lane,
             depart_speed,

@@ -5,11 +5,13 @@
 use std::collections::VecDeque;
 
 use common::model::{Departure, Scenario};
+use common::router::RouteGraph;
 
 use super::krauss::Krauss;
 use super::lane_area::LaneAreas;
 use super::movement::DetectorAcc;
 use super::network::Network;
+use super::routing::Rerouting;
 use super::signals::TlState;
 use super::{to_ms, Crossings, MicroSim};
 use crate::backend::BackendError;
@@ -125,6 +127,31 @@ impl MicroSim {
         }
         // Stable: equal times keep the readers' order, as SUMO's insertion does.
         departures.sort_by(|a, b| a.depart.total_cmp(&b.depart));
+        let dep_route = departures.iter().map(|d| item_route[d.item]).collect();
+        let trip_stops: Vec<Vec<usize>> = scenario
+            .demand
+            .items
+            .iter()
+            .map(|i| i.trip_stops.clone())
+            .collect();
+        let rerouting = trip_stops.iter().any(|s| !s.is_empty()).then(|| {
+            let lane_speeds: Vec<Vec<f64>> = scenario
+                .net
+                .edges
+                .iter()
+                .map(|e| {
+                    e.lanes
+                        .iter()
+                        .map(|&l| scenario.net.lanes[l].speed)
+                        .collect()
+                })
+                .collect();
+            Rerouting::new(
+                RouteGraph::new(&scenario.net),
+                &lane_speeds,
+                to_ms(cfg.begin),
+            )
+        });
 
         let begin_ms = to_ms(cfg.begin);
         let tls = scenario
@@ -157,7 +184,9 @@ impl MicroSim {
             occupied: vec![0; n_lanes.div_ceil(64)],
             active: Vec::new(),
             routes,
-            item_route,
+            dep_route,
+            trip_stops,
+            rerouting,
             item_type,
             departures,
             items,

@@ -6,6 +6,7 @@ use common::model::{DepartLane, DepartSpeed};
 
 use super::build::VehicleType;
 use super::network::NONE;
+use super::routing::PRE_PERIOD_S;
 use super::vehicle::{normal, splitmix, Vehicle};
 use super::MicroSim;
 use crate::backend::Simulation;
@@ -23,12 +24,20 @@ impl MicroSim {
             if d.depart > now + 1e-9 {
                 break;
             }
-            let (start, _) = self.item_route[d.item];
+            let item = d.item;
+            let n = self.next_departure;
+            let (start, _) = self.dep_route[n];
             let edge = self.routes[start as usize];
+            if self.rerouting.is_some() {
+                let (_, speed_factor) = self.driver(n as u32);
+                if let Some(route) = self.route_trip(item, speed_factor) {
+                    self.dep_route[n] = route;
+                }
+            }
             if self.insert_queue[edge as usize].is_empty() {
                 self.queued_edges.push(edge);
             }
-            self.insert_queue[edge as usize].push_back(self.next_departure as u32);
+            self.insert_queue[edge as usize].push_back(n as u32);
             self.next_departure += 1;
         }
         let mut i = 0;
@@ -48,21 +57,15 @@ impl MicroSim {
         }
     }
 
-    fn try_insert(&mut self, d: u32, now: f64) -> bool {
-        let dep = &self.departures[d as usize];
-        let item = dep.item;
-        let (route_start, route_len) = self.item_route[item];
+    /// Departure `d`'s driver: its random stream after the speed factor
+    /// was drawn, and the speed factor.
+    pub(super) fn driver(&self, d: u32) -> (u64, f64) {
+        let item = self.departures[d as usize].item;
         let VehicleType {
-            cf,
-            length,
-            min_gap,
-            max_speed: type_max,
             speed_factor: sf_mean,
             speed_dev: sf_dev,
+            ..
         } = self.item_type[item];
-        let (depart_lane, depart_speed, depart_pos) = self.items[item];
-        let edge = self.routes[route_start as usize];
-
         let mut rng = self.seed ^ (d as u64).wrapping_mul(0xD1B5_4A32_D192_ED03);
         splitmix(&mut rng);
         let mut speed_factor = sf_mean;
@@ -70,6 +73,24 @@ impl MicroSim {
             let (lo, hi) = (SPEED_FACTOR_MIN * sf_mean, SPEED_FACTOR_MAX * sf_mean);
             speed_factor = (sf_mean + sf_dev * normal(&mut rng)).clamp(lo, hi);
         }
+        (rng, speed_factor)
+    }
+
+    fn try_insert(&mut self, d: u32, now: f64) -> bool {
+        let dep = &self.departures[d as usize];
+        let item = dep.item;
+        let intended = dep.depart;
+        let (mut route_start, mut route_len) = self.dep_route[d as usize];
+        let VehicleType {
+            cf,
+            length,
+            min_gap,
+            max_speed: type_max,
+            ..
+        } = self.item_type[item];
+        let (depart_lane, depart_speed, depart_pos) = self.items[item];
+        let edge = self.routes[route_start as usize];
+        let (rng, speed_factor) = self.driver(d);
 
         let lanes = &self.net.edge_lanes[edge as usize];
         let lane = match depart_lane {
@@ -152,6 +173,13 @@ impl MicroSim {
                 v.min(lane_max)
             }
         };
+        // SUMO routes a trip once more when it enters long after it was due.
+        if now - intended > PRE_PERIOD_S + 1e-9 {
+            if let Some(route) = self.route_trip(item, speed_factor) {
+                (route_start, route_len) = route;
+                self.dep_route[d as usize] = route;
+            }
+        }
         let mut veh = Vehicle {
             pos,
             speed,

@@ -38,6 +38,7 @@ mod movement;
 mod network;
 mod plan;
 mod right_of_way;
+mod routing;
 mod signals;
 mod teleport;
 mod vehicle;
@@ -86,8 +87,12 @@ pub struct MicroSim {
     yield_to: Vec<f64>,
     /// Flattened routes of the demand items (edge indices).
     routes: Vec<u32>,
-    /// Per demand item: (route start, route length).
-    item_route: Vec<(u32, u32)>,
+    /// Per departure: (route start, route length); trips get theirs when due.
+    dep_route: Vec<(u32, u32)>,
+    /// Per demand item: a trip's stops (origin, vias..., destination), or empty.
+    trip_stops: Vec<Vec<usize>>,
+    /// Routing at departure; `None` when the demand has no trips.
+    rerouting: Option<routing::Rerouting>,
     /// Per demand item: its vehicle type.
     item_type: Vec<VehicleType>,
     departures: Vec<Departure>,
@@ -146,6 +151,9 @@ impl MicroSim {
             self.place_teleported(now_ms);
         }
         self.insert(now_ms as f64 / 1000.0);
+        if self.rerouting.is_some() {
+            self.adapt_edge_speeds(now_ms);
+        }
         if self.lane_area.enabled {
             self.measure_lane_areas(now_ms as f64 / 1000.0);
         }
