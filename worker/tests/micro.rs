@@ -815,6 +815,77 @@ fn vehicles_join_the_lane_they_need_before_its_queue() {
 }
 
 #[test]
+fn a_vehicle_on_the_wrong_lane_waits_behind_the_queue_it_must_join() {
+    // Vehicles for `side` come from `a` onto lane 0 of `d`, which leads only
+    // to `out`; `side` is reached from lane 1, where a queue stands at a red
+    // light for the first 15 minutes and fills it. Beside standing vehicles
+    // no gap opens: a vehicle that must change keeps pace with the vehicle
+    // ahead of it on lane 1 once its lane ends within 150 m (SUMO's LC2013
+    // follows the blocking leader of an urgent change) instead of driving
+    // past the queue to the end of lane 0, and changes when the queue moves.
+    let mut b = NetBuilder::new();
+    let speed = 13.89;
+    let two = [(400.0, speed), (400.0, speed)];
+    let a = b.edge("a", EdgeFunction::Normal, &[(200.0, speed)]);
+    let d = b.edge("d", EdgeFunction::Normal, &two);
+    let out = b.edge("out", EdgeFunction::Normal, &[(200.0, speed)]);
+    let side = b.edge("side", EdgeFunction::Normal, &[(200.0, speed)]);
+    b.connect((a, 0), (d, 0), Some((0, 0)), 15.0, speed);
+    b.connect((d, 0), (out, 0), Some((0, 1)), 15.0, speed);
+    b.connect((d, 1), (side, 0), Some((0, 2)), 10.0, 8.0);
+    let mut sc = one_phase_scenario(
+        b,
+        "wrong-lane",
+        "GGG",
+        vec![
+            ("queue", vec![d, side], DepartLane::Index(1)),
+            ("late", vec![a, d, side], DepartLane::Index(0)),
+        ],
+    );
+    let phases = &mut sc.net.tl_logics[0].phases;
+    phases[0].duration = 900.0;
+    phases.insert(
+        0,
+        Phase {
+            duration: 900.0,
+            state: "GGr".into(),
+        },
+    );
+    let deps = poisson_departures(&sc, &[300.0, 40.0], 17);
+    let mut sim = MicroSim::with_departures(&sc, 3, deps).unwrap();
+    let (d0, d1) = (sc.net.lane("d_0").unwrap(), sc.net.lane("d_1").unwrap());
+    let (mut at_the_end, mut beside, mut k) = (0, 0, 0);
+    while !sim.finished() {
+        sim.step();
+        k += 1;
+        let queue_stands = sim.vehicles_on_lane(d1).iter().all(|v| v.2 < 0.1);
+        for &(id, pos, speed) in &sim.vehicles_on_lane(d0) {
+            if id.starts_with("late.") && speed < 0.1 && queue_stands {
+                if pos > 390.0 {
+                    at_the_end += 1;
+                } else {
+                    beside += 1;
+                }
+            }
+        }
+        if k % 80 == 0 {
+            sim.check_invariants().unwrap();
+        }
+    }
+    assert_eq!(sim.crossings().red, 0);
+    assert!(
+        beside > 1000,
+        "wrong-lane vehicles stood beside the queue in {beside} vehicle-steps"
+    );
+    assert!(
+        at_the_end < beside / 20,
+        "standing at the end of lane 0 in {at_the_end} vehicle-steps, beside the queue in {beside}"
+    );
+    let s = sim.summary().unwrap();
+    assert!(s.vehicles_arrived + 40 >= s.vehicles_inserted, "{s:?}");
+}
+
+#[test]
 fn avg_depart_speed_is_the_lanes_mean_speed() {
     // SUMO's default `avg`: an empty lane lets a vehicle start at the
     // limit; behind a standing queue it starts slow.

@@ -113,6 +113,41 @@ impl MicroSim {
         }
     }
 
+    /// Speed bound for a vehicle that must change lanes (no link from its
+    /// lane to its next edge) within `COURTESY_DISTANCE` of its lane's end:
+    /// it keeps behind the vehicle ahead of it on the lane it must change
+    /// onto instead of driving past that lane's queue to its own lane's end,
+    /// where no gap opens (SUMO's LC2013 follows the blocking leader on the
+    /// target lane when a change is urgent). Beside that vehicle it keeps
+    /// its pace.
+    pub(super) fn merge_pace(&self, veh: &Vehicle, dist: f64, lane_max: f64) -> f64 {
+        if veh.link != NONE || dist > COURTESY_DISTANCE {
+            return f64::INFINITY;
+        }
+        let Some(target) = self.wanted_lane(veh) else {
+            return f64::INFINITY;
+        };
+        let list = &self.lane_veh[target as usize];
+        let at = list
+            .partition_point(|&x| self.vehicles[x as usize].as_ref().expect("live").pos <= veh.pos);
+        let Some(&l) = list.get(at) else {
+            return f64::INFINITY;
+        };
+        let leader = self.vehicles[l as usize].as_ref().expect("live");
+        let gap = leader.pos - leader.length - veh.pos - veh.min_gap;
+        if gap < 0.0 {
+            return leader.speed;
+        }
+        veh.cf.follow_speed(
+            veh.speed,
+            gap,
+            leader.speed,
+            leader.cf.decel,
+            lane_max,
+            self.dt,
+        )
+    }
+
     /// The speed vehicle `veh` could drive next on `lane` at its position:
     /// the lane's limit, its leader there, and a stop at the lane's end if
     /// the link it would take from there shows red (or leads into a jam).

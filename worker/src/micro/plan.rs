@@ -66,6 +66,9 @@ impl MicroSim {
                             v_pos.min(self.look_ahead(veh, lane as u32, dist, horizon, k + 1 == n));
                     }
                 }
+                if !last_edge && !info.internal && veh.link == NONE {
+                    v_pos = v_pos.min(self.merge_pace(veh, dist, lane_max));
+                }
                 if veh.pos < yield_back {
                     let gap = yield_back - veh.pos - veh.min_gap;
                     if gap >= 0.0 && Krauss::brake_gap(veh.speed, veh.cf.decel, dt) <= gap {
