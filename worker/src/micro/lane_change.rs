@@ -118,8 +118,8 @@ impl MicroSim {
     /// it keeps behind the vehicle ahead of it on the lane it must change
     /// onto instead of driving past that lane's queue to its own lane's end,
     /// where no gap opens (SUMO's LC2013 follows the blocking leader on the
-    /// target lane when a change is urgent). Beside that vehicle it keeps
-    /// its pace.
+    /// target lane when a change is urgent). Beside that vehicle it falls
+    /// back behind it, so that it can change into the gap behind it.
     pub(super) fn merge_pace(&self, veh: &Vehicle, dist: f64, lane_max: f64) -> f64 {
         if veh.link != NONE || dist > COURTESY_DISTANCE {
             return f64::INFINITY;
@@ -136,7 +136,8 @@ impl MicroSim {
         let leader = self.vehicles[l as usize].as_ref().expect("live");
         let gap = leader.pos - leader.length - veh.pos - veh.min_gap;
         if gap < 0.0 {
-            return leader.speed;
+            // Beside it: fall back behind it, braking comfortably.
+            return leader.speed.min((veh.speed - veh.cf.decel * self.dt).max(0.0));
         }
         veh.cf.follow_speed(
             veh.speed,
