@@ -744,6 +744,20 @@ fn lane_choice_looks_past_the_next_junction() {
     assert!(s.vehicles_arrived + 30 >= s.vehicles_inserted, "{s:?}");
 }
 
+/// The one-phase program of `sc` runs its second 15 minutes only; the first
+/// 15 minutes show `state` (a red for the link that gets its queue).
+fn red_first(sc: &mut Scenario, state: &str) {
+    let phases = &mut sc.net.tl_logics[0].phases;
+    phases[0].duration = 900.0;
+    phases.insert(
+        0,
+        Phase {
+            duration: 900.0,
+            state: state.into(),
+        },
+    );
+}
+
 #[test]
 fn vehicles_join_the_lane_they_need_before_its_queue() {
     // Vehicles from `a` drive on lane 0 of `b` and `d`; those bound for
@@ -775,15 +789,7 @@ fn vehicles_join_the_lane_they_need_before_its_queue() {
             ("straight", vec![a, bb, d, out], DepartLane::Index(0)),
         ],
     );
-    let phases = &mut sc.net.tl_logics[0].phases;
-    phases[0].duration = 900.0;
-    phases.insert(
-        0,
-        Phase {
-            duration: 900.0,
-            state: "GGGGr".into(),
-        },
-    );
+    red_first(&mut sc, "GGGGr");
     let deps = poisson_departures(&sc, &[200.0, 60.0, 300.0], 13);
     let mut sim = MicroSim::with_departures(&sc, 2, deps).unwrap();
     let (d0, d1) = (sc.net.lane("d_0").unwrap(), sc.net.lane("d_1").unwrap());
@@ -819,10 +825,11 @@ fn a_vehicle_on_the_wrong_lane_waits_behind_the_queue_it_must_join() {
     // Vehicles for `side` come from `a` onto lane 0 of `d`, which leads only
     // to `out`; `side` is reached from lane 1, where a queue stands at a red
     // light for the first 15 minutes and fills it. Beside standing vehicles
-    // no gap opens: a vehicle that must change keeps pace with the vehicle
-    // ahead of it on lane 1 once its lane ends within 150 m (SUMO's LC2013
-    // follows the blocking leader of an urgent change) instead of driving
-    // past the queue to the end of lane 0, and changes when the queue moves.
+    // no gap opens: once its lane ends within 150 m, a vehicle that must
+    // change keeps behind the vehicle ahead of it on lane 1, falling back
+    // where it is beside it (SUMO's LC2013 follows the blocking leader of an
+    // urgent change), instead of driving past the queue to the end of lane
+    // 0, and changes when the queue moves.
     let mut b = NetBuilder::new();
     let speed = 13.89;
     let two = [(400.0, speed), (400.0, speed)];
@@ -842,15 +849,7 @@ fn a_vehicle_on_the_wrong_lane_waits_behind_the_queue_it_must_join() {
             ("late", vec![a, d, side], DepartLane::Index(0)),
         ],
     );
-    let phases = &mut sc.net.tl_logics[0].phases;
-    phases[0].duration = 900.0;
-    phases.insert(
-        0,
-        Phase {
-            duration: 900.0,
-            state: "GGr".into(),
-        },
-    );
+    red_first(&mut sc, "GGr");
     let deps = poisson_departures(&sc, &[300.0, 40.0], 17);
     let mut sim = MicroSim::with_departures(&sc, 3, deps).unwrap();
     let (d0, d1) = (sc.net.lane("d_0").unwrap(), sc.net.lane("d_1").unwrap());

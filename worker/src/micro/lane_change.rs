@@ -137,7 +137,9 @@ impl MicroSim {
         let gap = leader.pos - leader.length - veh.pos - veh.min_gap;
         if gap < 0.0 {
             // Beside it: fall back behind it, braking comfortably.
-            return leader.speed.min((veh.speed - veh.cf.decel * self.dt).max(0.0));
+            return leader
+                .speed
+                .min((veh.speed - veh.cf.decel * self.dt).max(0.0));
         }
         veh.cf.follow_speed(
             veh.speed,
