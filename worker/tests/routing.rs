@@ -14,6 +14,8 @@ use worker::backend::Simulation;
 use worker::micro::{EdgeData, MicroSim};
 use worker::sumo::lane_data::sumo_lane_data;
 
+// Only SUMO's detection is needed here, not the shipped scenarios.
+#[allow(dead_code)]
 mod support;
 use support::sumo_or_skip;
 
