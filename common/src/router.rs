@@ -102,31 +102,30 @@ impl RouteGraph {
             let c = &net.connections[i];
             (c.from_edge, c.from_lane)
         });
-        let mut first_via: HashMap<(usize, usize), Vec<u32>> = HashMap::new();
-        let mut passenger: Vec<(usize, usize)> = Vec::new();
+        let mut first_via: HashMap<(usize, usize), (u32, u32)> = HashMap::new();
         for &i in &order {
             let c = &net.connections[i];
             let (a, b) = (&net.edges[c.from_edge], &net.edges[c.to_edge]);
             if a.function != EdgeFunction::Normal || b.function != EdgeFunction::Normal {
                 continue;
             }
-            first_via
+            let &mut (via_start, via_end) = first_via
                 .entry((c.from_edge, c.to_edge))
                 .or_insert_with(|| {
-                    let mut chain = Vec::new();
+                    let start = via.len();
                     let mut next = c.via;
                     while let Some(v) = next {
                         let ie = net.lanes[v].edge as u32;
-                        if chain.contains(&ie) {
+                        if via[start..].contains(&ie) {
                             break;
                         }
-                        chain.push(ie);
+                        via.push(ie);
                         next = internal_next
                             .get(&v)
                             .and_then(|outs| outs.iter().find(|o| o.0 == c.to_edge))
                             .and_then(|o| o.1);
                     }
-                    chain
+                    (start as u32, via.len() as u32)
                 });
             let from_ok = a
                 .lanes
@@ -136,19 +135,14 @@ impl RouteGraph {
                 .lanes
                 .get(c.to_lane as usize)
                 .is_some_and(|&l| net.lanes[l].allows_passenger);
-            if from_ok && to_ok && !passenger.contains(&(c.from_edge, c.to_edge)) {
-                passenger.push((c.from_edge, c.to_edge));
+            let to = c.to_edge as u32;
+            if from_ok && to_ok && !succ[c.from_edge].iter().any(|s| s.to == to) {
+                succ[c.from_edge].push(Successor {
+                    to,
+                    via_start,
+                    via_end,
+                });
             }
-        }
-        for (a, b) in passenger {
-            let chain = &first_via[&(a, b)];
-            let via_start = via.len() as u32;
-            via.extend_from_slice(chain);
-            succ[a].push(Successor {
-                to: b as u32,
-                via_start,
-                via_end: via.len() as u32,
-            });
         }
         RouteGraph {
             succ,

@@ -5,7 +5,6 @@
 use std::collections::VecDeque;
 
 use common::model::{Departure, Scenario};
-use common::router::RouteGraph;
 
 use super::krauss::Krauss;
 use super::lane_area::LaneAreas;
@@ -134,24 +133,10 @@ impl MicroSim {
             .iter()
             .map(|i| i.trip_stops.clone())
             .collect();
-        let rerouting = trip_stops.iter().any(|s| !s.is_empty()).then(|| {
-            let lane_speeds: Vec<Vec<f64>> = scenario
-                .net
-                .edges
-                .iter()
-                .map(|e| {
-                    e.lanes
-                        .iter()
-                        .map(|&l| scenario.net.lanes[l].speed)
-                        .collect()
-                })
-                .collect();
-            Rerouting::new(
-                RouteGraph::new(&scenario.net),
-                &lane_speeds,
-                to_ms(cfg.begin),
-            )
-        });
+        let rerouting = trip_stops
+            .iter()
+            .any(|s| !s.is_empty())
+            .then(|| Rerouting::new(&scenario.net, to_ms(cfg.begin)));
 
         let begin_ms = to_ms(cfg.begin);
         let tls = scenario

@@ -17,6 +17,7 @@
 
 use std::sync::Arc;
 
+use common::model::Net;
 use common::router::{RouteGraph, Search};
 
 use super::MicroSim;
@@ -54,12 +55,16 @@ pub(super) struct Rerouting {
 }
 
 impl Rerouting {
-    /// The engine for a network; `lane_speeds[e]` are edge `e`'s lanes'
-    /// speed limits.
-    pub(super) fn new(graph: RouteGraph, lane_speeds: &[Vec<f64>], begin_ms: i64) -> Self {
+    /// The engine for a network, sampling from `begin_ms` on.
+    pub(super) fn new(net: &Net, begin_ms: i64) -> Self {
+        let graph = RouteGraph::new(net);
         let n = graph.length.len();
-        let empty_sum: Vec<f64> = lane_speeds.iter().map(|s| s.iter().sum()).collect();
-        let lane_count: Vec<f64> = lane_speeds.iter().map(|s| s.len() as f64).collect();
+        let empty_sum: Vec<f64> = net
+            .edges
+            .iter()
+            .map(|e| e.lanes.iter().map(|&l| net.lanes[l].speed).sum())
+            .collect();
+        let lane_count: Vec<f64> = net.edges.iter().map(|e| e.lanes.len() as f64).collect();
         let speed: Vec<f64> = (0..n)
             .map(|e| {
                 if lane_count[e] > 0.0 {
