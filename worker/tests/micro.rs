@@ -639,6 +639,124 @@ fn minor_link_yields_to_its_foes() {
     );
 }
 
+/// The side road's link 3 of `t_junction` under one whole-run phase `state`,
+/// yielding to link 0 (the main road's lane 0, which ends on the same lane)
+/// when its signal is minor; the main road's vehicles keep lane 0.
+fn side_road_merge(state: &str) -> Scenario {
+    let (mut sc, _) = t_junction((0.0, 0.0, 0.0), 1);
+    sc.net.tl_logics[0].phases = vec![Phase {
+        duration: 1800.0,
+        state: state.into(),
+    }];
+    sc.demand.items[0].depart_lane = DepartLane::Index(0);
+    let bits = |on: &[usize]| (0..4).map(|k| on.contains(&k)).collect::<Vec<bool>>();
+    let request = |index: u32, response: Vec<bool>| Request {
+        index,
+        foes: response.clone(),
+        response,
+        cont: false,
+    };
+    sc.net.junctions.push(Junction {
+        id: "C".into(),
+        kind: "traffic_light".into(),
+        x: 0.0,
+        y: 0.0,
+        inc_lanes: vec![],
+        int_lanes: [":C_0_0", ":C_2_0", ":C_4_0", ":C_6_0"]
+            .map(String::from)
+            .to_vec(),
+        requests: vec![
+            request(0, bits(&[])),
+            request(1, bits(&[])),
+            request(2, bits(&[])),
+            request(3, bits(&[0])),
+        ],
+    });
+    sc
+}
+
+/// Departures of `side_road_merge`'s main-road (item 0) and side-road
+/// (item 2) vehicles: (id, item, time).
+fn departures(list: &[(&str, usize, f64)]) -> Vec<Departure> {
+    list.iter()
+        .map(|&(id, item, depart)| Departure {
+            id: id.into(),
+            depart,
+            item,
+        })
+        .collect()
+}
+
+#[test]
+fn a_vehicle_slows_before_a_minor_link_until_it_sees_its_foes() {
+    // SUMO: a vehicle approaching a link without priority drives as if it
+    // had to stop at the line until it is within the link's visibility
+    // distance (4.5 m), then may go on (MSVehicle's processLinkApproaches);
+    // on a major link it only slows to the junction's speed (8 m/s here).
+    let lowest = |state: &str| {
+        let sc = side_road_merge(state);
+        let side = sc.net.lane("north_0").unwrap();
+        let length = sc.net.lanes[side].length;
+        let deps = departures(&[("side.0", 2, 5.0)]);
+        let mut sim = MicroSim::with_departures(&sc, 3, deps).unwrap();
+        let mut lowest = f64::INFINITY;
+        while !sim.finished() {
+            sim.step();
+            for (_, pos, speed) in sim.vehicles_on_lane(side) {
+                if pos > length - 40.0 {
+                    lowest = lowest.min(speed);
+                }
+            }
+        }
+        lowest
+    };
+    let major = lowest("GGGG");
+    let minor = lowest("GGGg");
+    assert!(major > 7.5, "lowest speed on a major link: {major:.2} m/s");
+    assert!(
+        minor < 0.8 * major && minor > 1.0,
+        "lowest speed on a minor link without foes: {minor:.2} m/s (major {major:.2})"
+    );
+}
+
+#[test]
+fn a_driver_who_stood_lets_a_faster_foe_onto_its_lane_first() {
+    // `side.0` has to stop for `main.0`; `main.1` comes 8 s later, time
+    // enough to cross ahead of it. SUMO: once a driver has stood it is
+    // impatient, counts on the foe braking and asks how fast the foe would
+    // still come; merging onto the foe's lane slower than that is unsafe
+    // (MSLink::blockedByFoe, unsafeMergeSpeeds), so it lets `main.1` go
+    // first. A driver who did not stop takes the same gap.
+    let entered_out = |list: &[(&str, usize, f64)]| {
+        let sc = side_road_merge("GGGg");
+        let out = sc.net.lane("out_0").unwrap();
+        let mut sim = MicroSim::with_departures(&sc, 3, departures(list)).unwrap();
+        let mut order: Vec<String> = Vec::new();
+        while !sim.finished() {
+            sim.step();
+            for (id, _, _) in sim.vehicles_on_lane(out) {
+                if !order.iter().any(|o| o == id) {
+                    order.push(id.to_string());
+                }
+            }
+        }
+        assert_eq!(sim.crossings().red, 0);
+        order
+    };
+    let stood = entered_out(&[("main.0", 0, 2.5), ("side.0", 2, 10.0), ("main.1", 0, 13.0)]);
+    assert_eq!(
+        stood,
+        ["main.0", "main.1", "side.0"],
+        "order onto `out` after a stop"
+    );
+    let rolled = entered_out(&[("side.0", 2, 10.0), ("main.1", 0, 13.0)]);
+    assert_eq!(
+        rolled,
+        ["side.0", "main.1"],
+        "order onto `out` without a stop"
+    );
+}
+
 #[test]
 fn left_turner_waits_inside_the_junction() {
     // With an internal junction the turner crosses the stop line and gives

@@ -2,6 +2,7 @@
 //! junction or inside it, for foes on conflicting links, for a jam beyond
 //! it, and in which order vehicles of different links merge onto one lane.
 
+use super::krauss::Krauss;
 use super::network::{Link, NONE};
 use super::vehicle::Vehicle;
 use super::MicroSim;
@@ -12,6 +13,13 @@ pub(super) const JAM_SPEED: f64 = 1.0;
 
 /// Time margin (s) a vehicle at a minor link keeps to foe vehicles.
 const YIELD_HEADWAY: f64 = 1.0;
+/// SUMO's default foe visibility distance (m).
+const FOE_VISIBILITY: f64 = 4.5;
+/// SUMO's `--time-to-impatience` default (s).
+const TIME_TO_IMPATIENCE: f64 = 180.0;
+/// Upper bound of a driver's speed factor, for how far back a foe could be
+/// and still arrive in time.
+const MAX_SPEED_FACTOR: f64 = 1.5;
 /// Share of a link's way through the junction up to where it has crossed
 /// its foes' paths (the conflict points lie near the middle).
 pub(super) const CONFLICT_SHARE: f64 = 0.5;
@@ -42,7 +50,13 @@ impl MicroSim {
     }
 
     /// The foe link (index into `links`) that `foe_comes_before` gives way
-    /// to, the first found; `None` when the way is clear.
+    /// to, the first found; `None` when the way is clear. As SUMO's
+    /// `MSLink::blockedByFoe`: a foe blocks when it arrives before this
+    /// vehicle has crossed (with `YIELD_HEADWAY`), and, ending on the same
+    /// lane, also when it comes later but faster than this vehicle would
+    /// leave the junction, as fast as it could still come braking; once
+    /// this vehicle has stood, it expects foes to brake in proportion to
+    /// its impatience.
     pub(super) fn foe_in_the_way(
         &self,
         veh: &Vehicle,
@@ -60,6 +74,16 @@ impl MicroSim {
             to_clear / veh.speed
         };
         let own_clear = own_arrive + own_cross;
+        // SUMO's impatience: grows with the time stood, up to 1 after
+        // `TIME_TO_IMPATIENCE`; an impatient driver counts on foes braking.
+        let impatience = (veh.waiting_ms as f64 / 1000.0 / TIME_TO_IMPATIENCE).min(1.0);
+        // Speed when leaving the link (SUMO's estimatedLeaveSpeed): from the
+        // arrival speed, accelerating over the link, within its speed limit.
+        let arrive_speed = veh.speed.max(veh.cf.accel * self.dt);
+        let rest = ahead / CONFLICT_SHARE;
+        let leave_speed = (arrive_speed * arrive_speed + 2.0 * veh.cf.accel * rest)
+            .sqrt()
+            .min(self.net.lanes[link.lane_at(0) as usize].speed * veh.speed_factor);
         for &f in &self.net.yields[link.yields_start as usize..link.yields_end as usize] {
             let foe = &self.net.links[f as usize];
             let foe_minor = matches!(self.signal(foe), b'g' | b'm' | b'=' | b's');
@@ -80,22 +104,60 @@ impl MicroSim {
                 via += self.net.lanes[l as usize].length;
             }
             let from = foe.from_lane as usize;
-            let Some(&v) = self.lane_veh[from].last() else {
+            let Some(other) = self.first_taking(from, f, own_clear + YIELD_HEADWAY) else {
                 continue;
             };
-            let other = self.vehicles[v as usize].as_ref().expect("live");
-            if other.link != f {
-                continue;
-            }
             let d = self.net.lanes[from].length - other.pos;
             // A foe standing at its line on a minor signal is yielding.
             if !self.signal_lets_go(other, foe, d) || (foe_minor && other.speed < 0.5) {
                 continue;
             }
-            let arrive = d / other.speed.max(1.0);
+            let mut arrive = d / other.speed.max(1.0);
             let clear = arrive + (via + other.length) / other.speed.max(2.0);
-            if arrive < own_clear + YIELD_HEADWAY && clear > own_arrive - YIELD_HEADWAY {
+            // How fast the foe would come in braking as an impatient driver
+            // expects (SUMO's computeFoeArrivalTimeBraking).
+            let arrive_speed_braking = if impatience > 0.0 && own_arrive < arrive {
+                let (later, speed) =
+                    foe_braking(own_arrive, arrive, d, other.cf.decel * impatience, self.dt);
+                arrive = (1.0 - impatience) * arrive + impatience * later;
+                speed
+            } else {
+                // The lowest speed it could still arrive with, braking hard.
+                (other.speed * other.speed - 2.0 * other.cf.decel * d)
+                    .max(0.0)
+                    .sqrt()
+            };
+            if arrive < own_clear + YIELD_HEADWAY {
+                if clear > own_arrive - YIELD_HEADWAY {
+                    return Some(f);
+                }
+            } else if foe.to_lane == link.to_lane
+                && leave_speed * leave_speed / veh.cf.decel
+                    <= arrive_speed_braking * arrive_speed_braking / other.cf.decel
+            {
+                // Merging ahead of it onto the same lane, this vehicle would
+                // leave slower than the foe could brake for (SUMO's
+                // unsafeMergeSpeeds).
                 return Some(f);
+            }
+        }
+        None
+    }
+
+    /// The first vehicle on `lane`, from its front, that will take link
+    /// `f`: SUMO checks every vehicle approaching a foe link, so a vehicle
+    /// behind one turning elsewhere counts too. None when a standing vehicle
+    /// holds the ones behind it, or none could arrive within `within` s.
+    fn first_taking(&self, lane: usize, f: u32, within: f64) -> Option<&Vehicle> {
+        let length = self.net.lanes[lane].length;
+        let fastest = self.net.lanes[lane].speed * MAX_SPEED_FACTOR;
+        for &v in self.lane_veh[lane].iter().rev() {
+            let other = self.vehicles[v as usize].as_ref().expect("live");
+            if other.link == f {
+                return Some(other);
+            }
+            if other.speed < 0.5 || (length - other.pos) > within * fastest {
+                return None;
             }
         }
         None
@@ -127,6 +189,16 @@ impl MicroSim {
     pub(super) fn must_stop_at(&self, veh: &Vehicle, link: u32, dist: f64) -> bool {
         let link = &self.net.links[link as usize];
         if !self.signal_lets_go(veh, link, dist) {
+            return true;
+        }
+        // Without priority a driver approaches as if it had to stop until it
+        // is close enough to see its foes (SUMO's foe visibility distance),
+        // unless it can no longer brake for the line (processLinkApproaches).
+        if matches!(self.signal(link), b'g' | b'm' | b'=')
+            && !link.waits_inside
+            && dist > FOE_VISIBILITY
+            && dist > Krauss::brake_gap(veh.speed, veh.cf.decel, self.dt)
+        {
             return true;
         }
         if matches!(self.signal(link), b'g' | b'm' | b'=' | b's')
@@ -205,4 +277,22 @@ impl MicroSim {
         let dist = self.net.lanes[from].length - veh.pos;
         (veh.link == li && !self.must_stop(veh, dist)).then_some((dist + after, veh))
     }
+}
+
+/// When a foe `dist` away, due at `foe_arrive` s, arrives if it brakes at
+/// `decel` from the moment this vehicle arrives (`arrive` s), and how fast
+/// (SUMO's `computeFoeArrivalTimeBraking`): 30 s later and at a standstill
+/// when it can stop before the junction.
+fn foe_braking(arrive: f64, foe_arrive: f64, dist: f64, decel: f64, dt: f64) -> (f64, f64) {
+    let v = dist / (foe_arrive + dt);
+    let dist2 = dist - v * arrive;
+    if decel <= 0.0 || 0.5 * v * v / decel <= dist2 {
+        return (foe_arrive + 30.0, 0.0);
+    }
+    let gap = foe_arrive - arrive;
+    let d = gap * decel;
+    let a = gap * d / 2.0;
+    let disc = ((v - d) * (v - d) - 2.0 * decel * a).max(0.0);
+    let x = (v - d - disc.sqrt()) / decel;
+    (foe_arrive + x, (v - (gap + x) * decel).max(0.0))
 }
