@@ -758,6 +758,73 @@ fn a_driver_who_stood_lets_a_faster_foe_onto_its_lane_first() {
 }
 
 #[test]
+fn a_driver_waits_for_a_foe_with_priority_that_stands_for_its_own_foes() {
+    // `left_turn_crossing` without an internal junction, plus a side road
+    // joining `left` on a `g` that yields to the turn (link 1). The turner
+    // stands at its line for the oncoming stream. SUMO: it keeps
+    // requesting its link while it waits, so the side road waits for it in
+    // turn (right of way is a chain); only a foe that yields to the waiting
+    // vehicle's own link, or stands at a junction of equal roads, is passed.
+    let mut sc = left_turn_crossing(false);
+    let speed = 13.89;
+    let mut b = NetBuilder {
+        net: sc.net.clone(),
+    };
+    let side = b.edge("side", EdgeFunction::Normal, &[(200.0, speed)]);
+    let left = sc.net.edges.iter().position(|e| e.id == "left").unwrap();
+    let via = format!(":C_{}_0", b.net.connections.len());
+    b.connect((side, 0), (left, 0), Some((0, 3)), 14.0, 8.0);
+    sc.net = b.net;
+    sc.net.junctions[0].int_lanes.push(via);
+    sc.net.tl_logics[0].phases[0].state = "GgGg".into();
+    let bits = |on: &[usize]| (0..4).map(|k| on.contains(&k)).collect::<Vec<bool>>();
+    sc.net.junctions[0].requests = [bits(&[]), bits(&[2]), bits(&[]), bits(&[1])]
+        .into_iter()
+        .enumerate()
+        .map(|(k, response)| Request {
+            index: k as u32,
+            foes: response.clone(),
+            response,
+            cont: false,
+        })
+        .collect();
+    sc.demand
+        .items
+        .push(flow_item("side", vec![side, left], DepartLane::Index(0)));
+    let mut deps: Vec<Departure> = (0..30)
+        .map(|k| Departure {
+            id: format!("opp.{k}"),
+            depart: 2.0 * k as f64,
+            item: 2,
+        })
+        .collect();
+    deps.push(Departure {
+        id: "turn.0".into(),
+        depart: 0.5,
+        item: 1,
+    });
+    deps.push(Departure {
+        id: "side.0".into(),
+        depart: 30.0,
+        item: 3,
+    });
+    deps.sort_by(|a, b| a.depart.total_cmp(&b.depart));
+    let out = sc.net.lane("left_0").unwrap();
+    let mut sim = MicroSim::with_departures(&sc, 3, deps).unwrap();
+    let mut order: Vec<String> = Vec::new();
+    while !sim.finished() {
+        sim.step();
+        for (id, _, _) in sim.vehicles_on_lane(out) {
+            if !order.iter().any(|o| o == id) {
+                order.push(id.to_string());
+            }
+        }
+    }
+    assert_eq!(sim.crossings().red, 0);
+    assert_eq!(order, ["turn.0", "side.0"], "order onto `left`");
+}
+
+#[test]
 fn left_turner_waits_inside_the_junction() {
     // With an internal junction the turner crosses the stop line and gives
     // way to the oncoming traffic at its waiting position, so the vehicles

@@ -108,8 +108,18 @@ impl MicroSim {
                 continue;
             };
             let d = self.net.lanes[from].length - other.pos;
-            // A foe standing at its line on a minor signal is yielding.
-            if !self.signal_lets_go(other, foe, d) || (foe_minor && other.speed < 0.5) {
+            if !self.signal_lets_go(other, foe, d) {
+                continue;
+            }
+            // A foe standing at its line on a minor signal is yielding: to
+            // this vehicle's link, or at a junction of equal roads or a stop
+            // sign. One with priority over this vehicle that stands for its
+            // own foes is still owed the way (SUMO: it still requests the
+            // link), so the chain of right of way holds.
+            if foe_minor
+                && other.speed < 0.5
+                && (matches!(self.signal(foe), b'=' | b's') || self.yields_to(foe, link))
+            {
                 continue;
             }
             let mut arrive = d / other.speed.max(1.0);
@@ -142,6 +152,13 @@ impl MicroSim {
             }
         }
         None
+    }
+
+    /// Whether `link` is among those `foe` yields to.
+    fn yields_to(&self, foe: &Link, link: &Link) -> bool {
+        self.net.yields[foe.yields_start as usize..foe.yields_end as usize]
+            .iter()
+            .any(|&y| std::ptr::eq(&self.net.links[y as usize], link))
     }
 
     /// The first vehicle on `lane`, from its front, that will take link
