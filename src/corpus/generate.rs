@@ -284,7 +284,13 @@ impl CaseParams {
     }
 
     /// randomTrips' options for this case on `net`, writing routes to `routes`.
-    fn random_trips_args(&self, net: &Path, trips: &Path, routes: &Path) -> Vec<String> {
+    fn random_trips_args(
+        &self,
+        net: &Path,
+        trips: &Path,
+        routes: &Path,
+        min_distance: f64,
+    ) -> Vec<String> {
         let mut a: Vec<String> = [
             "-n",
             &net.display().to_string(),
@@ -301,7 +307,7 @@ impl CaseParams {
             "--fringe-factor",
             &self.fringe_factor.to_string(),
             "--min-distance",
-            &self.min_distance.to_string(),
+            &min_distance.to_string(),
             "--seed",
             &self.trip_seed.to_string(),
             "--prefix",
@@ -316,6 +322,10 @@ impl CaseParams {
         a
     }
 }
+
+/// How often a case's minimum trip distance is halved when randomTrips
+/// finds no trip that long on its network.
+const MIN_DISTANCE_RETRIES: u32 = 3;
 
 /// randomTrips' `--insertion-density` range the corpus draws from
 /// (vehicles per hour and km of lane, log-uniform). At the upper end SUMO
@@ -480,20 +490,33 @@ pub fn generate(tools: &Tools, params: &CaseParams, dir: &Path) -> Result<(), Ge
 
     let trips = build.join("trips.xml");
     let routes = build.join("routes.rou.xml");
-    let mut trip_args = vec![tools.random_trips.display().to_string()];
-    trip_args.extend(params.random_trips_args(&net, &trips, &routes));
-    tools
-        .run(&tools.python, &trip_args, &build.join("randomTrips.log"))
-        .map_err(fail("randomTrips"))?;
-    let text = std::fs::read_to_string(&routes)
-        .with_context(|| format!("randomTrips wrote no route file {}", routes.display()))
-        .map_err(fail("randomTrips"))?;
-    if !text.contains("<vehicle") {
-        return Err(fail("randomTrips")(anyhow::anyhow!(
-            "{}: no vehicle could be routed on the network (randomTrips/duarouter kept none)",
-            routes.display()
-        )));
-    }
+    // A small network may have no pair of edges as far apart as the drawn
+    // minimum trip distance: then that distance is halved (at most
+    // `MIN_DISTANCE_RETRIES` times, the value used is in params.json).
+    let mut min_distance = params.min_distance;
+    let mut attempt = 0;
+    let (trip_args, text) = loop {
+        let mut trip_args = vec![tools.random_trips.display().to_string()];
+        trip_args.extend(params.random_trips_args(&net, &trips, &routes, min_distance));
+        tools
+            .run(&tools.python, &trip_args, &build.join("randomTrips.log"))
+            .map_err(fail("randomTrips"))?;
+        let text = std::fs::read_to_string(&routes)
+            .with_context(|| format!("randomTrips wrote no route file {}", routes.display()))
+            .map_err(fail("randomTrips"))?;
+        if text.contains("<vehicle") {
+            break (trip_args, text);
+        }
+        if attempt == MIN_DISTANCE_RETRIES {
+            return Err(fail("randomTrips")(anyhow::anyhow!(
+                "{}: no vehicle could be routed on the network (randomTrips/duarouter kept none, \
+                 minimum trip distance down to {min_distance} m)",
+                routes.display()
+            )));
+        }
+        attempt += 1;
+        min_distance = (min_distance / 2.0).floor();
+    };
     std::fs::write(dir.join(ROUTE_FILE), text)
         .with_context(|| format!("writing {}", dir.join(ROUTE_FILE).display()))
         .map_err(fail("folder"))?;
@@ -513,6 +536,7 @@ pub fn generate(tools: &Tools, params: &CaseParams, dir: &Path) -> Result<(), Ge
     );
     let record = serde_json::json!({
         "params": params,
+        "min_distance_used": min_distance,
         "commands": {
             "netgenerate": command_line(&tools.netgenerate, &gen_args),
             "netconvert": command_line(&tools.netconvert, &convert_args),
@@ -664,6 +688,45 @@ mod tests {
             assert!(has(&|p| p.lanes == lanes));
         }
         assert!(has(&|p| p.turn_lanes > 0) && has(&|p| p.turn_lanes == 0));
+    }
+
+    #[test]
+    fn a_network_smaller_than_the_drawn_trip_distance_still_gets_trips() {
+        // Case 6 of seed 26618: a spider of 3 arms and one circle of radius
+        // 89 m, minimum trip distance drawn 168.9 m, farther than any two
+        // of its edges lie apart: randomTrips finds no trip at that value.
+        let tools = match Tools::find() {
+            Ok(t) => t,
+            Err(e) if std::env::var("CI").is_ok_and(|v| v == "true") => {
+                panic!("SUMO's tools are not installed (CI=true): {e:#}")
+            }
+            Err(e) => {
+                eprintln!("skipping: SUMO's tools are not installed ({e:#})");
+                return;
+            }
+        };
+        let params = CaseParams::draw(26618, 6, 600.0);
+        assert!(
+            matches!(
+                params.layout,
+                Layout::Spider {
+                    arms: 3,
+                    circles: 1,
+                    ..
+                }
+            ),
+            "{params:?}"
+        );
+        assert!(params.min_distance > 160.0, "{params:?}");
+        let dir = tempfile::tempdir().unwrap();
+        generate(&tools, &params, dir.path()).unwrap();
+        let routes = std::fs::read_to_string(dir.path().join(ROUTE_FILE)).unwrap();
+        assert!(routes.matches("<vehicle").count() > 10);
+        let record: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.path().join("params.json")).unwrap())
+                .unwrap();
+        let used = record["min_distance_used"].as_f64().unwrap();
+        assert!(used < params.min_distance, "{record}");
     }
 
     #[test]
