@@ -65,15 +65,6 @@ impl MicroSim {
         ahead: f64,
     ) -> Option<u32> {
         let own_arrive = dist / veh.speed.max(1.0);
-        // Time to the far side of the conflict area; from a standstill
-        // about sqrt(2 s / a).
-        let to_clear = ahead + veh.length;
-        let own_cross = if veh.speed < 1.0 {
-            (2.0 * to_clear / veh.cf.accel).sqrt()
-        } else {
-            to_clear / veh.speed
-        };
-        let own_clear = own_arrive + own_cross;
         // SUMO's impatience: grows with the time stood, up to 1 after
         // `TIME_TO_IMPATIENCE`; an impatient driver counts on foes braking.
         let impatience = (veh.waiting_ms as f64 / 1000.0 / TIME_TO_IMPATIENCE).min(1.0);
@@ -84,6 +75,23 @@ impl MicroSim {
         let leave_speed = (arrive_speed * arrive_speed + 2.0 * veh.cf.accel * rest)
             .sqrt()
             .min(self.net.lanes[link.lane_at(0) as usize].speed * veh.speed_factor);
+        // When this vehicle has crossed. Without a signal as SUMO's leave
+        // time (MSLink::getLeaveTime): the whole link and the vehicle's
+        // length at the mean of arrival and leave speed. At a signal the
+        // time to the conflict points in the middle of the junction: SUMO's
+        // estimate there tipped a near-saturated 3-lane signalised grid of a
+        // fresh corpus into jams SUMO does not have (docs/fidelity.md).
+        let own_clear = if link.tl == NONE {
+            own_arrive + (rest + veh.length) / (0.5 * (arrive_speed + leave_speed))
+        } else {
+            let to_clear = ahead + veh.length;
+            own_arrive
+                + if veh.speed < 1.0 {
+                    (2.0 * to_clear / veh.cf.accel).sqrt()
+                } else {
+                    to_clear / veh.speed
+                }
+        };
         for &f in &self.net.yields[link.yields_start as usize..link.yields_end as usize] {
             let foe = &self.net.links[f as usize];
             let foe_minor = matches!(self.signal(foe), b'g' | b'm' | b'=' | b's');
