@@ -1,0 +1,89 @@
+//! Right of way at an unsignalised junction against SUMO, on a hand-built
+//! priority crossing (tests/data/priority-crossing: a one-lane main road
+//! W-E with 300 vehicles an hour each way, a side road N-S with 150 an hour
+//! each way that gives way, straight across and turning). How long the side
+//! road's vehicles stand is SUMO's gap acceptance at work: slowing to see
+//! the junction, giving way to every vehicle approaching a foe link,
+//! impatience and unsafe merges, right of way as a chain and SUMO's leave
+//! time (steps 13-17 of docs/fidelity.md).
+
+use std::path::Path;
+
+use common::model::Scenario;
+use common::sumo::meandata::MeanData;
+use worker::backend::Simulation;
+use worker::micro::{EdgeData, MicroSim};
+use worker::sumo::lane_data::sumo_lane_data;
+
+// Only SUMO's detection is needed here, not the shipped scenarios.
+#[allow(dead_code)]
+mod support;
+use support::sumo_or_skip;
+
+const SEEDS: [u64; 3] = [1, 2, 3];
+
+fn crossing() -> Scenario {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/priority-crossing");
+    common::scenario::load(&dir).expect("priority-crossing loads")
+}
+
+fn micro_edge_data(scenario: &Scenario, seed: u64) -> MeanData {
+    let mut sim = MicroSim::new(scenario, seed).unwrap();
+    let mut acc = EdgeData::new(&sim);
+    while !sim.finished() {
+        sim.step();
+        sim.record_edge_data(&mut acc);
+    }
+    acc.mean_data(&scenario.net)
+}
+
+/// Standing seconds per vehicle on the side road's two approaches, and on
+/// the main road's.
+fn standing_per_vehicle(d: &MeanData) -> (f64, f64) {
+    let per = |edges: &[&str]| {
+        let (mut waiting, mut vehicles) = (0.0, 0.0);
+        for e in edges {
+            if let Some(t) = d.edges.get(*e) {
+                waiting += t.waiting_s;
+                vehicles += t.entered + t.departed;
+            }
+        }
+        waiting / vehicles.max(1.0)
+    };
+    (per(&["NC", "SC"]), per(&["WC", "EC"]))
+}
+
+fn mean_over_seeds(f: impl Fn(u64) -> (f64, f64)) -> (f64, f64) {
+    let all: Vec<(f64, f64)> = SEEDS.iter().map(|&s| f(s)).collect();
+    let n = all.len() as f64;
+    (
+        all.iter().map(|a| a.0).sum::<f64>() / n,
+        all.iter().map(|a| a.1).sum::<f64>() / n,
+    )
+}
+
+#[test]
+fn the_side_road_gives_way_as_long_as_in_sumo() {
+    let scenario = crossing();
+    let (side, main) = mean_over_seeds(|s| standing_per_vehicle(&micro_edge_data(&scenario, s)));
+    // The main road has priority: its vehicles hardly stand.
+    assert!(
+        main < 0.2 * side,
+        "standing per vehicle: side road {side:.1} s, main road {main:.1} s"
+    );
+    let Some(_) = sumo_or_skip("the_side_road_gives_way_as_long_as_in_sumo") else {
+        return;
+    };
+    let (sumo_side, sumo_main) =
+        mean_over_seeds(|s| standing_per_vehicle(&sumo_lane_data(&scenario, s).unwrap()));
+    // The engine before SUMO's gap acceptance (steps 13-17): 5.2 s against
+    // SUMO's 25.8 s.
+    assert!(
+        (side - sumo_side).abs() < 0.3 * sumo_side,
+        "side road standing per vehicle: micro {side:.1} s, SUMO {sumo_side:.1} s"
+    );
+    assert!(
+        sumo_main < 0.2 * sumo_side,
+        "SUMO's main road stands {sumo_main:.1} s per vehicle"
+    );
+}
