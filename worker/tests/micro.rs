@@ -608,30 +608,9 @@ fn minor_link_yields_to_its_foes() {
     };
     let free = queue_at_end(&sc);
 
-    // Links 0..3 use the internal lanes :C_0_0, :C_2_0, :C_4_0, :C_6_0.
-    let bits = |on: &[usize]| (0..4).map(|k| on.contains(&k)).collect::<Vec<bool>>();
-    let request = |index: u32, response: Vec<bool>| Request {
-        index,
-        foes: response.clone(),
-        response,
-        cont: false,
-    };
-    sc.net.junctions.push(Junction {
-        id: "C".into(),
-        kind: "traffic_light".into(),
-        x: 0.0,
-        y: 0.0,
-        inc_lanes: vec![],
-        int_lanes: [":C_0_0", ":C_2_0", ":C_4_0", ":C_6_0"]
-            .map(String::from)
-            .to_vec(),
-        requests: vec![
-            request(0, bits(&[])),
-            request(1, bits(&[])),
-            request(2, bits(&[])),
-            request(3, bits(&[0, 1])),
-        ],
-    });
+    sc.net
+        .junctions
+        .push(t_junction_logic(&[&[], &[], &[], &[0, 1]]));
     let yielding = queue_at_end(&sc);
     assert!(
         free <= 5 && yielding >= free + 10,
@@ -649,14 +628,35 @@ fn side_road_merge(state: &str) -> Scenario {
         state: state.into(),
     }];
     sc.demand.items[0].depart_lane = DepartLane::Index(0);
-    let bits = |on: &[usize]| (0..4).map(|k| on.contains(&k)).collect::<Vec<bool>>();
-    let request = |index: u32, response: Vec<bool>| Request {
-        index,
-        foes: response.clone(),
-        response,
-        cont: false,
-    };
-    sc.net.junctions.push(Junction {
+    sc.net
+        .junctions
+        .push(t_junction_logic(&[&[], &[], &[], &[0]]));
+    sc
+}
+
+/// A junction's requests without internal junctions: link k yields to
+/// (and conflicts with) the links in `responses[k]`.
+fn requests(responses: &[&[usize]]) -> Vec<Request> {
+    let n = responses.len();
+    responses
+        .iter()
+        .enumerate()
+        .map(|(k, yields)| {
+            let bits: Vec<bool> = (0..n).map(|j| yields.contains(&j)).collect();
+            Request {
+                index: k as u32,
+                foes: bits.clone(),
+                response: bits,
+                cont: false,
+            }
+        })
+        .collect()
+}
+
+/// The junction logic of `t_junction`'s crossing `C`, whose links 0..3 use
+/// the internal lanes :C_0_0, :C_2_0, :C_4_0, :C_6_0, with `requests`.
+fn t_junction_logic(responses: &[&[usize]]) -> Junction {
+    Junction {
         id: "C".into(),
         kind: "traffic_light".into(),
         x: 0.0,
@@ -665,14 +665,8 @@ fn side_road_merge(state: &str) -> Scenario {
         int_lanes: [":C_0_0", ":C_2_0", ":C_4_0", ":C_6_0"]
             .map(String::from)
             .to_vec(),
-        requests: vec![
-            request(0, bits(&[])),
-            request(1, bits(&[])),
-            request(2, bits(&[])),
-            request(3, bits(&[0])),
-        ],
-    });
-    sc
+        requests: requests(responses),
+    }
 }
 
 /// Departures of `side_road_merge`'s main-road (item 0) and side-road
@@ -777,17 +771,7 @@ fn a_driver_waits_for_a_foe_with_priority_that_stands_for_its_own_foes() {
     sc.net = b.net;
     sc.net.junctions[0].int_lanes.push(via);
     sc.net.tl_logics[0].phases[0].state = "GgGg".into();
-    let bits = |on: &[usize]| (0..4).map(|k| on.contains(&k)).collect::<Vec<bool>>();
-    sc.net.junctions[0].requests = [bits(&[]), bits(&[2]), bits(&[]), bits(&[1])]
-        .into_iter()
-        .enumerate()
-        .map(|(k, response)| Request {
-            index: k as u32,
-            foes: response.clone(),
-            response,
-            cont: false,
-        })
-        .collect();
+    sc.net.junctions[0].requests = requests(&[&[], &[2], &[], &[1]]);
     sc.demand
         .items
         .push(flow_item("side", vec![side, left], DepartLane::Index(0)));

@@ -11,30 +11,18 @@ use std::path::Path;
 
 use common::model::Scenario;
 use common::sumo::meandata::MeanData;
-use worker::backend::Simulation;
-use worker::micro::{EdgeData, MicroSim};
 use worker::sumo::lane_data::sumo_lane_data;
 
 // Only SUMO's detection is needed here, not the shipped scenarios.
 #[allow(dead_code)]
 mod support;
-use support::sumo_or_skip;
+use support::{micro_edge_data, sumo_or_skip};
 
 const SEEDS: [u64; 3] = [1, 2, 3];
 
 fn crossing() -> Scenario {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/priority-crossing");
     common::scenario::load(&dir).expect("priority-crossing loads")
-}
-
-fn micro_edge_data(scenario: &Scenario, seed: u64) -> MeanData {
-    let mut sim = MicroSim::new(scenario, seed).unwrap();
-    let mut acc = EdgeData::new(&sim);
-    while !sim.finished() {
-        sim.step();
-        sim.record_edge_data(&mut acc);
-    }
-    acc.mean_data(&scenario.net)
 }
 
 /// Standing seconds per vehicle on the side road's two approaches, and on

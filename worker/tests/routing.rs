@@ -11,13 +11,13 @@ use std::path::Path;
 use common::model::Scenario;
 use common::sumo::meandata::MeanData;
 use worker::backend::Simulation;
-use worker::micro::{EdgeData, MicroSim};
+use worker::micro::MicroSim;
 use worker::sumo::lane_data::sumo_lane_data;
 
 // Only SUMO's detection is needed here, not the shipped scenarios.
 #[allow(dead_code)]
 mod support;
-use support::sumo_or_skip;
+use support::{micro_edge_data, sumo_or_skip};
 
 fn detour() -> Scenario {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/jam-detour");
@@ -29,16 +29,6 @@ fn edge_ids(scenario: &Scenario, edges: &[usize]) -> Vec<String> {
         .iter()
         .map(|&e| scenario.net.edges[e].id.clone())
         .collect()
-}
-
-fn micro_edge_data(scenario: &Scenario, seed: u64) -> MeanData {
-    let mut sim = MicroSim::new(scenario, seed).unwrap();
-    let mut acc = EdgeData::new(&sim);
-    while !sim.finished() {
-        sim.step();
-        sim.record_edge_data(&mut acc);
-    }
-    acc.mean_data(&scenario.net)
 }
 
 /// Vehicles that came onto `edge`, and the share of those that came onto

@@ -4,6 +4,9 @@
 use std::path::{Path, PathBuf};
 
 use common::model::Scenario;
+use common::sumo::meandata::MeanData;
+use worker::backend::Simulation;
+use worker::micro::{EdgeData, MicroSim};
 use worker::sumo::SumoBinary;
 
 pub fn scenario_dir(name: &str) -> PathBuf {
@@ -28,4 +31,17 @@ pub fn sumo_or_skip(test: &str) -> Option<SumoBinary> {
             None
         }
     }
+}
+
+/// The built-in engine's edge and lane data (SUMO's edgeData/laneData
+/// measures) over one whole run of `scenario`.
+#[allow(dead_code)]
+pub fn micro_edge_data(scenario: &Scenario, seed: u64) -> MeanData {
+    let mut sim = MicroSim::new(scenario, seed).unwrap();
+    let mut acc = EdgeData::new(&sim);
+    while !sim.finished() {
+        sim.step();
+        sim.record_edge_data(&mut acc);
+    }
+    acc.mean_data(&scenario.net)
 }
