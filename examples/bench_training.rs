@@ -227,7 +227,7 @@ const CEM_ELITE: usize = 5;
 /// Returns (bias, weights).
 fn linear_feedback(
     sc: &common::model::Scenario,
-    layout: &common::phase::PhaseLayout,
+    layout: &common::splits::adjustment::PhaseLayout,
     split: f64,
 ) -> (f64, Vec<f64>) {
     use rand::{Rng, SeedableRng};
@@ -296,13 +296,13 @@ fn linear_feedback(
 /// cycle, within the shares the actor's factor range [0.2, 3.0] can give.
 /// No weights: a constant split.
 struct Feedback<'a> {
-    layout: &'a common::phase::PhaseLayout,
+    layout: &'a common::splits::adjustment::PhaseLayout,
     bias: f64,
     weights: &'a [f64],
 }
 
 impl<'a> Feedback<'a> {
-    fn constant(layout: &'a common::phase::PhaseLayout, split: f64) -> Feedback<'a> {
+    fn constant(layout: &'a common::splits::adjustment::PhaseLayout, split: f64) -> Feedback<'a> {
         Feedback {
             layout,
             bias: split,
@@ -311,10 +311,13 @@ impl<'a> Feedback<'a> {
     }
 }
 
-impl worker::episode::Controller for Feedback<'_> {
+impl worker::splits::episode::Controller for Feedback<'_> {
     fn begin_episode(&mut self, _seed: u64, _explore: bool) {}
-    fn act(&mut self, input: &worker::episode::StepInput<'_>) -> worker::episode::Action {
-        use common::actor::{FACTOR_MAX, FACTOR_MIN};
+    fn act(
+        &mut self,
+        input: &worker::splits::episode::StepInput<'_>,
+    ) -> worker::splits::episode::Action {
+        use common::splits::actor::{FACTOR_MAX, FACTOR_MIN};
         let lowest = f64::from(FACTOR_MIN / (FACTOR_MIN + FACTOR_MAX));
         let share = self
             .weights
@@ -324,7 +327,7 @@ impl worker::episode::Controller for Feedback<'_> {
             .sum::<f64>();
         let share = (self.bias + share).clamp(lowest, 1.0 - lowest);
         let factors = [share, 1.0 - share];
-        worker::episode::Action {
+        worker::splits::episode::Action {
             values: factors.iter().map(|f| *f as f32).collect(),
             durations: Some(self.layout.adjust(&factors)),
             policy_version: 0,
@@ -338,8 +341,8 @@ impl worker::episode::Controller for Feedback<'_> {
 fn final_policy(
     dir: &Path,
     sc: &common::model::Scenario,
-    layout: &common::phase::PhaseLayout,
-) -> worker::policy::PolicyController {
+    layout: &common::splits::adjustment::PhaseLayout,
+) -> worker::splits::policy::PolicyController {
     let store = learner::server::store::Store::open(dir).expect("the run's state directory");
     let settings: learner::server::config::LearnerConfig = store
         .learner_config()
@@ -360,32 +363,33 @@ fn final_policy(
         .expect("a checkpoint");
     algo.load_state(&ck.algo_state).expect("the run's networks");
     let bytes = algo.policy_bytes().expect("policy bytes");
-    let policy = worker::policy::decode(
+    let policy = worker::splits::policy::decode(
         settings.algo.name(),
         ck.counters.policy_version,
         &bytes,
         layout,
     )
     .expect("the final policy");
-    worker::policy::PolicyController::fixed_policy(layout.clone(), policy)
+    worker::splits::policy::PolicyController::fixed_policy(layout.clone(), policy)
 }
 
 /// The policy the learner kept for the run's best 10 evaluations in a row,
 /// in the worker's own controller without noise.
 fn best_policy(
     dir: &Path,
-    layout: &common::phase::PhaseLayout,
+    layout: &common::splits::adjustment::PhaseLayout,
 ) -> Option<(
-    worker::policy::PolicyController,
+    worker::splits::policy::PolicyController,
     learner::server::store::BestInfo,
 )> {
     let store = learner::server::store::Store::open(dir).expect("the run's state directory");
     let best = store.load_best_policy().expect("the best policy record")?;
     let algo = store.identity().expect("identity").expect("a run").algo;
-    let policy = worker::policy::decode(algo.name(), best.info.policy_version, &best.bytes, layout)
-        .expect("the best policy");
+    let policy =
+        worker::splits::policy::decode(algo.name(), best.info.policy_version, &best.bytes, layout)
+            .expect("the best policy");
     Some((
-        worker::policy::PolicyController::fixed_policy(layout.clone(), policy),
+        worker::splits::policy::PolicyController::fixed_policy(layout.clone(), policy),
         best.info,
     ))
 }
@@ -394,15 +398,15 @@ fn best_policy(
 /// the baseline over `seeds` (ratio of the summed mean delays).
 fn delay_change(
     sc: &common::model::Scenario,
-    layout: &common::phase::PhaseLayout,
-    controller: &mut dyn worker::episode::Controller,
+    layout: &common::splits::adjustment::PhaseLayout,
+    controller: &mut dyn worker::splits::episode::Controller,
     seeds: &[u64],
 ) -> f64 {
     let (mut agent, mut base) = (0.0, 0.0);
     for &seed in seeds {
         let mut a = worker::micro::MicroSim::new(sc, seed).expect("engine");
         let mut b = worker::micro::MicroSim::new(sc, seed).expect("engine");
-        let o = worker::episode::run_paired(
+        let o = worker::splits::episode::run_paired(
             sc,
             layout,
             &mut a,
@@ -431,7 +435,7 @@ fn lookahead_shares(split: f64) -> Vec<f64> {
 /// for the constant split).
 fn lookahead_bound(
     sc: &common::model::Scenario,
-    layout: &common::phase::PhaseLayout,
+    layout: &common::splits::adjustment::PhaseLayout,
     seeds: &[u64],
     split: f64,
     candidates: &[f64],
@@ -476,12 +480,17 @@ fn lookahead_bound(
 }
 
 /// A built-in scenario and its phase layout.
-fn builtin(scenario: &str) -> (common::model::Scenario, common::phase::PhaseLayout) {
+fn builtin(
+    scenario: &str,
+) -> (
+    common::model::Scenario,
+    common::splits::adjustment::PhaseLayout,
+) {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("scenarios")
         .join(scenario);
     let sc = common::scenario::load(&dir).expect("built-in scenario");
-    let layout = common::phase::PhaseLayout::from_scenario(&sc);
+    let layout = common::splits::adjustment::PhaseLayout::from_scenario(&sc);
     (sc, layout)
 }
 
@@ -498,7 +507,7 @@ fn eval_seeds(evals: &[&learner::server::store::EpisodeRecord]) -> Vec<u64> {
 /// splits on a two-phase scenario. Returns (split, delay change in %).
 fn best_constant_split(
     sc: &common::model::Scenario,
-    layout: &common::phase::PhaseLayout,
+    layout: &common::splits::adjustment::PhaseLayout,
     seeds: &[u64],
 ) -> (f64, f64) {
     assert_eq!(

@@ -1,7 +1,7 @@
 //! The `phases` mode's timing flags, shared by the commands that take them
 //! (`simulate`, `train`, `learner`).
 
-use common::phases::TimingOverride;
+use common::phases::program::TimingOverride;
 
 #[derive(clap::Args, Debug, Clone, Copy, Default)]
 pub struct TimingFlags {

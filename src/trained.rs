@@ -11,8 +11,8 @@ use std::path::Path;
 
 use anyhow::{bail, Context, Result};
 use common::model::Scenario;
-use common::phase::PhaseLayout;
-use common::phases::TimingOverride;
+use common::phases::program::TimingOverride;
+use common::splits::adjustment::PhaseLayout;
 use learner::server::config::LearnerConfig;
 use learner::server::store::{RunIdentity, Store};
 

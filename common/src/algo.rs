@@ -26,10 +26,10 @@ pub enum Algo {
     /// network shared by every junction.
     Dqn,
     /// `phases` mode, training-free: the allowed green with the largest
-    /// pressure (`crate::classic::max_pressure`).
+    /// pressure (`crate::phases::pressure::max_pressure`).
     MaxPressure,
     /// `phases` mode, training-free: the allowed green with the most
-    /// vehicles queued or approaching (`crate::classic::greedy`).
+    /// vehicles queued or approaching (`crate::phases::pressure::greedy`).
     Greedy,
 }
 

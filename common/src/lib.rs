@@ -7,20 +7,16 @@
 //! files they are pointed at, and the scenario catalog (`catalog`) writes
 //! only the built-in scenarios into its cache folder.
 
-pub mod actor;
 pub mod algo;
 pub mod catalog;
-pub mod classic;
 pub mod detector_groups;
 pub mod error;
 pub mod lane_area;
 pub mod measures;
 pub mod model;
-pub mod phase;
-pub mod phase_features;
 pub mod phases;
 pub mod policies;
-pub mod qnet;
 pub mod router;
 pub mod scenario;
+pub mod splits;
 pub mod sumo;

@@ -398,7 +398,7 @@ pub struct ScenarioConfig {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub time_to_teleport: Option<f64>,
     /// The `phases` mode's timing, in s; `None` keeps
-    /// [`crate::phases::PhaseTiming::default`]'s (see [`ScenarioConfig::phase_timing`]).
+    /// [`crate::phases::program::PhaseTiming::default`]'s (see [`ScenarioConfig::phase_timing`]).
     pub decision_interval: Option<f64>,
     pub min_green: Option<f64>,
     pub max_green: Option<f64>,
@@ -421,9 +421,9 @@ impl ScenarioConfig {
     }
 
     /// The `phases` mode's timing: the settings given, defaults for the rest.
-    pub fn phase_timing(&self) -> crate::phases::PhaseTiming {
-        let d = crate::phases::PhaseTiming::default();
-        crate::phases::PhaseTiming {
+    pub fn phase_timing(&self) -> crate::phases::program::PhaseTiming {
+        let d = crate::phases::program::PhaseTiming::default();
+        crate::phases::program::PhaseTiming {
             decision_interval: self.decision_interval.unwrap_or(d.decision_interval),
             min_green: self.min_green.unwrap_or(d.min_green),
             max_green: self.max_green.unwrap_or(d.max_green),

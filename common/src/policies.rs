@@ -362,7 +362,7 @@ mod tests {
         let y = plan.flow_ratios(&[12, 18, 4, 12]);
         assert!((y[0].unwrap() - 0.3).abs() < 1e-12 && (y[1].unwrap() - 0.1).abs() < 1e-12);
         let w = webster_weights(&y, &[30.0, 60.0], &[0, 0]);
-        let d = crate::phase::adjust_group(&[30.0, 60.0], &w);
+        let d = crate::splits::adjustment::adjust_group(&[30.0, 60.0], &w);
         // d'_0 = 0.2·30 + 0.8·90·0.3/0.4 = 60, d'_1 = 0.2·60 + 0.8·90·0.1/0.4 = 30.
         assert!(
             (d[0] - 60.0).abs() < 1e-9 && (d[1] - 30.0).abs() < 1e-9,
@@ -374,7 +374,7 @@ mod tests {
     fn webster_unmeasured_phases_keep_their_share() {
         // Nothing counted: own timings.
         let w = webster_weights(&[Some(0.0), Some(0.0)], &[30.0, 60.0], &[0, 0]);
-        let d = crate::phase::adjust_group(&[30.0, 60.0], &w);
+        let d = crate::splits::adjustment::adjust_group(&[30.0, 60.0], &w);
         assert!((d[0] - 30.0).abs() < 1e-9 && (d[1] - 60.0).abs() < 1e-9);
         // Phase 1 unmeasured: it weighs 60 · 0.3/30 = 0.6 against 0.3.
         let w = webster_weights(&[Some(0.3), None], &[30.0, 60.0], &[0, 0]);

@@ -4,13 +4,13 @@
 
 use std::collections::HashMap;
 
-use common::classic::{
-    best_allowed, greedy, max_pressure, pressures, waves, JunctionReadings, LaneReading,
-};
 use common::lane_area::generate_lane_area_detectors;
 use common::measures::LaneAreaStep;
 use common::model::{DetectorRole, LaneAreaDetector, LaneSide, Net};
-use common::phases::{PhaseTiming, ProgramPhases};
+use common::phases::pressure::{
+    best_allowed, greedy, max_pressure, pressures, waves, JunctionReadings, LaneReading,
+};
+use common::phases::program::{PhaseTiming, ProgramPhases};
 use common::sumo::net::read_net;
 
 /// Junction C with four arms. Links: 0 north → south, 1 south → north

@@ -14,7 +14,7 @@
 use std::time::{Duration, Instant};
 
 use candle_core::{Device, Tensor};
-use common::phase::{PhaseLayout, TlPhases};
+use common::splits::adjustment::{PhaseLayout, TlPhases};
 use learner::algo::autograd::{grads_of, CandleActor, CandleCritic};
 use learner::algo::config::DdpgConfig;
 use learner::algo::ddpg::Ddpg;

@@ -6,8 +6,8 @@
 //! scenario's own program) and each `step(actions)` advances both by one
 //! episode step (`splits`: the scenario's episode step, 120 s by default)
 //! or one decision interval (`phases`) through the very cursors the
-//! workers run ([`worker::episode::SplitsCursor`],
-//! [`worker::phase_episode::PhaseCursor`]), so observations, actions and
+//! workers run ([`worker::splits::episode::SplitsCursor`],
+//! [`worker::phases::episode::PhaseCursor`]), so observations, actions and
 //! rewards are the distributed pipeline's. The interpreter lock is released
 //! while the simulations step.
 //!
@@ -19,14 +19,14 @@ use std::sync::Mutex;
 use common::detector_groups::junction_detectors;
 use common::measures::TripSummary;
 use common::model::Scenario;
-use common::phase::PhaseLayout;
-use common::phase_features::{FEATURE_NAMES, GREEN_FEATURES};
+use common::phases::features::{FEATURE_NAMES, GREEN_FEATURES};
+use common::splits::adjustment::PhaseLayout;
 use pyo3::exceptions::{PyException, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 use worker::backend::{self, BackendError, BackendKind, Simulation};
-use worker::episode::{Action, SplitsCursor, Step};
-use worker::phase_episode::{JunctionShape, PhaseCursor, PhaseEpisode, PhaseStep, LANE_FEATURES};
+use worker::phases::episode::{JunctionShape, PhaseCursor, PhaseEpisode, PhaseStep, LANE_FEATURES};
+use worker::splits::episode::{Action, SplitsCursor, Step};
 
 pyo3::create_exception!(
     _engine,
@@ -45,10 +45,10 @@ enum Mode {
 /// A `phases` junction's observation as `reset` and `step` return it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Observation {
-    /// [`worker::phase_episode::JunctionView::observation`]: per lane
+    /// [`worker::phases::episode::JunctionView::observation`]: per lane
     /// detector values, the green shown, the seconds shown.
     Lanes,
-    /// [`worker::phase_episode::JunctionView::features`]: the green rows
+    /// [`worker::phases::episode::JunctionView::features`]: the green rows
     /// greenwave's `dqn` reads.
     Greens,
 }

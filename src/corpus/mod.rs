@@ -8,7 +8,9 @@
 //! is an error counted by kind.
 
 pub mod generate;
+pub mod params;
 pub mod report;
+pub mod tools;
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -16,8 +18,9 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 use serde_json::Value;
 
-use generate::{CaseParams, Tools};
+use params::CaseParams;
 use report::{Case, Figures, Outcome};
+use tools::Tools;
 
 #[derive(clap::Args)]
 pub struct CorpusArgs {

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 use serde_json::{json, Value};
 
-use super::generate::CaseParams;
+use super::params::CaseParams;
 use super::GRIDLOCK_UNFINISHED;
 use crate::compare::TARGETS;
 use crate::engine_support::Unsupported;

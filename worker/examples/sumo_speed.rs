@@ -30,7 +30,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use common::model::Scenario;
-use common::phase::PhaseLayout;
+use common::splits::adjustment::PhaseLayout;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use worker::backend::Simulation;

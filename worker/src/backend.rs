@@ -38,7 +38,7 @@ pub trait Simulation {
     // and the identity controller need none of these.
 
     /// Show green phase `phase` (a program index that
-    /// `common::phases::ProgramPhases` lists as green) at traffic light `tl`
+    /// `common::phases::program::ProgramPhases` lists as green) at traffic light `tl`
     /// (index into `Net::tl_logics`) and hold it until the next call. When
     /// the light shows another green, the program's own inter-phases after
     /// that green (yellow, red) play first with their own durations. When it

@@ -6,10 +6,7 @@
 
 pub mod backend;
 pub mod client;
-pub mod episode;
 pub mod micro;
-pub mod phase_control;
-pub mod phase_episode;
-pub mod phase_policy;
-pub mod policy;
+pub mod phases;
+pub mod splits;
 pub mod sumo;

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use common::measures::DetectorInterval;
 use common::model::*;
-use common::phase::PhaseLayout;
+use common::splits::adjustment::PhaseLayout;
 use worker::backend::Simulation;
 use worker::micro::MicroSim;
 

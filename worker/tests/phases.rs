@@ -7,15 +7,17 @@
 
 use std::path::{Path, PathBuf};
 
-use common::classic::JunctionReadings;
 use common::lane_area::{generate_lane_area_detectors, GENERATED_E2_REACH};
 use common::measures::{delay_change_pct, LaneAreaStep, TripSummary};
 use common::model::*;
-use common::phases::PhaseTiming;
+use common::phases::pressure::JunctionReadings;
+use common::phases::program::PhaseTiming;
 use worker::backend::{BackendError, Simulation};
 use worker::micro::MicroSim;
-use worker::phase_control::{phase_controller, MaxPressure, OwnProgram};
-use worker::phase_episode::{JunctionView, PhaseController, PhaseEpisode, PhaseOutcome, PhaseStep};
+use worker::phases::control::{phase_controller, MaxPressure, OwnProgram};
+use worker::phases::episode::{
+    JunctionView, PhaseController, PhaseEpisode, PhaseOutcome, PhaseStep,
+};
 
 const SPEED: f64 = 13.89;
 

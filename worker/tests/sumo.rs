@@ -9,7 +9,7 @@ use std::time::Duration;
 
 use common::measures::{detector_reward, speed_score, DetectorInterval, TripSummary};
 use common::model::Scenario;
-use common::phase::PhaseLayout;
+use common::splits::adjustment::PhaseLayout;
 use common::sumo::tripinfo::read_tripinfo;
 use worker::backend::{BackendError, Simulation};
 use worker::sumo::process::tripinfo_args;

@@ -6,8 +6,8 @@
 //! paper's fixed layer: a group sum through a P×J indicator matmul.
 
 use candle_core::{DType, Device, Result, Tensor, Var};
-use common::actor::{FACTOR_MAX, FACTOR_MIN};
-use common::phase::MIN_SHARE;
+use common::splits::actor::{FACTOR_MAX, FACTOR_MIN};
+use common::splits::adjustment::MIN_SHARE;
 
 use crate::algo::nets::{ActorNet, CriticNet, Param};
 
@@ -145,9 +145,9 @@ pub fn grads_of(loss: &Tensor, vars: &[Var]) -> Result<Vec<Vec<f32>>> {
 mod tests {
     use super::*;
     use crate::algo::nets::Mode;
-    use common::actor::{PolicyActor, FACTOR_MIN};
-    use common::phase::PhaseAdjustment;
-    use common::phase::{PhaseLayout, TlPhases};
+    use common::splits::actor::{PolicyActor, FACTOR_MIN};
+    use common::splits::adjustment::PhaseAdjustment;
+    use common::splits::adjustment::{PhaseLayout, TlPhases};
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 

@@ -9,8 +9,8 @@ use std::collections::BTreeSet;
 
 use anyhow::{bail, Result};
 use common::model::Scenario;
-use common::phase::PhaseLayout;
 use common::policies::{BaselinePolicy, WebsterLane, WebsterPlan};
+use common::splits::adjustment::PhaseLayout;
 
 use crate::algo::replay::Batch;
 use crate::algo::{Algo, Algorithm, StepStats};

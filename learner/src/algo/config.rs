@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use common::actor::NoiseConfig;
+use common::splits::actor::NoiseConfig;
 use serde::{Deserialize, Serialize};
 
 use crate::algo::gamma::GammaSchedule;
@@ -227,7 +227,7 @@ mod tests {
         )
         .unwrap();
         assert_eq!(cfg.tau, 0.01);
-        assert_eq!(cfg.noise.kind, common::actor::NoiseKind::Gaussian);
+        assert_eq!(cfg.noise.kind, common::splits::actor::NoiseKind::Gaussian);
         assert_eq!(cfg.noise.scale, NoiseConfig::default().scale);
         assert_eq!(cfg.gamma.knots, vec![(0, 0.0), (10, 0.5)]);
         assert_eq!(cfg.batch_size, 64);

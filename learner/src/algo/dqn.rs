@@ -1,11 +1,11 @@
 //! Double DQN for the `phases` mode, one network shared by every junction.
 //!
 //! A transition is one junction's decision: its block of green rows
-//! (`common::phase_features`, padded to the scenario's most greens), the
+//! (`common::phases::features`, padded to the scenario's most greens), the
 //! green it showed next (after the guards), its reward (vehicles halting on
 //! its incoming detectors in the baseline less in the agent simulation over
 //! the interval), and the block at the interval's end. The network scores
-//! each row with the block's mean row as context (`common::qnet`), so
+//! each row with the block's mean row as context (`common::phases::qnet`), so
 //! junctions of every shape share it and learn from each other's traffic.
 //!
 //! One update on a sampled batch: the online network picks the best
@@ -21,8 +21,8 @@
 use anyhow::{anyhow, bail, Result};
 use candle_core::{DType, Device, Tensor, Var};
 use common::model::Scenario;
-use common::phase_features::{max_greens, ALLOWED, GREEN_FEATURES, VALID};
-use common::qnet::{Dense, QPolicy};
+use common::phases::features::{max_greens, ALLOWED, GREEN_FEATURES, VALID};
+use common::phases::qnet::{Dense, QPolicy};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -448,7 +448,7 @@ mod tests {
         rows
     }
 
-    /// Workers' forward pass (common::qnet) and the learner's (candle) agree.
+    /// Workers' forward pass (common::phases::qnet) and the learner's (candle) agree.
     #[test]
     fn worker_and_learner_values_agree() {
         let dqn = Dqn::with_greens(4, &DqnConfig::default()).unwrap();

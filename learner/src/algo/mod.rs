@@ -16,7 +16,7 @@ pub mod replay;
 
 use anyhow::Result;
 use common::model::Scenario;
-use common::phase::PhaseLayout;
+use common::splits::adjustment::PhaseLayout;
 
 /// The one list of algorithms, shared with the worker and the command line.
 pub use common::algo::{Algo, UnknownAlgo};

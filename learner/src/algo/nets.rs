@@ -12,16 +12,16 @@
 //!
 //! Layouts: activations are `[batch, width]`, weights `[in, out]`.
 
-use common::actor::{self, FACTOR_MAX, FACTOR_MIN};
-use common::phase::PhaseAdjustment;
-use common::phase::MIN_SHARE;
+use common::splits::actor::{self, FACTOR_MAX, FACTOR_MIN};
+use common::splits::adjustment::PhaseAdjustment;
+use common::splits::adjustment::MIN_SHARE;
 use rand::Rng;
 use rand_distr::{Distribution, Normal};
 
 /// One named parameter tensor.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Param {
-    /// Name in checkpoints and in the actor's safetensors (see `common::actor`).
+    /// Name in checkpoints and in the actor's safetensors (see `common::splits::actor`).
     pub name: String,
     pub shape: Vec<usize>,
     pub data: Vec<f32>,

@@ -23,8 +23,8 @@
 use anyhow::{bail, Result};
 pub use common::detector_groups::junction_detectors;
 use common::model::Scenario;
-use common::phase::PhaseLayout;
 use common::policies::{q_state_key, QAgent, QTables, Q_MAX_DETECTORS, Q_RATIOS};
+use common::splits::adjustment::PhaseLayout;
 use serde::{Deserialize, Serialize};
 
 use crate::algo::replay::Batch;

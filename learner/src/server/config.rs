@@ -66,7 +66,7 @@ pub struct LearnerConfig {
     /// The `phases` mode's timing over the scenario's (`[phases]`:
     /// `decision_interval`, `min_green`, `max_green`; the flags of the same
     /// names); the workers decide by it.
-    pub phases: common::phases::TimingOverride,
+    pub phases: common::phases::program::TimingOverride,
 }
 
 impl Default for LearnerConfig {

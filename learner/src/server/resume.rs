@@ -9,7 +9,7 @@ use std::time::Instant;
 use anyhow::{bail, Context, Result};
 use common::algo::ControlMode;
 use common::model::Scenario;
-use common::phase::PhaseLayout;
+use common::splits::adjustment::PhaseLayout;
 use tokio::sync::watch;
 
 use crate::algo::replay::ReplayBuffer;

@@ -34,7 +34,7 @@ pub struct RunInfo {
     /// How the run's policies control the junctions.
     pub mode: ControlMode,
     /// The `phases` mode's timing (the scenario's with the run's settings over it).
-    pub timing: common::phases::PhaseTiming,
+    pub timing: common::phases::program::PhaseTiming,
     /// The widths of the run's transitions.
     pub dims: Dims,
     pub batch_transitions: u32,

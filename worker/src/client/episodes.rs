@@ -4,18 +4,18 @@
 use std::sync::Arc;
 
 use anyhow::Result;
-use common::actor::NoiseConfig;
 use common::model::Scenario;
-use common::phases::{PhaseTiming, TimingOverride};
+use common::phases::program::{PhaseTiming, TimingOverride};
+use common::splits::actor::NoiseConfig;
 use proto::{RunConfig, Transition, TransitionBatch};
 use tokio::sync::watch;
 
 use super::{Outbox, Session};
 use crate::backend::{self, BackendKind};
-use crate::episode::{run_paired, EpisodeOutcome, Step};
-use crate::phase_episode::{PhaseEpisode, PhaseStep};
-use crate::phase_policy::QController;
-use crate::policy::{LoadedPolicy, PolicyController};
+use crate::phases::episode::{PhaseEpisode, PhaseStep};
+use crate::phases::policy::QController;
+use crate::splits::episode::{run_paired, EpisodeOutcome, Step};
+use crate::splits::policy::{LoadedPolicy, PolicyController};
 
 /// Transitions of one episode on their way to the outbox: batches of
 /// `batch_n`, each with the one policy version that produced it, and the

@@ -14,11 +14,11 @@ use std::sync::{Arc, Condvar, Mutex};
 use std::time::{Duration, Instant};
 
 use anyhow::{anyhow, bail, Context, Result};
-use common::actor::NoiseConfig;
 use common::algo::ControlMode;
 use common::model::Scenario;
-use common::phase::PhaseLayout;
-use common::phase_features::{max_greens, GREEN_FEATURES};
+use common::phases::features::{max_greens, GREEN_FEATURES};
+use common::splits::actor::NoiseConfig;
+use common::splits::adjustment::PhaseLayout;
 use proto::learner_client::LearnerClient;
 use proto::{
     EpisodeReport, JoinRequest, NextEpisodeRequest, RunConfig, SimMeasures, TransitionBatch,
@@ -38,7 +38,7 @@ pub type Client = LearnerClient<InterceptedService<Channel, proto::auth::SendTok
 mod episodes;
 
 use self::episodes::{run_phases_episode, run_splits_episode};
-use crate::policy::{decode, LoadedPolicy};
+use crate::splits::policy::{decode, LoadedPolicy};
 
 #[derive(Debug, Clone)]
 pub struct WorkerOptions {

@@ -28,7 +28,7 @@ pub(super) struct TlState {
     /// When the current phase began, in ms of simulated time.
     pub(super) phase_start_ms: i64,
     /// Per program phase, whether it is a green the `phases` mode may
-    /// select (`Phase::is_controlled`, as `common::phases::ProgramPhases`).
+    /// select (`Phase::is_controlled`, as `common::phases::program::ProgramPhases`).
     pub(super) selectable: Vec<bool>,
     /// Once a green has been selected: the green phase to show (after the
     /// inter-phases now playing, if any) and hold. `None`: the program runs.

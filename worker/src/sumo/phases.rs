@@ -14,7 +14,7 @@ use std::collections::HashMap;
 
 use common::measures::LaneAreaStep;
 use common::model::{Net, Scenario};
-use common::phases::ProgramPhases;
+use common::phases::program::ProgramPhases;
 
 use super::client::TraciError;
 use super::codec::{id, Answer, Request, Value};

@@ -1,11 +1,11 @@
 //! DDPG's networks as safetensors: the target actor the workers run, in the
-//! layout `common::actor::PolicyActor` reads, and the learner's checkpoint
+//! layout `common::splits::actor::PolicyActor` reads, and the learner's checkpoint
 //! (all four networks, both Adam states, the update counter), which resumes
 //! training exactly.
 
 use std::collections::HashMap;
 
-use common::actor;
+use common::splits::actor;
 use safetensors::tensor::{Dtype, TensorView};
 
 use super::{Ddpg, DdpgError};
@@ -13,7 +13,7 @@ use crate::algo::nets::ActorNet;
 
 impl Ddpg {
     /// The actor's (or target actor's) weights as safetensors bytes, in the
-    /// layout `common::actor::PolicyActor` reads.
+    /// layout `common::splits::actor::PolicyActor` reads.
     pub fn actor_weights_safetensors(&self, target: bool) -> Vec<u8> {
         let net = if target {
             &self.actor_target

@@ -6,9 +6,9 @@
 mod checkpoint;
 
 use anyhow::Result;
-use common::actor::{NoiseState, FACTOR_MAX, FACTOR_MIN};
-use common::phase::PhaseAdjustment;
-use common::phase::PhaseLayout;
+use common::splits::actor::{NoiseState, FACTOR_MAX, FACTOR_MIN};
+use common::splits::adjustment::PhaseAdjustment;
+use common::splits::adjustment::PhaseLayout;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -323,7 +323,7 @@ impl Ddpg {
 mod tests {
     use super::*;
     use crate::algo::replay::{ReplayBuffer, Transition};
-    use common::phase::TlPhases;
+    use common::splits::adjustment::TlPhases;
     use rand::Rng;
 
     pub(super) fn layout() -> PhaseLayout {

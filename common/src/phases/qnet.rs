@@ -1,6 +1,6 @@
 //! The `dqn` policy as workers run it: one small network, shared by every
 //! junction, that scores each green of a junction from that green's row of
-//! `common::phase_features` and the junction's mean row (its context):
+//! `common::phases::features` and the junction's mean row (its context):
 //! `Q(s, k) = MLP([row_k, mean of the valid rows])`, ReLU between layers,
 //! one output. The learner trains the same network with candle's autograd
 //! and publishes it in this form ([`QPolicy::to_bytes`]); a test there
@@ -9,7 +9,7 @@
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
-use crate::phase_features::{ALLOWED, GREEN_FEATURES, VALID};
+use crate::phases::features::{ALLOWED, GREEN_FEATURES, VALID};
 
 /// One dense layer: `y[o] = bias[o] + Σ_i weight[o·inputs + i]·x[i]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

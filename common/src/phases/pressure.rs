@@ -31,7 +31,7 @@ use std::collections::HashMap;
 
 use crate::measures::LaneAreaStep;
 use crate::model::{LaneAreaDetector, LaneSide};
-use crate::phases::ProgramPhases;
+use crate::phases::program::ProgramPhases;
 
 /// What the detectors on one lane read in the last step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -159,7 +159,7 @@ pub fn waves(program: &ProgramPhases, readings: &JunctionReadings) -> Vec<i64> {
 
 /// The index of the largest score among the allowed ones, the lowest on a
 /// tie; `None` when none is allowed. `allowed[k]` says whether green k may
-/// be chosen (see [`crate::phases::PhaseTiming::allowed`]); missing entries
+/// be chosen (see [`crate::phases::program::PhaseTiming::allowed`]); missing entries
 /// are not allowed.
 pub fn best_allowed(scores: &[i64], allowed: &[bool]) -> Option<usize> {
     let mut best: Option<(usize, i64)> = None;

@@ -2,6 +2,8 @@
 //! scenario's own signal timings (`fixed`) or random phase splits every
 //! episode step (`random`), printing the trip measures and detector totals.
 
+pub mod phases;
+
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -14,7 +16,7 @@ use serde::Serialize;
 
 use common::algo::Algo;
 use common::model::Scenario;
-use common::phase::PhaseLayout;
+use common::splits::adjustment::PhaseLayout;
 use worker::backend::{self, BackendKind};
 
 /// `--backend`: one of [`BackendKind::ALL`], listed with its help in `--help`.
@@ -162,7 +164,7 @@ pub fn run(args: Args) -> Result<()> {
     let scenario = common::scenario::load(&dir)
         .with_context(|| format!("loading scenario '{}'", args.scenario))?;
     if args.mode == Mode::Phases {
-        return crate::simulate_phases::run(&args, &scenario);
+        return crate::simulate::phases::run(&args, &scenario);
     }
     match &args.controller {
         Controller::Policy(state_dir) => return run_policy(&args, &scenario, state_dir, false),
@@ -364,23 +366,23 @@ fn run_policy(args: &Args, scenario: &Scenario, state_dir: &Path, best: bool) ->
     let trained = crate::trained::load_policy(state_dir, scenario, best)?;
     // The control mode follows from the trained run.
     if trained.identity.algo.mode() == common::algo::ControlMode::Phases {
-        return crate::simulate_phases::run(args, scenario);
+        return crate::simulate::phases::run(args, scenario);
     }
     let layout = PhaseLayout::from_scenario(scenario);
-    let mut controller: Box<dyn worker::episode::Controller> = match trained.own_program {
+    let mut controller: Box<dyn worker::splits::episode::Controller> = match trained.own_program {
         // No evaluation window beat the own program: it is the kept best.
-        Some(_) => Box::new(worker::episode::FixedController {
+        Some(_) => Box::new(worker::splits::episode::FixedController {
             n_actions: layout.n_actions(),
         }),
         None => {
-            let policy = worker::policy::decode(
+            let policy = worker::splits::policy::decode(
                 trained.identity.algo.name(),
                 trained.policy_version,
                 &trained.policy_bytes,
                 &layout,
             )
             .map_err(|e| anyhow::anyhow!("{}: the trained policy: {e}", state_dir.display()))?;
-            Box::new(worker::policy::PolicyController::fixed_policy(
+            Box::new(worker::splits::policy::PolicyController::fixed_policy(
                 layout.clone(),
                 policy,
             ))
@@ -420,9 +422,9 @@ fn run_webster(args: &Args, scenario: &Scenario) -> Result<()> {
     let layout = PhaseLayout::from_scenario(scenario);
     let plan = learner::algo::baselines::webster_plan(scenario, &layout);
     let bytes = serde_json::to_vec(&common::policies::BaselinePolicy::Webster(plan))?;
-    let policy = worker::policy::decode(Algo::Webster.name(), 1, &bytes, &layout)
+    let policy = worker::splits::policy::decode(Algo::Webster.name(), 1, &bytes, &layout)
         .map_err(|e| anyhow::anyhow!("scenario '{}': webster: {e}", scenario.config.name))?;
-    let mut controller = worker::policy::PolicyController::fixed_policy(layout, policy);
+    let mut controller = worker::splits::policy::PolicyController::fixed_policy(layout, policy);
     run_against_own(
         args,
         scenario,
@@ -454,14 +456,14 @@ struct Labels {
 fn run_against_own(
     args: &Args,
     scenario: &Scenario,
-    controller: &mut dyn worker::episode::Controller,
+    controller: &mut dyn worker::splits::episode::Controller,
     labels: Labels,
 ) -> Result<()> {
     let layout = PhaseLayout::from_scenario(scenario);
     let started = Instant::now();
     let mut agent = backend::open(args.backend, scenario, args.seed)?;
     let mut baseline = backend::open(args.backend, scenario, args.seed)?;
-    let outcome = worker::episode::run_paired(
+    let outcome = worker::splits::episode::run_paired(
         scenario,
         &layout,
         agent.as_mut(),

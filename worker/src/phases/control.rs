@@ -1,5 +1,5 @@
 //! Training-free controllers of the `phases` mode: max-pressure and greedy
-//! (RESCO's definitions, `common::classic`), the scenario's own program
+//! (RESCO's definitions, `common::phases::pressure`), the scenario's own program
 //! (never selects) and uniform random choice, each among the greens the
 //! min/max-green guards allow.
 
@@ -7,7 +7,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::backend::BackendError;
-use crate::phase_episode::{JunctionView, PhaseController};
+use crate::phases::episode::{JunctionView, PhaseController};
 
 /// The controller names `phase_controller` knows.
 pub const PHASE_CONTROLLERS: &[&str] = &["max-pressure", "greedy", "fixed", "random"];
@@ -31,7 +31,7 @@ impl PhaseController for MaxPressure {
     fn decide(&mut self, junctions: &[JunctionView<'_>]) -> Vec<Option<usize>> {
         junctions
             .iter()
-            .map(|j| common::classic::max_pressure(j.program, j.readings, j.allowed))
+            .map(|j| common::phases::pressure::max_pressure(j.program, j.readings, j.allowed))
             .collect()
     }
 }
@@ -45,7 +45,7 @@ impl PhaseController for Greedy {
     fn decide(&mut self, junctions: &[JunctionView<'_>]) -> Vec<Option<usize>> {
         junctions
             .iter()
-            .map(|j| common::classic::greedy(j.program, j.readings, j.allowed))
+            .map(|j| common::phases::pressure::greedy(j.program, j.readings, j.allowed))
             .collect()
     }
 }

@@ -25,11 +25,11 @@
 
 use std::collections::HashMap;
 
-use common::classic::{JunctionReadings, LaneReading};
 use common::measures::{LaneAreaStep, TripSummary};
 use common::model::{LaneAreaDetector, LaneSide, Scenario};
-use common::phase_features::{green_rows, max_greens, padded, JunctionState};
-use common::phases::{PhaseTiming, ProgramPhases};
+use common::phases::features::{green_rows, max_greens, padded, JunctionState};
+use common::phases::pressure::{JunctionReadings, LaneReading};
+use common::phases::program::{PhaseTiming, ProgramPhases};
 
 use crate::backend::{BackendError, Simulation};
 
@@ -54,7 +54,7 @@ pub struct JunctionView<'a> {
     /// The junction's observation vector ([`observation`]).
     pub observation: &'a [f32],
     /// The junction's green rows for a learner
-    /// (`common::phase_features::green_rows`, padded to the scenario's most
+    /// (`common::phases::features::green_rows`, padded to the scenario's most
     /// greens).
     pub features: &'a [f32],
 }

@@ -2,15 +2,17 @@
 //! safetensors file, plus a JSON sidecar that says what its inputs and
 //! outputs mean (detector ids and lanes in, traffic-light phases out), so
 //! the actor can run outside greenwave. A `dqn` run's network goes the
-//! same way through `crate::export_dqn`.
+//! same way through `crate::export::dqn`.
+
+pub mod dqn;
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
-use common::actor;
 use common::algo::Algo;
 use common::model::Scenario;
-use common::phase::PhaseLayout;
+use common::splits::actor;
+use common::splits::adjustment::PhaseLayout;
 use serde::Serialize;
 
 use crate::trained;
@@ -147,7 +149,7 @@ pub fn export(state_dir: &Path, out: &Path, scenario: Option<&str>, best: bool) 
         );
     }
     if id.algo == Algo::Dqn {
-        return crate::export_dqn::export(&run, &scenario, out, &sidecar);
+        return crate::export::dqn::export(&run, &scenario, out, &sidecar);
     }
     // Checked before anything is written: the file must be what workers run.
     actor::PolicyActor::from_safetensors(&run.policy_bytes, &PhaseLayout::from_scenario(&scenario))

@@ -1,6 +1,6 @@
 //! The `phases` controller of a run through the learner: every junction
 //! picks its next green with the newest published DQN network
-//! (`common::qnet`), from its block of green rows, ε-greedily on explore
+//! (`common::phases::qnet`), from its block of green rows, ε-greedily on explore
 //! episodes — or, in a max-pressure or greedy run, by that rule. Like the `splits`
 //! controller it reads the policy from a watch channel and never waits on
 //! the network; before the first policy arrives the junctions run their own
@@ -14,8 +14,8 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use tokio::sync::watch;
 
-use crate::phase_episode::{JunctionView, PhaseController};
-use crate::policy::{LoadedPolicy, PolicyModel};
+use crate::phases::episode::{JunctionView, PhaseController};
+use crate::splits::policy::{LoadedPolicy, PolicyModel};
 
 pub struct QController {
     policy: watch::Receiver<Option<Arc<LoadedPolicy>>>,
@@ -61,11 +61,11 @@ impl PhaseController for QController {
                 .collect(),
             PolicyModel::PhaseRule(Algo::Greedy) => junctions
                 .iter()
-                .map(|j| common::classic::greedy(j.program, j.readings, j.allowed))
+                .map(|j| common::phases::pressure::greedy(j.program, j.readings, j.allowed))
                 .collect(),
             PolicyModel::PhaseRule(_) => junctions
                 .iter()
-                .map(|j| common::classic::max_pressure(j.program, j.readings, j.allowed))
+                .map(|j| common::phases::pressure::max_pressure(j.program, j.readings, j.allowed))
                 .collect(),
             // Only a phases run's policies reach this controller (decode
             // checks the algorithm); anything else keeps the own programs.

@@ -10,7 +10,7 @@
 //! The actor, front to back, as the paper sets it:
 //! dense Leaky-ReLU layers → batch normalisation → dense + ReLU →
 //! clip to [0.2, 3.0] → exploration noise (clip again) → phase adjustment
-//! ([`crate::phase::PhaseAdjustment`]).
+//! ([`crate::splits::adjustment::PhaseAdjustment`]).
 //! Its output is one duration *ratio* per controlled phase: new duration over
 //! own duration, so a ratio of 1.0 leaves a phase as it is.
 
@@ -21,7 +21,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 
-use crate::phase::{PhaseAdjustment, PhaseLayout};
+use crate::splits::adjustment::{PhaseAdjustment, PhaseLayout};
 
 /// Smallest factor the actor emits before the phase adjustment.
 pub const FACTOR_MIN: f32 = 0.2;

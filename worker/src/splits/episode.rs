@@ -9,7 +9,7 @@
 
 use common::measures::{detector_reward, speed_score, DetectorInterval, TripSummary};
 use common::model::Scenario;
-use common::phase::PhaseLayout;
+use common::splits::adjustment::PhaseLayout;
 
 use crate::backend::{BackendError, Simulation};
 
@@ -266,7 +266,7 @@ mod tests {
 
     use super::*;
     use crate::backend::{open, BackendKind};
-    use crate::policy::{decode, PolicyController};
+    use crate::splits::policy::{decode, PolicyController};
 
     fn network_a() -> Option<Scenario> {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/network-a");

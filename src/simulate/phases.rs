@@ -13,11 +13,11 @@ use serde::Serialize;
 
 use common::algo::{Algo, ControlMode};
 use common::model::Scenario;
-use common::phase::PhaseLayout;
-use common::phases::{PhaseTiming, TimingOverride};
-use worker::phase_episode::{PhaseController, PhaseEpisode};
-use worker::phase_policy::QController;
-use worker::policy::decode;
+use common::phases::program::{PhaseTiming, TimingOverride};
+use common::splits::adjustment::PhaseLayout;
+use worker::phases::episode::{PhaseController, PhaseEpisode};
+use worker::phases::policy::QController;
+use worker::splits::policy::decode;
 
 use worker::backend;
 
@@ -88,7 +88,7 @@ fn trained_controller(
     if trained.own_program.is_some() {
         // No evaluation window beat the own program: it is the kept best.
         return Ok((
-            Box::new(worker::phase_control::OwnProgram),
+            Box::new(worker::phases::control::OwnProgram),
             algo,
             trained.policy_version,
             trained.timing,
@@ -124,7 +124,7 @@ pub fn run(args: &Args, scenario: &Scenario) -> Result<()> {
              --mode phases takes max-pressure, greedy, fixed, random or a trained phases run"
         ),
         _ => (
-            worker::phase_control::phase_controller(name)?,
+            worker::phases::control::phase_controller(name)?,
             None,
             None,
             TimingOverride::default(),

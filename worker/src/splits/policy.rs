@@ -10,19 +10,19 @@
 
 use std::sync::Arc;
 
-use common::actor::{NoiseConfig, NoiseState, PolicyActor};
 use common::algo::Algo;
-use common::phase::adjusted_durations;
-use common::phase::PhaseLayout;
+use common::phases::qnet::QPolicy;
 use common::policies::{
     q_greedy, q_state_key, webster_weights, BaselinePolicy, QTables, WebsterPlan, Q_RATIOS,
 };
-use common::qnet::QPolicy;
+use common::splits::actor::{NoiseConfig, NoiseState, PolicyActor};
+use common::splits::adjustment::adjusted_durations;
+use common::splits::adjustment::PhaseLayout;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use tokio::sync::watch;
 
-use crate::episode::{Action, Controller, StepInput};
+use crate::splits::episode::{Action, Controller, StepInput};
 
 /// A decoded policy of one version.
 #[derive(Debug, Clone)]
@@ -33,7 +33,7 @@ pub enum PolicyModel {
     QTables(QTables),
     /// A non-learning controller.
     Baseline(BaselinePolicy),
-    /// DQN's network of the `phases` mode (run by `crate::phase_policy`).
+    /// DQN's network of the `phases` mode (run by `crate::phases::policy`).
     Q(QPolicy),
     /// A training-free `phases` rule: max-pressure or greedy.
     PhaseRule(Algo),
@@ -265,8 +265,8 @@ impl Controller for PolicyController {
 mod tests {
     use super::*;
     use common::measures::DetectorInterval;
-    use common::phase::TlPhases;
     use common::policies::{QAgent, WebsterLane};
+    use common::splits::adjustment::TlPhases;
 
     fn layout() -> PhaseLayout {
         PhaseLayout {

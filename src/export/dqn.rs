@@ -7,9 +7,9 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use common::model::Scenario;
-use common::phase_features::{COUNT_SCALE, FEATURE_NAMES, GREEN_FEATURES};
-use common::phases::ProgramPhases;
-use common::qnet::QPolicy;
+use common::phases::features::{COUNT_SCALE, FEATURE_NAMES, GREEN_FEATURES};
+use common::phases::program::ProgramPhases;
+use common::phases::qnet::QPolicy;
 use serde::Serialize;
 
 use crate::trained::Trained;

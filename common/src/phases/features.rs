@@ -3,11 +3,11 @@
 //! show next, built from its lane-area detectors and its own signal only.
 //!
 //! A row describes choosing that green: the detectors' counts on the
-//! lanes it serves (its pressure and wave as `common::classic` scores
+//! lanes it serves (its pressure and wave as `common::phases::pressure` scores
 //! them, its in- and out-lanes' halting and approaching vehicles), whether
 //! the guards allow it, whether it is the green shown and for how long, and
 //! the junction's totals. A network scoring rows one by one (with the
-//! junction's mean row as context, see `common::qnet`) is shared by
+//! junction's mean row as context, see `common::phases::qnet`) is shared by
 //! junctions of any shape: a junction with fewer greens pads its block
 //! with rows of zeros, whose `valid` flag is 0.
 //!
@@ -15,9 +15,9 @@
 
 use std::collections::BTreeSet;
 
-use crate::classic::{pressures, waves, JunctionReadings};
 use crate::model::Scenario;
-use crate::phases::ProgramPhases;
+use crate::phases::pressure::{pressures, waves, JunctionReadings};
+use crate::phases::program::ProgramPhases;
 
 /// Numbers per green row.
 pub const GREEN_FEATURES: usize = 12;
