@@ -6,6 +6,13 @@
 //! ending at the stop line of each incoming lane (the queue it can serve) and
 //! one starting at the start of each outgoing lane (the queue its traffic
 //! runs into, which max-pressure subtracts).
+//!
+//! An incoming lane shorter than the detectors' reach is continued upstream,
+//! lane by lane, as far as traffic on the lanes before it can only be
+//! heading for this light: a queue at a light whose approach lane is a few
+//! metres long (a short edge after a priority junction or a lane-number
+//! change, common in imported city networks) stands mostly on the lanes
+//! before it, and a controller reading the short lane alone never sees it.
 
 use std::collections::HashSet;
 
@@ -59,7 +66,10 @@ pub fn lane_roles(net: &Net) -> Vec<Vec<DetectorRole>> {
 /// passenger lane of each controlled traffic light one that ends at the
 /// stop line and reaches `reach` m upstream, and on every outgoing passenger
 /// lane one that starts at the lane start and reaches `reach` m downstream;
-/// lanes shorter than `reach` are covered whole. Ids are `e2_in_<lane>` /
+/// lanes shorter than `reach` are covered whole. An incoming lane shorter
+/// than `reach` is continued upstream ([`upstream_lanes`]) by detectors
+/// `e2_up_<lane>` that [`extend`](LaneAreaDetector::extends) it, until the
+/// whole covers `reach` m. Ids are `e2_in_<lane>` /
 /// `e2_out_<lane>`, in the order of the controlled traffic lights and, for
 /// each, of the network file's connections, incoming lanes first. A lane
 /// that is incoming to one controlled traffic light and outgoing from
@@ -99,19 +109,105 @@ pub fn generate_lane_area_detectors(
                     LaneSide::Incoming => ("e2_in_", (len - reach).max(0.0), len),
                     LaneSide::Outgoing => ("e2_out_", 0.0, reach.min(len)),
                 };
-                let id = &net.lanes[l].id;
-                out.push(LaneAreaDetector {
-                    id: format!("{prefix}{id}"),
-                    lane: id.clone(),
-                    lane_index: l,
-                    start,
-                    end,
-                    period: None,
-                    speed_threshold: GENERATED_E2_SPEED_THRESHOLD,
-                    time_threshold: SUMO_E2_TIME_THRESHOLD,
-                    jam_threshold: SUMO_E2_JAM_THRESHOLD,
-                    roles: roles[l].clone(),
+                out.push(generated(net, l, prefix, start, end));
+                out.last_mut().expect("just pushed").roles = roles[l].clone();
+                if side == LaneSide::Incoming && len < reach {
+                    for (p, start) in upstream_lanes(net, &roles, tl, l, reach - len) {
+                        if !seen.insert((p, LaneSide::Incoming)) {
+                            continue;
+                        }
+                        let mut d = generated(net, p, "e2_up_", start, net.lanes[p].length);
+                        d.roles = roles[l]
+                            .iter()
+                            .copied()
+                            .filter(|r| r.side == LaneSide::Incoming)
+                            .collect();
+                        d.extends = Some(l);
+                        out.push(d);
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+/// A generated detector `<prefix><lane id>` on lane `l` from `start` to
+/// `end`, without roles.
+fn generated(net: &Net, l: usize, prefix: &str, start: f64, end: f64) -> LaneAreaDetector {
+    let id = &net.lanes[l].id;
+    LaneAreaDetector {
+        id: format!("{prefix}{id}"),
+        lane: id.clone(),
+        lane_index: l,
+        start,
+        end,
+        period: None,
+        speed_threshold: GENERATED_E2_SPEED_THRESHOLD,
+        time_threshold: SUMO_E2_TIME_THRESHOLD,
+        jam_threshold: SUMO_E2_JAM_THRESHOLD,
+        roles: Vec::new(),
+        extends: None,
+    }
+}
+
+/// The lanes before incoming lane `lane` of traffic light `tl` that carry
+/// its queue upstream for `remaining` m, each with the position its part
+/// starts at (it ends at the lane's end): every passenger lane with an
+/// unsignalised link into `lane` (or into a lane already taken) whose links
+/// all lead to incoming lanes of `tl`, so that every vehicle on it is
+/// heading for this light, and that no traffic light's link starts on. A
+/// lane is taken whole while `remaining` is longer; the walk stops at a
+/// branch, at a signal, and after `remaining` m.
+pub fn upstream_lanes(
+    net: &Net,
+    roles: &[Vec<DetectorRole>],
+    tl: usize,
+    lane: usize,
+    remaining: f64,
+) -> Vec<(usize, f64)> {
+    let incoming_of_tl = |l: usize| {
+        roles[l].contains(&DetectorRole {
+            tl,
+            side: LaneSide::Incoming,
+        })
+    };
+    let mut out: Vec<(usize, f64)> = Vec::new();
+    let mut front = vec![(lane, remaining)];
+    while let Some((l, left)) = front.pop() {
+        for c in &net.connections {
+            if c.tl.is_some() || net.passenger_road_lane(c.to_edge, c.to_lane) != Some(l) {
+                continue;
+            }
+            let Some(p) = net.passenger_road_lane(c.from_edge, c.from_lane) else {
+                continue;
+            };
+            if p == lane
+                || out.iter().any(|(q, _)| *q == p)
+                || roles[p].iter().any(|r| r.side == LaneSide::Incoming)
+            {
+                continue;
+            }
+            let leads_only_here = net
+                .connections
+                .iter()
+                .filter(|d| net.passenger_road_lane(d.from_edge, d.from_lane) == Some(p))
+                .all(|d| {
+                    net.passenger_road_lane(d.to_edge, d.to_lane)
+                        .is_some_and(|q| {
+                            q == l || incoming_of_tl(q) || out.iter().any(|(o, _)| *o == q)
+                        })
                 });
+            if !leads_only_here {
+                continue;
+            }
+            let len = net.lanes[p].length;
+            if len < MIN_LENGTH {
+                continue;
+            }
+            out.push((p, (len - left).max(0.0)));
+            if len < left {
+                front.push((p, left - len));
             }
         }
     }

@@ -112,6 +112,32 @@ impl LaneAreaStep {
     pub fn approaching(&self) -> u32 {
         self.vehicle_number.saturating_sub(self.halting_number)
     }
+
+    /// The readings of detectors of lengths `parts[k].1` m placed end to
+    /// end read as one detector (SUMO's E2 over several lanes): counts and
+    /// jams summed, occupancy weighted by length, mean speed by vehicles.
+    pub fn joined(parts: &[(&LaneAreaStep, f64)]) -> LaneAreaStep {
+        let length: f64 = parts.iter().map(|(_, l)| l).sum();
+        let (mut speed_sum, mut speed_n) = (0.0, 0u32);
+        for (s, _) in parts {
+            if let Some(v) = s.mean_speed {
+                speed_sum += v * f64::from(s.vehicle_number.max(1));
+                speed_n += s.vehicle_number.max(1);
+            }
+        }
+        LaneAreaStep {
+            vehicle_number: parts.iter().map(|(s, _)| s.vehicle_number).sum(),
+            halting_number: parts.iter().map(|(s, _)| s.halting_number).sum(),
+            occupancy_pct: if length > 0.0 {
+                parts.iter().map(|(s, l)| s.occupancy_pct * l).sum::<f64>() / length
+            } else {
+                0.0
+            },
+            mean_speed: (speed_n > 0).then(|| speed_sum / f64::from(speed_n)),
+            jam_length_vehicles: parts.iter().map(|(s, _)| s.jam_length_vehicles).sum(),
+            jam_length_m: parts.iter().map(|(s, _)| s.jam_length_m).sum(),
+        }
+    }
 }
 
 /// One lane-area detector's aggregate over an interval of simulation steps
@@ -435,6 +461,7 @@ mod tests {
             time_threshold: 1.0,
             jam_threshold: 10.0,
             roles: vec![],
+            extends: None,
         }
     }
 

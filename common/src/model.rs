@@ -345,14 +345,29 @@ pub struct LaneAreaDetector {
     /// [`crate::measures::LaneAreaCollector`] for why it never splits a jam.
     pub jam_threshold: f64,
     /// The traffic lights whose links start (incoming) or end (outgoing) on
-    /// the lane, every traffic light of the net, ordered by (tl, side).
+    /// the lane, every traffic light of the net, ordered by (tl, side). On a
+    /// detector that [`extends`](Self::extends) another lane: that lane's
+    /// incoming roles.
     pub roles: Vec<DetectorRole>,
+    /// For a detector that continues an incoming lane's queue upstream
+    /// (generated where that lane is shorter than the detectors' reach,
+    /// [`crate::lane_area::generate_lane_area_detectors`]): the lane (index
+    /// into `Net::lanes`) whose queue it adds to, as one SUMO E2 spanning
+    /// several lanes would. `None` for every other detector.
+    #[serde(default)]
+    pub extends: Option<usize>,
 }
 
 impl LaneAreaDetector {
     /// Covered length in m.
     pub fn length(&self) -> f64 {
         self.end - self.start
+    }
+
+    /// The lane whose queue the detector measures: its own, or the one it
+    /// [`extends`](Self::extends).
+    pub fn queue_lane(&self) -> usize {
+        self.extends.unwrap_or(self.lane_index)
     }
 
     /// Whether the detector's lane is on `side` of traffic light `tl`.

@@ -406,6 +406,7 @@ fn a_lane_between_two_junctions_gives_each_its_own_end() {
         time_threshold: 1.0,
         jam_threshold: 10.0,
         roles: roles.clone(),
+        extends: None,
     };
     let dets = [
         det("e2_out_n_in_0", 0.0, 100.0),

@@ -105,7 +105,20 @@ fn check_consistent(s: &Scenario) {
         assert_eq!(net.lanes[d.lane_index].id, d.lane);
         assert!(0.0 <= d.start && d.start < d.end, "{d:?}");
         assert!(d.end <= net.lanes[d.lane_index].length, "{d:?}");
-        assert_eq!(d.roles, roles[d.lane_index]);
+        match d.extends {
+            None => assert_eq!(d.roles, roles[d.lane_index]),
+            // A continuation upstream counts for the lights its lane leads into.
+            Some(l) => {
+                assert!(!d.roles.is_empty(), "{d:?}");
+                assert!(
+                    d.roles
+                        .iter()
+                        .all(|r| r.side == LaneSide::Incoming && roles[l].contains(r)),
+                    "{d:?}"
+                );
+                assert!(net.lanes[l].length < GENERATED_E2_REACH, "{d:?}");
+            }
+        }
     }
     // Every controlled traffic light has something for `phases` to observe.
     for &tl in &s.controlled_tls {

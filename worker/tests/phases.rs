@@ -616,3 +616,90 @@ fn the_phases_episode_runs_on_sumo_to_the_end() {
     let change = delay_change_pct(mp.agent.mean_delay_s, mp.baseline.mean_delay_s);
     assert!(change < -20.0, "SUMO: max-pressure {change:+.1} %");
 }
+
+/// worker/tests/data/short-approach: the west approach ends in a lane
+/// 0.2 m long, so its queue stands on the edge before it, and it has a
+/// green of its own, last in the program.
+fn short_approach() -> Scenario {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/short-approach");
+    common::scenario::load(&dir).unwrap_or_else(|e| panic!("short-approach: {e}"))
+}
+
+#[test]
+fn an_approach_shorter_than_its_detector_reads_the_lanes_before_it() {
+    let sc = short_approach();
+    let net = &sc.net;
+    let lane = |id: &str| net.lane(id).unwrap_or_else(|| panic!("lane {id}"));
+    let dets = &sc.lane_area_detectors;
+    let own = dets
+        .iter()
+        .find(|d| d.id == "e2_in_PC_0")
+        .expect("e2_in_PC_0");
+    assert!(own.length() < 1.0, "{own:?}");
+    let up: Vec<_> = dets
+        .iter()
+        .filter(|d| d.extends == Some(lane("PC_0")))
+        .collect();
+    assert_eq!(up.len(), 1, "{up:?}");
+    assert_eq!(up[0].lane_index, lane("WP_0"));
+    // Together they reach as far as a detector on a long lane.
+    let covered = own.length() + up[0].length();
+    assert!((covered - GENERATED_E2_REACH).abs() < 1e-9, "{covered}");
+    assert_eq!(up[0].end, net.lanes[lane("WP_0")].length);
+    // Long approaches are not continued.
+    assert!(dets
+        .iter()
+        .all(|d| d.extends.is_none() || d.extends == Some(lane("PC_0"))));
+
+    // Queued on WP_0 at red: the junction reads them as the short lane's queue.
+    let mut steps = vec![LaneAreaStep::default(); dets.len()];
+    let k = dets.iter().position(|d| d.id == up[0].id).unwrap();
+    steps[k].vehicle_number = 7;
+    steps[k].halting_number = 6;
+    let r = JunctionReadings::from_steps(0, dets, &steps);
+    let read = r.incoming[&lane("PC_0")];
+    assert_eq!((read.halting, read.approaching), (6, 1));
+}
+
+/// Under max-pressure and greedy the short approach is served, in the
+/// built-in engine and in SUMO: every vehicle gets in, and delay falls below
+/// the own program's. Reading the short lane alone, SUMO's queue stood
+/// unseen before it: max-pressure +665 % delay, 71 vehicles never inserted.
+#[test]
+fn an_approach_shorter_than_its_detector_is_not_starved() {
+    let sc = short_approach();
+    let check =
+        |backend: &str, agent: &mut dyn Simulation, baseline: &mut dyn Simulation, name: &str| {
+            let mut c = phase_controller(name).unwrap();
+            let (out, _) = episode(&sc, agent, baseline, c.as_mut(), sc.config.phase_timing());
+            let change = delay_change_pct(out.agent.mean_delay_s, out.baseline.mean_delay_s);
+            eprintln!("{backend} {name}: {change:+.1} %, {:?}", out.agent);
+            assert_eq!(
+                out.agent.vehicles_waiting, 0,
+                "{backend} {name}: {:?}",
+                out.agent
+            );
+            assert_eq!(out.agent.vehicles_inserted, out.baseline.vehicles_inserted);
+            assert!(change < -20.0, "{backend} {name}: {change:+.1} %");
+        };
+    for name in ["max-pressure", "greedy"] {
+        let (mut a, mut b) = (
+            MicroSim::new(&sc, 1).unwrap(),
+            MicroSim::new(&sc, 1).unwrap(),
+        );
+        check("micro", &mut a, &mut b, name);
+    }
+    if let Err(e) = worker::sumo::SumoBinary::find() {
+        assert_ne!(
+            std::env::var("CI").as_deref(),
+            Ok("true"),
+            "SUMO is required when CI=true: {e}"
+        );
+        eprintln!("skipping the SUMO half: {e}");
+        return;
+    }
+    let open = || worker::sumo::SumoSim::new(&sc, 1, worker::sumo::SumoOptions::default()).unwrap();
+    for name in ["max-pressure", "greedy"] {
+        check("sumo", &mut open(), &mut open(), name);
+    }
+}

@@ -69,7 +69,9 @@ impl JunctionReadings {
     /// lane the one starting nearest the lane start (the first listed on a
     /// tie). So a lane from one controlled junction to the next, with a
     /// generated detector at each end, gives each junction its own end's
-    /// queue, and detectors from a file are never counted twice.
+    /// queue, and detectors from a file are never counted twice. Detectors
+    /// that [`extend`](LaneAreaDetector::extends) an incoming lane upstream
+    /// add their readings to that lane's.
     pub fn from_steps(
         tl: usize,
         detectors: &[LaneAreaDetector],
@@ -78,8 +80,18 @@ impl JunctionReadings {
         // Per lane: how near the junction the chosen detector is, and its reading.
         let mut incoming: HashMap<usize, (f64, LaneReading)> = HashMap::new();
         let mut outgoing: HashMap<usize, (f64, LaneReading)> = HashMap::new();
+        // Upstream continuations of incoming lanes, summed per lane.
+        let mut upstream: HashMap<usize, LaneReading> = HashMap::new();
         for (d, step) in detectors.iter().zip(steps) {
             let r = LaneReading::from(step);
+            if let Some(lane) = d.extends {
+                if d.has_role(tl, LaneSide::Incoming) {
+                    let u = upstream.entry(lane).or_default();
+                    u.halting += r.halting;
+                    u.approaching += r.approaching;
+                }
+                continue;
+            }
             for (side, map, nearness) in [
                 (LaneSide::Incoming, &mut incoming, d.end),
                 (LaneSide::Outgoing, &mut outgoing, -d.start),
@@ -94,6 +106,13 @@ impl JunctionReadings {
                     }
                 }
             }
+        }
+        for (lane, u) in upstream {
+            let (_, r) = incoming
+                .entry(lane)
+                .or_insert((f64::INFINITY, LaneReading::default()));
+            r.halting += u.halting;
+            r.approaching += u.approaching;
         }
         let strip = |m: HashMap<usize, (f64, LaneReading)>| {
             m.into_iter().map(|(lane, (_, r))| (lane, r)).collect()

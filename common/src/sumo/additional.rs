@@ -363,6 +363,7 @@ fn read_area(
         time_threshold: threshold("timeThreshold", SUMO_E2_TIME_THRESHOLD, "s")?,
         jam_threshold: threshold("jamThreshold", SUMO_E2_JAM_THRESHOLD, "m")?,
         roles: roles[lane_index].clone(),
+        extends: None,
     })
 }
 

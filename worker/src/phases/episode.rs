@@ -135,6 +135,10 @@ struct Junction {
     /// (lane, its detector, the lane's speed limit) for the greens' in-lanes and out-lanes.
     incoming: Vec<(usize, Option<usize>, f64)>,
     outgoing: Vec<(usize, Option<usize>, f64)>,
+    /// For each incoming lane, the detectors that continue it upstream
+    /// ([`LaneAreaDetector::extends`]) with their lengths: the lane's
+    /// reading is its own detector's and theirs read as one.
+    upstream: Vec<Vec<(usize, f64)>>,
 }
 
 /// The detector standing for `lane` on `side` of `tl`: on an incoming lane
@@ -181,34 +185,78 @@ impl Junction {
             }
             out
         };
+        let incoming = lanes(LaneSide::Incoming);
+        let dets = &scenario.lane_area_detectors;
+        let upstream = incoming
+            .iter()
+            .map(|&(lane, _, _)| {
+                dets.iter()
+                    .enumerate()
+                    .filter(|(_, d)| d.extends == Some(lane) && d.has_role(tl, LaneSide::Incoming))
+                    .map(|(k, d)| (k, d.length()))
+                    .collect()
+            })
+            .collect();
         Junction {
             tl,
             id: scenario.net.tl_logics[tl].id.clone(),
             n_phases: scenario.net.tl_logics[tl].phases.len(),
-            incoming: lanes(LaneSide::Incoming),
+            incoming,
             outgoing: lanes(LaneSide::Outgoing),
+            upstream,
             program,
         }
     }
 
-    fn readings(&self, steps: &[LaneAreaStep]) -> JunctionReadings {
-        let pick = |lanes: &[(usize, Option<usize>, f64)]| -> HashMap<usize, LaneReading> {
+    /// The reading of incoming lane `i` (its detector's, joined with the
+    /// ones continuing it upstream), `None` without any.
+    fn in_step(&self, i: usize, steps: &[LaneAreaStep], dets: &[f64]) -> Option<LaneAreaStep> {
+        let own = self.incoming[i].1;
+        let up = &self.upstream[i];
+        if up.is_empty() {
+            return own.map(|d| steps[d]);
+        }
+        let parts: Vec<(&LaneAreaStep, f64)> = own
+            .map(|d| (&steps[d], dets[d]))
+            .into_iter()
+            .chain(up.iter().map(|&(k, len)| (&steps[k], len)))
+            .collect();
+        Some(LaneAreaStep::joined(&parts))
+    }
+
+    /// Every lane's reading, incoming lanes then outgoing ones, with the
+    /// lane's speed limit.
+    fn lane_steps(&self, steps: &[LaneAreaStep], dets: &[f64]) -> Vec<(Option<LaneAreaStep>, f64)> {
+        (0..self.incoming.len())
+            .map(|i| (self.in_step(i, steps, dets), self.incoming[i].2))
+            .chain(
+                self.outgoing
+                    .iter()
+                    .map(|&(_, det, speed)| (det.map(|d| steps[d]), speed)),
+            )
+            .collect()
+    }
+
+    fn readings(&self, steps: &[LaneAreaStep], dets: &[f64]) -> JunctionReadings {
+        let lanes = self.lane_steps(steps, dets);
+        let (inn, out) = lanes.split_at(self.incoming.len());
+        let pick = |lanes: &[(usize, Option<usize>, f64)], read: &[(Option<LaneAreaStep>, f64)]| {
             lanes
                 .iter()
-                .filter_map(|&(lane, det, _)| Some((lane, LaneReading::from(&steps[det?]))))
-                .collect()
+                .zip(read)
+                .filter_map(|(&(lane, _, _), (s, _))| Some((lane, LaneReading::from(s.as_ref()?))))
+                .collect::<HashMap<usize, LaneReading>>()
         };
         JunctionReadings {
-            incoming: pick(&self.incoming),
-            outgoing: pick(&self.outgoing),
+            incoming: pick(&self.incoming, inn),
+            outgoing: pick(&self.outgoing, out),
         }
     }
 
     /// Vehicles halting on the incoming lanes' detectors.
-    fn halting_in(&self, steps: &[LaneAreaStep]) -> u32 {
-        self.incoming
-            .iter()
-            .filter_map(|&(_, det, _)| det.map(|d| steps[d].halting_number))
+    fn halting_in(&self, steps: &[LaneAreaStep], dets: &[f64]) -> u32 {
+        (0..self.incoming.len())
+            .filter_map(|i| self.in_step(i, steps, dets).map(|s| s.halting_number))
             .sum()
     }
 
@@ -230,18 +278,16 @@ pub const LANE_FEATURES: usize = 4;
 /// the green shown as a one-hot over the greens; then the seconds it has
 /// been shown over `max_green`.
 fn observation(
-    incoming: &[(usize, Option<usize>, f64)],
-    outgoing: &[(usize, Option<usize>, f64)],
-    steps: &[LaneAreaStep],
+    lanes: &[(Option<LaneAreaStep>, f64)],
     n_greens: usize,
     green: usize,
     elapsed: f64,
     max_green: f64,
 ) -> Vec<f32> {
-    let mut out =
-        Vec::with_capacity((incoming.len() + outgoing.len()) * LANE_FEATURES + n_greens + 1);
-    for &(_, det, speed_limit) in incoming.iter().chain(outgoing) {
-        match det.map(|d| &steps[d]) {
+    let mut out = Vec::with_capacity(lanes.len() * LANE_FEATURES + n_greens + 1);
+    for (step, speed_limit) in lanes {
+        let speed_limit = *speed_limit;
+        match step {
             Some(s) => out.extend([
                 s.halting_number as f32,
                 s.vehicle_number as f32,
@@ -270,6 +316,8 @@ pub struct PhaseEpisode {
     timing: PhaseTiming,
     /// The scenario's end, in s.
     end: f64,
+    /// Every lane-area detector's length in m, to join readings.
+    lengths: Vec<f64>,
 }
 
 /// What one junction shows at a decision: (green, elapsed s, switching).
@@ -319,6 +367,11 @@ impl PhaseEpisode {
             junctions,
             timing,
             end: scenario.config.end,
+            lengths: scenario
+                .lane_area_detectors
+                .iter()
+                .map(|d| d.length())
+                .collect(),
         })
     }
 
@@ -384,9 +437,7 @@ impl PhaseEpisode {
             .zip(shown)
             .map(|(j, &(g, elapsed, _))| {
                 observation(
-                    &j.incoming,
-                    &j.outgoing,
-                    steps,
+                    &j.lane_steps(steps, &self.lengths),
                     j.program.greens.len(),
                     g,
                     elapsed,
@@ -403,8 +454,11 @@ impl PhaseEpisode {
         steps: &[LaneAreaStep],
         shown: &[Shown],
     ) -> (Vec<JunctionReadings>, Vec<Vec<bool>>, Vec<Vec<f32>>) {
-        let readings: Vec<JunctionReadings> =
-            self.junctions.iter().map(|j| j.readings(steps)).collect();
+        let readings: Vec<JunctionReadings> = self
+            .junctions
+            .iter()
+            .map(|j| j.readings(steps, &self.lengths))
+            .collect();
         let allowed: Vec<Vec<bool>> = self
             .junctions
             .iter()
@@ -546,7 +600,10 @@ impl PhaseEpisode {
         let rewards: Vec<f32> = self
             .junctions
             .iter()
-            .map(|j| j.halting_in(&b_steps) as f32 - j.halting_in(&a_steps) as f32)
+            .map(|j| {
+                j.halting_in(&b_steps, &self.lengths) as f32
+                    - j.halting_in(&a_steps, &self.lengths) as f32
+            })
             .collect();
         c.reward_sum += rewards.iter().map(|r| f64::from(*r)).sum::<f64>();
         c.shown = self.shown(agent, &c.targets)?;
