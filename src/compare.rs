@@ -1,8 +1,10 @@
 //! `greenwave compare`: how closely the built-in engine reproduces Eclipse
 //! SUMO. Runs one scenario with the same seeds on both backends under the
-//! scenario's own signal programs, averages every `simulate --json` measure
+//! scenario's own signal programs, or (`--mode phases --controller C`)
+//! under a `phases` controller, averages every `simulate --json` measure
 //! over the seeds and reports the relative difference (micro − sumo) / sumo
-//! of the three measures training depends on, each against its target.
+//! of the three measures training depends on, each against its target, and
+//! the vehicles never inserted.
 
 use std::time::Instant;
 
@@ -34,6 +36,16 @@ pub struct Args {
     /// SUMO run per seed (`explain` in the JSON).
     #[arg(long, conflicts_with = "corpus")]
     pub explain: bool,
+    /// What controls the lights in the compared runs: `splits`, the
+    /// scenario's own programs (one plain run per seed and backend); or
+    /// `phases`, the `--controller`'s phase selection (the agent of a
+    /// `simulate --mode phases` run, on each backend).
+    #[arg(long, value_enum, default_value = "splits")]
+    pub mode: crate::simulate::Mode,
+    /// `--mode phases`: fixed (the own program), max-pressure, greedy,
+    /// random, policy:STATE_DIR or policy-best:STATE_DIR.
+    #[arg(long, default_value = "fixed")]
+    pub controller: Controller,
     #[command(flatten)]
     pub corpus: crate::corpus::CorpusArgs,
 }
@@ -68,6 +80,32 @@ pub(crate) const TARGETS: [Target; 3] = [
     },
 ];
 
+/// Vehicles never inserted (`vehicles_waiting` at the end) agree when the
+/// two backends differ by at most this share of the vehicles due (SUMO's
+/// inserted plus never inserted), or by at most
+/// [`NEVER_INSERTED_SLACK`] vehicles: a starved entry shows here first.
+pub(crate) const NEVER_INSERTED_TOLERANCE: f64 = 0.01;
+pub(crate) const NEVER_INSERTED_SLACK: f64 = 5.0;
+
+/// What controls the lights in a compared run.
+#[derive(Debug, Clone)]
+pub(crate) enum Control {
+    /// The scenario's own programs: `simulate --controller fixed`.
+    OwnPrograms,
+    /// A `phases` controller in the agent simulation of a paired
+    /// `simulate --mode phases` run; its agent's measures are compared.
+    Phases(Controller),
+}
+
+impl Control {
+    fn describe(&self) -> String {
+        match self {
+            Control::OwnPrograms => "own signal programs".into(),
+            Control::Phases(c) => format!("--mode phases --controller {}", c.name()),
+        }
+    }
+}
+
 /// Scalar measures shown in the readable table, in this order.
 const TABLE_FIELDS: [&str; 10] = [
     "vehicles_inserted",
@@ -91,8 +129,24 @@ pub fn run(args: Args) -> Result<()> {
         .map_err(|e| anyhow::anyhow!("{e}"))
         .context("greenwave compare needs Eclipse SUMO; install it with scripts/setup-sumo")?;
     let seeds: Vec<u64> = (1..=args.seeds).collect();
+    let control = match args.mode {
+        crate::simulate::Mode::Splits if args.controller != Controller::Fixed => bail!(
+            "--controller {}: compare --mode splits compares the own programs; \
+             a controller is compared with --mode phases",
+            args.controller.name()
+        ),
+        crate::simulate::Mode::Splits => Control::OwnPrograms,
+        crate::simulate::Mode::Phases if args.controller == Controller::Webster => bail!(
+            "--controller webster re-splits each junction's cycle: compare --mode phases \
+             takes fixed, max-pressure, greedy, random or a trained phases run"
+        ),
+        crate::simulate::Mode::Phases => Control::Phases(args.controller.clone()),
+    };
+    if args.explain && !matches!(control, Control::OwnPrograms) {
+        bail!("--explain compares the own programs; leave out --mode phases");
+    }
     if let Some(cases) = args.corpus.corpus {
-        return crate::corpus::run(&args.corpus, cases, &seeds, args.json);
+        return crate::corpus::run(&args.corpus, cases, &seeds, &control, args.json);
     }
     let spec = args
         .scenario
@@ -108,7 +162,7 @@ pub fn run(args: Args) -> Result<()> {
             scenario.config.name
         );
     }
-    let mut result = compare_scenario(&scenario, &seeds, true)?;
+    let mut result = compare_scenario(&scenario, &seeds, &control, true)?;
     result["unsupported"] = unsupported
         .iter()
         .map(|u| json!({"kind": u.kind, "detail": u.detail}))
@@ -149,12 +203,13 @@ impl std::fmt::Display for RunFailed {
     }
 }
 
-/// Runs `scenario` with every seed on both backends under its own signal
-/// programs and builds the compare report ([`summarize`]) with the SUMO
-/// options used. `progress` prints a line per run to stderr.
+/// Runs `scenario` with every seed on both backends under `control` and
+/// builds the compare report ([`summarize`]) with the SUMO options used.
+/// `progress` prints a line per run to stderr.
 pub(crate) fn compare_scenario(
     scenario: &Scenario,
     seeds: &[u64],
+    control: &Control,
     progress: bool,
 ) -> Result<Value> {
     let mut per_seed: [Vec<Value>; 2] = [Vec::new(), Vec::new()];
@@ -165,13 +220,34 @@ pub(crate) fn compare_scenario(
         {
             let name = backend.name();
             let started = Instant::now();
-            let report = crate::simulate::run_once(scenario, backend, &Controller::Fixed, seed)
-                .context(RunFailed {
-                    scenario: scenario.config.name.clone(),
-                    seed,
-                    backend: name,
-                })?;
-            let value = serde_json::to_value(&report)?;
+            let failed = || RunFailed {
+                scenario: scenario.config.name.clone(),
+                seed,
+                backend: name,
+            };
+            let value = match control {
+                Control::OwnPrograms => serde_json::to_value(
+                    crate::simulate::run_once(scenario, backend, &Controller::Fixed, seed)
+                        .context(failed())?,
+                )?,
+                Control::Phases(c) => {
+                    let report = crate::simulate::phases::episode_report(
+                        scenario,
+                        backend,
+                        seed,
+                        c,
+                        &Default::default(),
+                    )
+                    .context(failed())?;
+                    // The agent's measures, as a plain run reports them.
+                    let mut v = serde_json::to_value(&report.agent)?;
+                    v["scenario"] = json!(scenario.config.name);
+                    v["backend"] = json!(name);
+                    v["seed"] = json!(seed);
+                    v["wall_seconds"] = json!(report.wall_seconds);
+                    v
+                }
+            };
             if progress {
                 eprintln!(
                     "compare {}: seed {seed} ({}/{}) on {name}: {} arrived, mean travel time {:.1} s, {:.2} s wall",
@@ -189,6 +265,7 @@ pub(crate) fn compare_scenario(
     let [micro_runs, sumo_runs] = per_seed;
     let mut result = summarize(seeds, micro_runs, sumo_runs)?;
     result["sumo_options"] = crate::sumo_options::describe(scenario);
+    result["control"] = json!(control.describe());
     Ok(result)
 }
 
@@ -219,6 +296,12 @@ pub(crate) fn summarize(
         tolerances.insert(t.name.into(), Value::from(t.tolerance));
     }
     let all = within.values().all(|v| v == &Value::Bool(true));
+    // Never inserted: an absolute difference against the vehicles due,
+    // reported beside the three targets.
+    let never = |r: &Value| r["vehicles_waiting"].as_f64().unwrap_or(0.0);
+    let due = sumo["vehicles_inserted"].as_f64().unwrap_or(0.0) + never(&sumo);
+    let never_diff = never(&micro) - never(&sumo);
+    let never_allowed = (NEVER_INSERTED_TOLERANCE * due).max(NEVER_INSERTED_SLACK);
     Ok(json!({
         "scenario": micro["scenario"],
         "seeds": seeds,
@@ -228,6 +311,13 @@ pub(crate) fn summarize(
         "tolerance": tolerances,
         "within_target": within,
         "all_within_target": all,
+        "never_inserted": {
+            "micro": never(&micro),
+            "sumo": never(&sumo),
+            "difference": never_diff,
+            "allowed": never_allowed,
+            "within": never_diff.abs() <= never_allowed,
+        },
         "per_seed": {"micro": micro_runs, "sumo": sumo_runs},
     }))
 }
@@ -308,8 +398,9 @@ fn print_readable(out: &mut impl std::io::Write, r: &Value) -> std::io::Result<(
     let seeds = r["seeds"].as_array().map_or(0, Vec::len);
     writeln!(
         out,
-        "{}: built-in engine (micro) vs Eclipse SUMO, own signal programs, means over {seeds} seeds",
-        r["scenario"].as_str().unwrap_or("?")
+        "{}: built-in engine (micro) vs Eclipse SUMO, {}, means over {seeds} seeds",
+        r["scenario"].as_str().unwrap_or("?"),
+        r["control"].as_str().unwrap_or("own signal programs")
     )?;
     writeln!(
         out,
@@ -322,6 +413,10 @@ fn print_readable(out: &mut impl std::io::Write, r: &Value) -> std::io::Result<(
         "measure", "micro", "sumo", "rel diff"
     )?;
     for field in TABLE_FIELDS {
+        if r["micro"].get(field).is_none() {
+            // Not measured by this kind of run (a phases episode's agent).
+            continue;
+        }
         let m = r["micro"][field].as_f64().unwrap_or(f64::NAN);
         let s = r["sumo"][field].as_f64().unwrap_or(f64::NAN);
         let target = TARGETS.iter().find(|t| t.field == field);
@@ -344,6 +439,21 @@ fn print_readable(out: &mut impl std::io::Write, r: &Value) -> std::io::Result<(
         };
         writeln!(out, "  {field:<22} {m:>12.2} {s:>12.2} {d_text:>9}  {mark}")?;
     }
+    let n = &r["never_inserted"];
+    writeln!(
+        out,
+        "  {:<22} {:>12.2} {:>12.2} {:>9}  ±{:.0} vehicles {}",
+        "never inserted",
+        n["micro"].as_f64().unwrap_or(f64::NAN),
+        n["sumo"].as_f64().unwrap_or(f64::NAN),
+        format!("{:+.1}", n["difference"].as_f64().unwrap_or(f64::NAN)),
+        n["allowed"].as_f64().unwrap_or(f64::NAN),
+        if n["within"] == Value::Bool(true) {
+            "within"
+        } else {
+            "OUTSIDE"
+        }
+    )?;
     for u in r["unsupported"].as_array().into_iter().flatten() {
         writeln!(
             out,

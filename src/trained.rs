@@ -42,21 +42,26 @@ fn recorded_timing(store: &Store) -> Result<TimingOverride> {
         .unwrap_or_default())
 }
 
-/// Checks that `scenario` is the one the run trained on.
+/// Checks that the run's policy can run on `scenario`. A `phases` run's
+/// `dqn` network scores one junction's greens row by row, the same for
+/// junctions of any shape, so it runs on any scenario (a scenario other
+/// than its own is a zero-shot transfer, said on stderr). A `splits`
+/// run's policy has one input per detector and one output per controlled
+/// phase: it runs where those counts are the run's.
 pub fn check_scenario(id: &RunIdentity, dir: &Path, scenario: &Scenario) -> Result<()> {
     let layout = PhaseLayout::from_scenario(scenario);
     let dims = learner::algo::dims(id.algo, scenario, &layout);
-    if id.scenario != scenario.config.name
-        || id.n_detectors != dims.state
-        || id.n_actions != dims.action
-    {
+    let same_shape = id.n_detectors == dims.state && id.n_actions == dims.action;
+    let row_by_row = id.algo == common::algo::Algo::Dqn;
+    if !same_shape && !row_by_row {
         let (what_state, what_action) = match id.algo.mode() {
             common::algo::ControlMode::Splits => ("detectors", "controlled phases"),
             common::algo::ControlMode::Phases => ("values per junction", "actions"),
         };
         bail!(
-            "{} holds a {} run on scenario {} ({} {what_state}, {} {what_action}), \
-             but scenario {} has {} {what_state} and {} {what_action}",
+            "{} holds a {} run trained on scenario {} ({} {what_state}, {} {what_action}), \
+             but scenario {} has {} {what_state} and {} {what_action}: a {} policy runs only \
+             on a scenario with the same numbers",
             dir.display(),
             id.algo,
             id.scenario,
@@ -64,7 +69,16 @@ pub fn check_scenario(id: &RunIdentity, dir: &Path, scenario: &Scenario) -> Resu
             id.n_actions,
             scenario.config.name,
             dims.state,
-            dims.action
+            dims.action,
+            id.algo,
+        );
+    }
+    if id.scenario != scenario.config.name {
+        eprintln!(
+            "note: {} was trained on scenario {}; running it on {} zero-shot",
+            dir.display(),
+            id.scenario,
+            scenario.config.name
         );
     }
     Ok(())

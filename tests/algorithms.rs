@@ -187,6 +187,30 @@ fn dqn_trains_through_learner_and_workers_and_replays_in_phases_mode() {
     assert_eq!(a["decisions"], 370, "{a}");
     assert_eq!(a["agent"], b["agent"]);
     assert_ne!(a["agent"], a["baseline"], "the network chose greens: {a}");
+    // The network scores a junction's greens row by row, whatever the
+    // junction's shape: it runs zero-shot on another scenario, and says so.
+    let policy = format!("policy:{}", state.display());
+    let out = Command::new(exe())
+        .args([
+            "simulate",
+            "--scenario",
+            "network-b",
+            "--mode",
+            "phases",
+            "--json",
+        ])
+        .args(["--seed", "3", "--controller", &policy])
+        .output()
+        .expect("greenwave runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(
+        stderr.contains("trained on scenario network-a") && stderr.contains("network-b zero-shot"),
+        "{stderr}"
+    );
+    let other: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(other["scenario"], "network-b");
+    assert_ne!(other["agent"], other["baseline"], "{other}");
     // export writes the network and says what its rows and greens are.
     let meta = export(&state, &dir.path().join("dqn.safetensors"), &[]);
     assert_eq!(meta["format"], "greenwave-dqn-network/1");
@@ -277,6 +301,20 @@ fn a_ddpg_run_exports_and_replays() {
     assert!(std::fs::metadata(&out).unwrap().len() > 100);
     let r = simulate_policy(&state, 3);
     assert_eq!(r["algo"], Algo::Ddpg.name());
+    // A DDPG actor has one input per detector and one output per phase: on
+    // a scenario with other numbers it is refused, and the message says why.
+    let out = Command::new(exe())
+        .args(["simulate", "--scenario", "network-b", "--controller"])
+        .arg(format!("policy:{}", state.display()))
+        .output()
+        .expect("greenwave runs");
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("trained on scenario network-a (8 detectors")
+            && stderr.contains("runs only on a scenario with the same numbers"),
+        "{stderr}"
+    );
     // Export refuses what it cannot write.
     let other = dir.path().join("fixed");
     train(Algo::Fixed, &other, 1);

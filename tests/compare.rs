@@ -347,3 +347,88 @@ fn zero_seeds_is_refused() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("--seeds 0"), "{stderr}");
 }
+
+fn compare_json(args: &[&str]) -> Value {
+    let out = Command::new(env!("CARGO_BIN_EXE_greenwave"))
+        .arg("compare")
+        .args(args)
+        .arg("--json")
+        .output()
+        .expect("greenwave runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "compare {args:?} failed: {stderr}");
+    serde_json::from_slice(&out.stdout).expect("compare --json prints one JSON object")
+}
+
+/// Under `--mode phases --controller fixed` the agent never selects: it is
+/// the own program, so the report is today's compare. Under max-pressure
+/// both backends run the controller and the agents' runs are compared,
+/// never-inserted vehicles included.
+#[test]
+fn compare_under_a_controller_and_its_identity() {
+    if !sumo_present() {
+        return;
+    }
+    let dir = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/worker/tests/data/short-approach"
+    );
+    let plain = compare_json(&["--scenario", dir, "--seeds", "1"]);
+    let fixed = compare_json(&[
+        "--scenario",
+        dir,
+        "--seeds",
+        "1",
+        "--mode",
+        "phases",
+        "--controller",
+        "fixed",
+    ]);
+    for m in ["mean_delay", "mean_travel_time", "vehicles_arrived"] {
+        assert_eq!(plain["rel_diff"][m], fixed["rel_diff"][m], "{m}");
+    }
+    assert_eq!(plain["never_inserted"], fixed["never_inserted"]);
+    assert_eq!(fixed["control"], "--mode phases --controller fixed");
+
+    let mp = compare_json(&[
+        "--scenario",
+        dir,
+        "--seeds",
+        "1",
+        "--mode",
+        "phases",
+        "--controller",
+        "max-pressure",
+    ]);
+    assert_eq!(mp["control"], "--mode phases --controller max-pressure");
+    // Max-pressure serves the short approach in both engines: its delay is
+    // well under the own program's, and the two agree.
+    assert!(
+        num(&mp, "/sumo/mean_delay_s") < 0.8 * num(&plain, "/sumo/mean_delay_s"),
+        "{mp}"
+    );
+    assert_eq!(mp["all_within_target"], true, "{mp}");
+    assert_eq!(mp["never_inserted"]["within"], true, "{mp}");
+    let d = num(&mp, "/never_inserted/difference");
+    assert_eq!(
+        d,
+        num(&mp, "/micro/vehicles_waiting") - num(&mp, "/sumo/vehicles_waiting")
+    );
+}
+
+#[test]
+fn compare_refuses_a_controller_without_the_phases_mode() {
+    let out = Command::new(env!("CARGO_BIN_EXE_greenwave"))
+        .args([
+            "compare",
+            "--scenario",
+            "network-a",
+            "--controller",
+            "max-pressure",
+        ])
+        .output()
+        .expect("greenwave runs");
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("--mode phases"), "{stderr}");
+}

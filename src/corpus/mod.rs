@@ -44,7 +44,13 @@ pub struct CorpusArgs {
 /// end above which SUMO itself counts as gridlocked.
 pub const GRIDLOCK_UNFINISHED: f64 = 0.2;
 
-pub fn run(args: &CorpusArgs, cases: u32, seeds: &[u64], json: bool) -> Result<()> {
+pub fn run(
+    args: &CorpusArgs,
+    cases: u32,
+    seeds: &[u64],
+    control: &crate::compare::Control,
+    json: bool,
+) -> Result<()> {
     let Some(seed) = args.seed else {
         bail!("--corpus {cases} needs --seed S: the corpus is drawn from that seed");
     };
@@ -91,7 +97,7 @@ pub fn run(args: &CorpusArgs, cases: u32, seeds: &[u64], json: bool) -> Result<(
             );
         }
         let started = Instant::now();
-        let outcome = run_case(&tools, &params, &dir, seeds);
+        let outcome = run_case(&tools, &params, &dir, seeds, control);
         eprintln!(
             "corpus case {case} ({}/{cases}, {}): {} [{:.1} s]",
             case + 1,
@@ -130,7 +136,13 @@ pub fn run(args: &CorpusArgs, cases: u32, seeds: &[u64], json: bool) -> Result<(
 }
 
 /// Generates, loads, checks and compares one case.
-fn run_case(tools: &Tools, params: &CaseParams, dir: &Path, seeds: &[u64]) -> Outcome {
+fn run_case(
+    tools: &Tools,
+    params: &CaseParams,
+    dir: &Path,
+    seeds: &[u64],
+    control: &crate::compare::Control,
+) -> Outcome {
     if let Err(e) = generate::generate(tools, params, dir) {
         return Outcome::Error {
             kind: format!("generation: {} failed", e.step),
@@ -151,7 +163,7 @@ fn run_case(tools: &Tools, params: &CaseParams, dir: &Path, seeds: &[u64]) -> Ou
         return Outcome::Unsupported(unsupported);
     }
     let compared = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        crate::compare::compare_scenario(&scenario, seeds, false)
+        crate::compare::compare_scenario(&scenario, seeds, control, false)
     }));
     match compared {
         Ok(Ok(result)) => Outcome::Compared(Figures::from_compare(&result)),

@@ -25,7 +25,7 @@ use crate::simulate::{Args, Controller, SimMeasures};
 
 /// What `simulate --mode phases --json` prints.
 #[derive(Debug, Serialize)]
-struct PhasesReport {
+pub(crate) struct PhasesReport {
     scenario: String,
     backend: &'static str,
     mode: &'static str,
@@ -43,22 +43,25 @@ struct PhasesReport {
     decisions: u32,
     /// Decisions that started a change of green, over all junctions.
     switches: u64,
-    wall_seconds: f64,
+    pub(crate) wall_seconds: f64,
     /// Mean over junctions and decisions of the halting vehicles fewer than
     /// in the baseline on the junction's incoming detectors.
     avg_reward: f64,
     /// (agent − baseline) / baseline mean delay, in percent.
     delay_change_pct: f64,
-    agent: SimMeasures,
+    pub(crate) agent: SimMeasures,
     baseline: SimMeasures,
 }
 
 /// The scenario's timing with `run`'s (a trained run's) and the command
 /// line's settings over it, checked; an error names the flag or
 /// scenario.toml key to change.
-fn timing(args: &Args, scenario: &Scenario, run: &TimingOverride) -> Result<PhaseTiming> {
-    args.timing
-        .overrides()
+fn timing(
+    flags: &TimingOverride,
+    scenario: &Scenario,
+    run: &TimingOverride,
+) -> Result<PhaseTiming> {
+    flags
         .over(run)
         .timing_for(scenario)
         .map_err(|e| anyhow::anyhow!(e))
@@ -112,10 +115,30 @@ fn trained_controller(
 }
 
 pub fn run(args: &Args, scenario: &Scenario) -> Result<()> {
-    let name = args.controller.name();
-    let (mut controller, algo, policy_version, run_timing) = match &args.controller {
+    let report = episode_report(
+        scenario,
+        args.backend,
+        args.seed,
+        &args.controller,
+        &args.timing.overrides(),
+    )?;
+    print(&report, args.json)
+}
+
+/// One paired `phases` episode of `scenario` on `backend` with `seed`:
+/// `controller` in the agent simulation, the own program in the baseline,
+/// timing from `flags` over a trained run's over the scenario's.
+pub(crate) fn episode_report(
+    scenario: &Scenario,
+    backend: backend::BackendKind,
+    seed: u64,
+    controller: &Controller,
+    flags: &TimingOverride,
+) -> Result<PhasesReport> {
+    let name = controller.name();
+    let (mut controller, algo, policy_version, run_timing) = match controller {
         Controller::Policy(dir) | Controller::PolicyBest(dir) => {
-            let best = matches!(args.controller, Controller::PolicyBest(_));
+            let best = matches!(controller, Controller::PolicyBest(_));
             let (c, algo, v, t) = trained_controller(scenario, dir, best)?;
             (c, Some(algo), Some(v), t)
         }
@@ -130,28 +153,28 @@ pub fn run(args: &Args, scenario: &Scenario) -> Result<()> {
             TimingOverride::default(),
         ),
     };
-    let timing = timing(args, scenario, &run_timing)?;
+    let timing = timing(flags, scenario, &run_timing)?;
     let episode = PhaseEpisode::new(scenario, timing)?;
     let started = Instant::now();
-    let mut agent = backend::open(args.backend, scenario, args.seed)?;
-    let mut baseline = backend::open(args.backend, scenario, args.seed)?;
+    let mut agent = backend::open(backend, scenario, seed)?;
+    let mut baseline = backend::open(backend, scenario, seed)?;
     let outcome = episode
         .run(
             agent.as_mut(),
             baseline.as_mut(),
             controller.as_mut(),
-            args.seed,
+            seed,
             &mut |_| {},
         )
         .with_context(|| format!("scenario '{}', --mode phases", scenario.config.name))?;
     let report = PhasesReport {
         scenario: scenario.config.name.clone(),
-        backend: args.backend.name(),
+        backend: backend.name(),
         mode: "phases",
         controller: name,
         algo,
         policy_version,
-        seed: args.seed,
+        seed,
         decision_interval_s: timing.decision_interval,
         min_green_s: timing.min_green,
         max_green_s: timing.max_green,
@@ -167,9 +190,13 @@ pub fn run(args: &Args, scenario: &Scenario) -> Result<()> {
         agent: (&outcome.agent).into(),
         baseline: (&outcome.baseline).into(),
     };
+    Ok(report)
+}
+
+fn print(report: &PhasesReport, json: bool) -> Result<()> {
     use std::io::Write;
     let mut out = std::io::stdout().lock();
-    if args.json {
+    if json {
         writeln!(out, "{}", serde_json::to_string(&report)?)?;
         return Ok(());
     }
