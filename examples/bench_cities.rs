@@ -1,20 +1,25 @@
 //! Real-city control: for each RESCO city, trains the `phases` learner
-//! (dqn) on the built-in engine with 2 workers (at most 15 minutes), then
-//! evaluates the policy it kept **in SUMO** on 5 seeds no training episode
-//! used, beside fixed (the city's own program), webster, greedy and
-//! max-pressure on the same seeds. Prints mean delay (RESCO's: time loss
-//! plus departure delay per vehicle, unfinished and never-inserted ones
-//! included) and the ratio to fixed, with RESCO's published ratios beside
-//! them, and the learner clock at its first evaluation at −40 % or better.
-//! Asserts nothing about time.
+//! (dqn) on the built-in engine with 2 workers, `GW_RUNS` times (3; at most
+//! 15 minutes each), then evaluates each run's kept policy **in SUMO** on 5
+//! seeds no training episode used, beside fixed (the city's own program),
+//! webster, greedy and max-pressure on the same seeds. Prints mean delay
+//! (RESCO's: time loss plus departure delay per vehicle, unfinished and
+//! never-inserted ones included) and the ratio to fixed (dqn: the mean of
+//! the runs' ratios and the worst run's), with RESCO's published ratios
+//! beside them; the built-in engine's delay under max-pressure against
+//! SUMO's on the same seeds; and the learner clock at the first run's first
+//! evaluation at −40 % or better. Then, when cologne8 was trained, its
+//! first run's policy zero-shot on every other city, in SUMO. Asserts
+//! nothing about time.
 //!
 //!   cargo build --release && cargo run --release --example bench_cities [-- CITY ...]
 //!
-//! Cities: cologne1 cologne3 cologne8 ingolstadt1 grid4x4 (the default: all
-//! five; `greenwave scenario fetch resco` first). `GW_EPISODES` sets the
-//! training budget (1,000 episodes), `GW_TRAIN_MINUTES` the wall-clock cap
-//! (15), `GW_SEEDS` the SUMO seeds (5), `GW_OUT` where the runs go
-//! (target/bench-cities).
+//! Cities: every RESCO city (the default; `greenwave scenario fetch resco`
+//! first): cologne1 cologne3 cologne8 ingolstadt1 ingolstadt7 ingolstadt21
+//! grid4x4 arterial4x4. `GW_EPISODES` sets the training budget (1,000
+//! episodes), `GW_TRAIN_MINUTES` the wall-clock cap (15), `GW_RUNS` the
+//! trainings per city (3), `GW_SEEDS` the SUMO seeds (5), `GW_OUT` where
+//! the runs go (target/bench-cities).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -25,15 +30,24 @@ mod support;
 
 use support::greenwave;
 
-/// RESCO's figures (Ault & Sharon 2021, SUMO 1.9): fixed delay in s, best
-/// learner's ratio to fixed, greedy/max-pressure's (the better of the two).
-/// grid4x4 has no fixed run there: its absolute delays stand instead.
-const RESCO: &[(&str, Option<f64>, f64, f64)] = &[
-    ("cologne1", Some(56.6), 26.1, 27.8),
-    ("cologne3", Some(46.4), 24.0, 90.7),
-    ("cologne8", Some(63.8), 21.6, 21.9),
-    ("ingolstadt1", Some(39.4), 20.9, 23.6),
-    ("grid4x4", None, 33.0, 34.3),
+/// RESCO's figures (Ault & Sharon 2021, SUMO 1.9): the best learner's and
+/// greedy/max-pressure's (the better of the two) mean delay, as ratios to
+/// fixed or, where RESCO ran no fixed program, in s.
+enum Resco {
+    Ratios(f64, f64),
+    Delays(f64, f64),
+    Unpublished,
+}
+
+const RESCO: &[(&str, Resco)] = &[
+    ("cologne1", Resco::Ratios(26.1 / 56.6, 27.8 / 56.6)),
+    ("cologne3", Resco::Ratios(24.0 / 46.4, 90.7 / 46.4)),
+    ("cologne8", Resco::Ratios(21.6 / 63.8, 21.9 / 63.8)),
+    ("ingolstadt1", Resco::Ratios(20.9 / 39.4, 23.6 / 39.4)),
+    ("ingolstadt7", Resco::Ratios(0.34, 0.51)),
+    ("ingolstadt21", Resco::Ratios(0.45, 0.57)),
+    ("grid4x4", Resco::Delays(33.0, 34.3)),
+    ("arterial4x4", Resco::Unpublished),
 ];
 
 /// Seeds no training episode uses (explore episodes run 1 + e, evaluations
@@ -91,13 +105,18 @@ fn train(city: &str, algo: &str, workers: usize, episodes: u64, cap: Duration, d
 
 /// `simulate --json` in SUMO: (agent, baseline) mean delay.
 fn simulate(city: &str, controller: &str, phases: bool, seed: u64) -> (f64, f64) {
+    simulate_on("sumo", city, controller, phases, seed)
+}
+
+/// `simulate --json` on `backend`: (agent, baseline) mean delay.
+fn simulate_on(backend: &str, city: &str, controller: &str, phases: bool, seed: u64) -> (f64, f64) {
     let mut cmd = Command::new(greenwave());
     cmd.args([
         "simulate",
         "--scenario",
         &format!("resco/{city}"),
         "--backend",
-        "sumo",
+        backend,
     ])
     .args([
         "--controller",
@@ -140,9 +159,14 @@ fn first_at(dir: &Path, pct: f64) -> Option<(f64, u64)> {
 struct Row {
     city: String,
     fixed: f64,
-    /// (name, mean delay) per controller.
+    /// (name, mean delay) per training-free controller.
     delays: Vec<(&'static str, f64)>,
-    train_s: f64,
+    /// Each dqn run's kept policy: mean delay.
+    dqn: Vec<f64>,
+    /// The built-in engine's mean delay under max-pressure, same seeds.
+    micro_max_pressure: f64,
+    /// Each dqn run's training wall seconds.
+    train_s: Vec<f64>,
     at_40: Option<(f64, u64)>,
 }
 
@@ -155,26 +179,39 @@ fn main() {
     };
     let episodes: u64 = env_or("GW_EPISODES", 1000);
     let cap = Duration::from_secs_f64(60.0 * env_or("GW_TRAIN_MINUTES", 15.0));
+    let n_runs: usize = env_or("GW_RUNS", 3).max(1);
     let n_seeds: u64 = env_or("GW_SEEDS", 5);
     let out: PathBuf = env_or("GW_OUT", PathBuf::from("target/bench-cities"));
     let mut rows = Vec::new();
     for city in &cities {
-        eprintln!("== {city}: training dqn on micro, 2 workers, {episodes} episodes (cap {cap:?})");
-        let dqn_dir = out.join(format!("{city}-dqn"));
         let web_dir = out.join(format!("{city}-webster"));
-        let _ = std::fs::remove_dir_all(&dqn_dir);
         let _ = std::fs::remove_dir_all(&web_dir);
-        let train_s = train(city, "dqn", 2, episodes, cap, &dqn_dir);
         train(city, "webster", 1, 1, cap, &web_dir);
-        let at_40 = first_at(&dqn_dir, -40.0);
-        let controllers: [(&'static str, String, bool); 4] = [
+        let mut train_s = Vec::new();
+        let mut dqn_dirs = Vec::new();
+        for run in 0..n_runs {
+            eprintln!(
+                "== {city}: training dqn on micro, run {}/{n_runs}, 2 workers, {episodes} episodes (cap {cap:?})",
+                run + 1
+            );
+            let dir = out.join(format!("{city}-dqn-{}", run + 1));
+            let _ = std::fs::remove_dir_all(&dir);
+            train_s.push(train(city, "dqn", 2, episodes, cap, &dir));
+            dqn_dirs.push(dir);
+        }
+        let at_40 = first_at(&dqn_dirs[0], -40.0);
+        let mut controllers: Vec<(&'static str, String, bool)> = vec![
             ("webster", format!("policy:{}", web_dir.display()), false),
             ("greedy", "greedy".into(), true),
             ("max-pressure", "max-pressure".into(), true),
-            ("dqn", format!("policy-best:{}", dqn_dir.display()), true),
         ];
+        let n_fixed = controllers.len();
+        for dir in &dqn_dirs {
+            controllers.push(("dqn", format!("policy-best:{}", dir.display()), true));
+        }
         let mut sums = vec![0.0; controllers.len()];
         let mut fixed = 0.0;
+        let mut micro_mp = 0.0;
         for k in 0..n_seeds {
             let seed = SEED_BASE + k;
             eprintln!("  {city}: SUMO seed {seed}");
@@ -185,54 +222,88 @@ fn main() {
                     fixed += baseline;
                 }
             }
+            micro_mp += simulate_on("micro", city, "max-pressure", true, seed).0;
         }
         let n = n_seeds as f64;
         rows.push(Row {
             city: city.clone(),
             fixed: fixed / n,
-            delays: controllers
+            delays: controllers[..n_fixed]
                 .iter()
                 .zip(&sums)
                 .map(|((name, _, _), s)| (*name, s / n))
                 .collect(),
+            dqn: sums[n_fixed..].iter().map(|s| s / n).collect(),
+            micro_max_pressure: micro_mp / n,
             train_s,
             at_40,
         });
-        print_table(&rows, n_seeds);
+        print_table(&rows, n_seeds, n_runs);
+    }
+    // The cologne8-trained policy, zero-shot, on every other city.
+    if rows.iter().any(|r| r.city == "cologne8") {
+        let policy = format!("policy-best:{}", out.join("cologne8-dqn-1").display());
+        println!();
+        println!(
+            "cologne8's first dqn run, zero-shot, in SUMO over {n_seeds} held-out seeds: mean delay, s (ratio to fixed)"
+        );
+        println!("| city | fixed | cologne8's dqn | the city's own dqn (mean of runs) |");
+        println!("|---|---|---|---|");
+        for r in rows.iter().filter(|r| r.city != "cologne8") {
+            let mut sum = 0.0;
+            for k in 0..n_seeds {
+                sum += simulate(&r.city, &policy, true, SEED_BASE + k).0;
+            }
+            let d = sum / n_seeds as f64;
+            let own = r.dqn.iter().sum::<f64>() / r.dqn.len() as f64;
+            println!(
+                "| {} | {:.1} | {d:.1} ({:.2}) | {own:.1} ({:.2}) |",
+                r.city,
+                r.fixed,
+                d / r.fixed,
+                own / r.fixed
+            );
+        }
     }
 }
 
-fn print_table(rows: &[Row], n_seeds: u64) {
+fn print_table(rows: &[Row], n_seeds: u64, n_runs: usize) {
     println!();
-    println!("mean delay in SUMO over {n_seeds} held-out seeds, s (ratio to fixed); dqn trained on micro, 2 workers");
     println!(
-        "| city | fixed | webster | greedy | max-pressure | dqn (kept best) | RESCO best learner | RESCO greedy/max-pressure | dqn training | first eval at −40 % |"
+        "mean delay in SUMO over {n_seeds} held-out seeds, s (ratio to fixed); dqn trained on micro, 2 workers, {n_runs} runs"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|");
+    println!(
+        "| city | fixed | webster | greedy | max-pressure | dqn, mean of runs | dqn, worst run | RESCO best learner | RESCO greedy/max-pressure | micro vs SUMO, max-pressure delay | dqn training | first eval at −40 % |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
     for r in rows {
         let cell = |d: f64| format!("{d:.1} ({:.2})", d / r.fixed);
-        let resco = RESCO.iter().find(|x| x.0 == r.city);
-        let resco_cell = |v: f64| match resco.and_then(|x| x.1) {
-            Some(f) => format!("{v:.1} ({:.2})", v / f),
-            None => format!("{v:.1}"),
+        let resco = RESCO.iter().find(|x| x.0 == r.city).map(|x| &x.1);
+        let (best, gmp) = match resco {
+            Some(Resco::Ratios(b, g)) => (format!("{b:.2}"), format!("{g:.2}")),
+            Some(Resco::Delays(b, g)) => (format!("{b:.1} s"), format!("{g:.1} s")),
+            Some(Resco::Unpublished) | None => ("–".into(), "–".into()),
         };
-        let (best, gmp) = resco.map_or(("–".into(), "–".into()), |x| {
-            (resco_cell(x.2), resco_cell(x.3))
-        });
         let at = r
             .at_40
             .map_or("never".into(), |(s, e)| format!("{s:.0} s (episode {e})"));
+        let dqn_mean = r.dqn.iter().sum::<f64>() / r.dqn.len() as f64;
+        let dqn_worst = r.dqn.iter().copied().fold(f64::MIN, f64::max);
+        let mp = r.delays[2].1;
+        let train: Vec<String> = r.train_s.iter().map(|s| format!("{s:.0}")).collect();
         println!(
-            "| {} | {:.1} | {} | {} | {} | {} | {} | {} | {:.0} s | {} |",
+            "| {} | {:.1} | {} | {} | {} | {} | {} | {} | {} | {:+.1} % | {} s | {} |",
             r.city,
             r.fixed,
             cell(r.delays[0].1),
             cell(r.delays[1].1),
-            cell(r.delays[2].1),
-            cell(r.delays[3].1),
+            cell(mp),
+            cell(dqn_mean),
+            cell(dqn_worst),
             best,
             gmp,
-            r.train_s,
+            100.0 * (r.micro_max_pressure - mp) / mp,
+            train.join(", "),
             at
         );
     }
