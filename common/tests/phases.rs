@@ -10,7 +10,7 @@ use common::model::{DetectorRole, LaneAreaDetector, LaneSide, Net};
 use common::phases::pressure::{
     best_allowed, greedy, max_pressure, pressures, waves, JunctionReadings, LaneReading,
 };
-use common::phases::program::{PhaseTiming, ProgramPhases};
+use common::phases::program::{yellowed, PhaseTiming, ProgramPhases};
 use common::sumo::net::read_net;
 
 /// Junction C with four arms. Links: 0 north → south, 1 south → north
@@ -147,6 +147,24 @@ fn short_greens_are_inter_phases_and_skipping_a_green_can_be_abrupt() {
     assert!(p.abrupt_links(0, 1).is_empty());
     assert_eq!(p.abrupt_links(0, 2), [1]);
     assert!(p.abrupt_links(1, 0).is_empty());
+    // The backends then yellow link 1 in that yellow phase themselves; a
+    // switch to the next green shows the program's own states.
+    assert_eq!(p.switch_states(0, 2), ["yyrrrr"]);
+    assert_eq!(p.switch_states(0, 1), ["yGrrrr"]);
+    // From green 1 to green 0: link 1 stays green through the short green
+    // phase 3 (before the chain's yellow), turns yellow in phase 4.
+    assert_eq!(p.switch_states(1, 0), ["rGrrrr", "ryrrrr"]);
+    assert_eq!(p.switch_states(1, 2), ["rGrrrr", "ryrrrr"]);
+    // A link red in the yellow phase and green after it goes to red.
+    assert_eq!(
+        yellowed(&[b"yrr", b"rGr"], b"rrG"),
+        [b"yrr".to_vec(), b"rrr".to_vec()]
+    );
+    // Without a yellow phase the first inter-phase yellows.
+    assert_eq!(
+        yellowed(&[b"Grr", b"rrr"], b"rrG"),
+        [b"yrr".to_vec(), b"rrr".to_vec()]
+    );
 }
 
 #[test]

@@ -11,7 +11,7 @@ use common::lane_area::{generate_lane_area_detectors, GENERATED_E2_REACH};
 use common::measures::{delay_change_pct, LaneAreaStep, TripSummary};
 use common::model::*;
 use common::phases::pressure::JunctionReadings;
-use common::phases::program::PhaseTiming;
+use common::phases::program::{PhaseTiming, ProgramPhases};
 use worker::backend::{BackendError, Simulation};
 use worker::micro::MicroSim;
 use worker::phases::control::{phase_controller, MaxPressure, OwnProgram};
@@ -701,5 +701,91 @@ fn an_approach_shorter_than_its_detector_is_not_starved() {
     let open = || worker::sumo::SumoSim::new(&sc, 1, worker::sumo::SumoOptions::default()).unwrap();
     for name in ["max-pressure", "greedy"] {
         check("sumo", &mut open(), &mut open(), name);
+    }
+}
+
+/// Whatever greens a controller picks, in whatever order, no link goes from
+/// green straight to red (every switch's inter-phases yellow what the new
+/// green stops, `common::phases::program::yellowed`), and no vehicle enters
+/// a junction on red: on the shipped networks and every cached RESCO city,
+/// under random phase selection every 10 s (no min green) and under
+/// max-pressure.
+#[test]
+fn no_green_turns_red_without_yellow_and_nobody_crosses_on_red() {
+    let mut scenarios: Vec<Scenario> = ["network-a", "network-b"]
+        .iter()
+        .filter_map(|n| shipped(n))
+        .collect();
+    scenarios.push(short_approach());
+    let cached = common::catalog::cached();
+    if cached.is_empty() {
+        assert_ne!(
+            std::env::var("CI").as_deref(),
+            Ok("true"),
+            "the RESCO cities are required when CI=true: run `greenwave scenario fetch resco`"
+        );
+        eprintln!("RESCO cities skipped: run `greenwave scenario fetch resco`");
+    }
+    for (name, dir) in &cached {
+        scenarios.push(common::scenario::load(dir).unwrap_or_else(|e| panic!("{name}: {e}")));
+    }
+    for sc in &scenarios {
+        let name = &sc.config.name;
+        let tls: Vec<(usize, ProgramPhases)> = sc
+            .controlled_tls
+            .iter()
+            .map(|&tl| (tl, ProgramPhases::new(&sc.net, tl)))
+            .filter(|(_, p)| p.greens.len() > 1)
+            .collect();
+        let mut sim = MicroSim::new(sc, 3).unwrap();
+        let mut rng = 12345u64;
+        let mut abrupt_in_program = 0;
+        let mut last: Vec<String> = tls.iter().map(|(tl, _)| sim.signal_state(*tl)).collect();
+        let mut shown: Vec<usize> = vec![usize::MAX; tls.len()];
+        // 20 simulated minutes, a random green every 10 s, 1 s steps.
+        let end = (sc.config.begin + 1200.0).min(sc.config.end);
+        let mut t = sc.config.begin;
+        while t < end && !sim.finished() {
+            if ((t - sc.config.begin) as u64).is_multiple_of(10) {
+                for (k, (tl, p)) in tls.iter().enumerate() {
+                    rng = rng
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    let g = (rng >> 33) as usize % p.greens.len();
+                    if shown[k] != usize::MAX && shown[k] != g {
+                        abrupt_in_program += usize::from(!p.abrupt_links(shown[k], g).is_empty());
+                    }
+                    shown[k] = g;
+                    sim.select_green(*tl, p.greens[g].phase).unwrap();
+                }
+            }
+            t += 1.0;
+            sim.advance_to(t).unwrap();
+            for (k, (tl, _)) in tls.iter().enumerate() {
+                let now = sim.signal_state(*tl);
+                for (i, (a, b)) in last[k].bytes().zip(now.bytes()).enumerate() {
+                    assert!(
+                        !(matches!(a, b'G' | b'g') && matches!(b, b'r' | b's')),
+                        "{name}: light {} link {i} went from green to red at t={t}: {} -> {now}",
+                        sc.net.tl_logics[*tl].id,
+                        last[k]
+                    );
+                }
+                last[k] = now;
+            }
+        }
+        eprintln!("{name}: {abrupt_in_program} switches the program's own inter-phases would not have yellowed");
+        assert_eq!(sim.crossings().red, 0, "{name}: {:?}", sim.crossings());
+        // Max-pressure, the whole run: nobody crosses on red either.
+        let mut agent = MicroSim::new(sc, 4).unwrap();
+        let mut baseline = MicroSim::new(sc, 4).unwrap();
+        episode(
+            sc,
+            &mut agent,
+            &mut baseline,
+            &mut MaxPressure,
+            sc.config.phase_timing(),
+        );
+        assert_eq!(agent.crossings().red, 0, "{name}: {:?}", agent.crossings());
     }
 }

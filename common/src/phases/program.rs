@@ -224,8 +224,9 @@ impl ProgramPhases {
     /// to red (`r`/`s`): green in the last state shown before `to` (the last
     /// inter-phase, or `from` itself) and red in `to`. The program's
     /// inter-phases yellow what its *next* green stops; switching elsewhere
-    /// may stop other links, which then get no yellow. Empty for every
-    /// switch to the next green in program order of a well-formed program.
+    /// may stop other links, which the backends then yellow themselves
+    /// ([`ProgramPhases::switch_states`]). Empty for every switch to the
+    /// next green in program order of a well-formed program.
     pub fn abrupt_links(&self, from: usize, to: usize) -> Vec<u32> {
         if from == to {
             return Vec::new();
@@ -245,6 +246,22 @@ impl ProgramPhases {
             .collect()
     }
 
+    /// The states the inter-phases of the switch `from` → `to` show
+    /// ([`yellowed`]): the program's own, with the links that `to` stops
+    /// and the program's next green would not have yellowed too. One state
+    /// per inter-phase of [`ProgramPhases::inter_phases`].
+    pub fn switch_states(&self, from: usize, to: usize) -> Vec<String> {
+        let chain: Vec<&[u8]> = self
+            .inter_phases(from, to)
+            .iter()
+            .map(|&p| self.states[p].as_bytes())
+            .collect();
+        yellowed(&chain, self.states[self.greens[to].phase].as_bytes())
+            .into_iter()
+            .map(|s| String::from_utf8(s).expect("signal states are ASCII"))
+            .collect()
+    }
+
     /// Total duration in s of the inter-phases of `from` → `to`, with the
     /// program's durations in `phases`.
     pub fn inter_phase_time(&self, phases: &[Phase], from: usize, to: usize) -> f64 {
@@ -253,6 +270,37 @@ impl ProgramPhases {
             .map(|&p| phases[p].duration)
             .sum()
     }
+}
+
+/// The states of a switch's inter-phases such that no link goes from green
+/// straight to red: `chain` holds the inter-phases' own states in the order
+/// they play, `target` the state of the green switched to. A link green in
+/// an inter-phase and red (`r`, `s`) in `target` shows yellow (`y`) in the
+/// chain's first yellow phase (one showing `y`/`Y`; the first inter-phase
+/// when none does) and red after it; before it, it keeps its green. That is
+/// what the program's own yellow does for the links its next green stops,
+/// and what RESCO's and sumo-rl's derived yellows do. A switch without
+/// inter-phases (one green straight after another) has nothing to yellow.
+pub fn yellowed(chain: &[&[u8]], target: &[u8]) -> Vec<Vec<u8>> {
+    let yellow_at = chain
+        .iter()
+        .position(|s| s.iter().any(|c| matches!(c, b'y' | b'Y')))
+        .unwrap_or(0);
+    let mut out: Vec<Vec<u8>> = chain.iter().map(|s| s.to_vec()).collect();
+    for (k, t) in target.iter().enumerate() {
+        if !matches!(t, b'r' | b's') {
+            continue;
+        }
+        for (i, s) in out.iter_mut().enumerate() {
+            match s.get_mut(k) {
+                Some(c @ (b'G' | b'g')) if i >= yellow_at => {
+                    *c = if i == yellow_at { b'y' } else { b'r' };
+                }
+                _ => {}
+            }
+        }
+    }
+    out
 }
 
 /// Timing of the `phases` mode.

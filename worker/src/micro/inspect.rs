@@ -26,6 +26,12 @@ impl MicroSim {
         self.crossings
     }
 
+    /// The signal state traffic light `tl` (an index into `Net::tl_logics`)
+    /// shows now, one letter per link index.
+    pub fn signal_state(&self, tl: usize) -> String {
+        String::from_utf8_lossy(self.tls[tl].state()).into_owned()
+    }
+
     /// Vehicles teleported so far for standing longer than the scenario's
     /// time-to-teleport at the front of their lane (SUMO's "Teleports: N").
     pub fn teleports(&self) -> u64 {

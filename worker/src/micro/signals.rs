@@ -33,6 +33,10 @@ pub(super) struct TlState {
     /// Once a green has been selected: the green phase to show (after the
     /// inter-phases now playing, if any) and hold. `None`: the program runs.
     pub(super) target: Option<usize>,
+    /// Under selection, the states the inter-phases of the switch under way
+    /// show instead of their own (`common::phases::program::yellowed`):
+    /// (program phase, state).
+    switch_states: Vec<(usize, Vec<u8>)>,
 }
 
 impl TlState {
@@ -52,6 +56,7 @@ impl TlState {
             phase_start_ms: begin_ms,
             selectable: logic.phases.iter().map(|p| p.is_controlled()).collect(),
             target: None,
+            switch_states: Vec::new(),
         };
         // SUMO runs the program in advance by (begin - offset) mod cycle.
         let cycle: i64 = tl.own_ms.iter().sum();
@@ -73,11 +78,37 @@ impl TlState {
     /// selectable (the caller checks).
     pub(super) fn select(&mut self, phase: usize, now_ms: i64) {
         self.target = Some(phase);
+        // The green the inter-phases shown now or next follow.
+        let n = self.states.len();
+        let from = (0..n)
+            .map(|k| (self.current + n - k) % n)
+            .find(|&p| self.selectable[p])
+            .unwrap_or(self.current);
+        if from != phase {
+            let chain: Vec<usize> = (1..n)
+                .map(|k| (from + k) % n)
+                .take_while(|&q| !self.selectable[q])
+                .collect();
+            let own: Vec<&[u8]> = chain.iter().map(|&q| self.states[q].as_slice()).collect();
+            let states = common::phases::program::yellowed(&own, &self.states[phase]);
+            self.switch_states = chain.into_iter().zip(states).collect();
+        }
         if self.selectable[self.current] && self.current != phase {
             self.current = self.after(self.current, phase);
             self.phase_start_ms = now_ms;
             self.skip_empty(now_ms);
         }
+    }
+
+    /// The state shown now.
+    #[inline]
+    pub(super) fn state(&self) -> &[u8] {
+        if !self.switch_states.is_empty() && !self.selectable[self.current] {
+            if let Some((_, s)) = self.switch_states.iter().find(|(p, _)| *p == self.current) {
+                return s;
+            }
+        }
+        &self.states[self.current]
     }
 
     /// The phase shown after `phase` under selection: the next program
@@ -138,8 +169,7 @@ impl MicroSim {
         if link.tl == NONE {
             return link.state;
         }
-        let tl = &self.tls[link.tl as usize];
-        tl.states[tl.current][link.link_index as usize]
+        self.tls[link.tl as usize].state()[link.link_index as usize]
     }
 
     /// Whether `link`'s signal lets a vehicle `dist` before its stop line go

@@ -362,8 +362,12 @@ impl Selector {
             };
             let held = light.held.as_mut().expect("select sets held");
             if first || route != held.route {
-                let program = held_program(&held.original, &light.greens, route, p as i32)
-                    .map_err(|m| BackendError::Sumo(format!("traffic light {id}: {m}")))?;
+                let chain = route
+                    .and_then(|(last, _)| light.owner[last])
+                    .map_or(&[][..], |g| light.after[&g].as_slice());
+                let program =
+                    held_program(&held.original, &light.greens, route, chain, p as i32)
+                        .map_err(|m| BackendError::Sumo(format!("traffic light {id}: {m}")))?;
                 set(id::TL_COMPLETE_PROGRAM_RYG, program);
                 held.route = route;
                 held.sent = true;
@@ -385,12 +389,15 @@ impl Selector {
 }
 
 /// SUMO's program `original` with every green lasting [`HOLD`] s, the
-/// `next` of inter-phase `route.0` set to `route.1`, and `current` as the
-/// phase shown.
+/// `next` of inter-phase `route.0` set to `route.1`, the inter-phases of
+/// that switch (`chain`, in the order they play) showing the states that
+/// yellow every link the target green stops
+/// (`common::phases::program::yellowed`), and `current` as the phase shown.
 fn held_program(
     original: &Value,
     greens: &[usize],
     route: Option<(usize, usize)>,
+    chain: &[usize],
     current: i32,
 ) -> Result<Value, String> {
     let Value::Compound(items) = original else {
@@ -419,6 +426,26 @@ fn held_program(
         if let Some((last, to)) = route {
             if last == i {
                 f[4] = Value::Compound(vec![Value::Int(to as i32)]);
+            }
+        }
+    }
+    if let (Some((_, to)), false) = (route, chain.is_empty()) {
+        let state = |k: usize| -> Result<String, String> {
+            match phases.get(k) {
+                Some(Value::Compound(f)) => f[1]
+                    .as_str()
+                    .map(str::to_string)
+                    .ok_or_else(|| format!("phase {k}'s state {:?} is not a string", f[1])),
+                _ => Err(format!("phase {k} is not in the program")),
+            }
+        };
+        let own: Vec<String> = chain.iter().map(|&k| state(k)).collect::<Result<_, _>>()?;
+        let target = state(to)?;
+        let own: Vec<&[u8]> = own.iter().map(|s| s.as_bytes()).collect();
+        let states = common::phases::program::yellowed(&own, target.as_bytes());
+        for (&k, st) in chain.iter().zip(states) {
+            if let Some(Value::Compound(f)) = phases.get_mut(k) {
+                f[1] = Value::String(String::from_utf8(st).expect("signal states are ASCII"));
             }
         }
     }
