@@ -100,7 +100,19 @@ fn train(city: &str, algo: &str, workers: usize, episodes: u64, cap: Duration, d
         }
         std::thread::sleep(Duration::from_millis(200));
     }
-    started.elapsed().as_secs_f64()
+    let took = started.elapsed().as_secs_f64();
+    // The learner process `train` started may still be writing its last
+    // checkpoint after `train` itself is gone: wait until its store opens.
+    let waiting = Instant::now();
+    while learner::server::store::Store::open(dir).is_err() {
+        assert!(
+            waiting.elapsed() < Duration::from_secs(120),
+            "{}: the learner's store stays locked",
+            dir.display()
+        );
+        std::thread::sleep(Duration::from_millis(500));
+    }
+    took
 }
 
 /// `simulate --json` in SUMO: (agent, baseline) mean delay.
