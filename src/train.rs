@@ -201,7 +201,7 @@ pub fn run(mut args: Args) -> Result<()> {
         .worker_threads(1)
         .enable_all()
         .build()?;
-    let final_status = rt.block_on(follow(
+    let (final_status, stopped) = rt.block_on(follow(
         &url,
         &token,
         cfg.episodes,
@@ -210,10 +210,18 @@ pub fn run(mut args: Args) -> Result<()> {
         &mut workers,
     ))?;
 
-    // Workers leave by themselves once the learner says stop.
-    for w in &mut workers {
-        if w.wait_timeout(Duration::from_secs(30)).is_none() {
-            eprintln!("{} did not stop; terminating it", w.name);
+    if stopped {
+        // Stopped by a signal: the workers go first, then the learner
+        // writes its last checkpoint (the run resumes from it).
+        for w in &mut workers {
+            w.terminate();
+        }
+    } else {
+        // Workers leave by themselves once the learner says stop.
+        for w in &mut workers {
+            if w.wait_timeout(Duration::from_secs(30)).is_none() {
+                eprintln!("{} did not stop; terminating it", w.name);
+            }
         }
     }
     drop(workers);
@@ -241,7 +249,13 @@ async fn follow(
     quiet: bool,
     learner: &mut Owned,
     workers: &mut [Owned],
-) -> Result<proto::Status> {
+) -> Result<(proto::Status, bool)> {
+    use tokio::signal::unix::{signal, SignalKind};
+    // SIGTERM or SIGINT to `train` itself stops the run: its processes are
+    // stopped in order, not left behind.
+    let mut term = signal(SignalKind::terminate()).context("listening for SIGTERM")?;
+    let mut int = signal(SignalKind::interrupt()).context("listening for SIGINT")?;
+    let mut last: Option<proto::Status> = None;
     let mut client = connect(url, Some(token), None).await?;
     let bar = if quiet || episodes == 0 {
         indicatif::ProgressBar::hidden()
@@ -280,15 +294,29 @@ async fn follow(
                 ));
                 if s.finished {
                     bar.finish();
-                    return Ok(s);
+                    return Ok((s, false));
                 }
+                last = Some(s);
             }
             Err(e) => tracing::warn!("status: {}", e.message()),
         }
         if workers_gone {
             bail!("every worker exited before training finished; see the logs under the state directory's logs/");
         }
-        tokio::time::sleep(Duration::from_millis(250)).await;
+        let name = tokio::select! {
+            _ = tokio::time::sleep(Duration::from_millis(250)) => continue,
+            _ = term.recv() => "SIGTERM",
+            _ = int.recv() => "SIGINT",
+        };
+        bar.abandon();
+        eprintln!(
+            "greenwave train: {name}: stopping the workers and the learner (it writes a last checkpoint; \
+             `greenwave train` with the same state directory resumes)"
+        );
+        return match last {
+            Some(s) => Ok((s, true)),
+            None => bail!("stopped by {name} before the learner reported its status"),
+        };
     }
 }
 

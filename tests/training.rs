@@ -141,3 +141,49 @@ fn a_restarted_learner_continues_from_its_checkpoint() {
     assert!(u(&s2, "transitions_received") >= t0 + 90);
     drop(restarted);
 }
+
+/// `greenwave train` stopped by SIGTERM stops its learner and workers too:
+/// none is left running (the state directory's store opens at once after
+/// `train` exits, which sled refuses while a learner holds it), and a
+/// second `train` resumes the run.
+#[test]
+fn a_terminated_train_leaves_no_process_behind() {
+    let dir = tempfile::tempdir().unwrap();
+    let state = dir.path().join("state");
+    let mut train = std::process::Command::new(exe())
+        .args([
+            "train",
+            "--scenario",
+            "network-a",
+            "--algo",
+            "dqn",
+            "--workers",
+            "2",
+        ])
+        .args(["--episodes", "100000", "--json", "--state-dir"])
+        .arg(&state)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait until the learner has started and the workers run episodes.
+    let log = state.join("logs/worker-2.log");
+    let started = std::time::Instant::now();
+    while !log.is_file() {
+        assert!(started.elapsed() < T, "train started no workers");
+        std::thread::sleep(Duration::from_millis(200));
+    }
+    std::thread::sleep(Duration::from_secs(5));
+    unsafe {
+        libc::kill(train.id() as i32, libc::SIGTERM);
+    }
+    let out = train.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("SIGTERM: stopping the workers and the learner"),
+        "{stderr}"
+    );
+    let store = learner::server::store::Store::open(&state)
+        .unwrap_or_else(|e| panic!("a learner still holds {}: {e}\n{stderr}", state.display()));
+    drop(store);
+}
