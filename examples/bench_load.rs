@@ -50,6 +50,7 @@ async fn worker(url: String, k: usize, deadline: Instant) -> u64 {
         .join(JoinRequest {
             name: format!("load-{k}"),
             previous_id: 0,
+            ..Default::default()
         })
         .await
         .expect("join")

@@ -564,6 +564,7 @@ fn ingest(streams: usize, seconds: f64) {
                     .join(JoinRequest {
                         name: format!("load-{k}"),
                         previous_id: 0,
+                        ..Default::default()
                     })
                     .await
                     .unwrap()

@@ -28,6 +28,12 @@ pub struct RunFlags {
     /// Simulation backend the workers run: micro or sumo.
     #[arg(long)]
     pub backend: Option<String>,
+    /// Backend of the evaluation episodes, which judge the policy the run
+    /// keeps as its best: micro or sumo (default: --backend). Where it
+    /// differs, evaluation episodes go only to workers started with
+    /// `--backend` set to it (`train` starts one more worker for them).
+    #[arg(long)]
+    pub eval_backend: Option<String>,
     /// Episodes to complete (0 = until stopped).
     #[arg(long)]
     pub episodes: Option<u64>,
@@ -56,6 +62,13 @@ impl RunFlags {
         if let Some(b) = &self.backend {
             cfg.backend = b.clone();
         }
+        if let Some(b) = &self.eval_backend {
+            cfg.eval_backend = if *b == cfg.backend {
+                String::new()
+            } else {
+                b.clone()
+            };
+        }
         if let Some(e) = self.episodes {
             cfg.episodes = e;
         }
@@ -68,6 +81,12 @@ impl RunFlags {
         cfg.phases = self.timing.overrides().over(&cfg.phases);
         if cfg.backend.parse::<BackendKind>().is_err() {
             anyhow::bail!("--backend {}: expected micro or sumo", cfg.backend);
+        }
+        if cfg.eval_backend().parse::<BackendKind>().is_err() {
+            anyhow::bail!(
+                "--eval-backend {}: expected micro or sumo",
+                cfg.eval_backend
+            );
         }
         Ok(cfg)
     }
@@ -162,6 +181,10 @@ pub struct WorkerArgs {
     /// CA certificate (PEM) of the learner's TLS certificate (with an https:// URL).
     #[arg(long)]
     pub tls_ca: Option<PathBuf>,
+    /// Run this backend instead of the run's: the learner's
+    /// `--eval-backend` (micro or sumo), to run its evaluation episodes.
+    #[arg(long)]
+    pub backend: Option<String>,
 }
 
 pub fn worker(args: WorkerArgs) -> Result<()> {
@@ -172,6 +195,11 @@ pub fn worker(args: WorkerArgs) -> Result<()> {
     }
     opts.token = token(args.token_file.as_deref())?;
     opts.tls_ca = args.tls_ca.clone();
+    if let Some(b) = &args.backend {
+        b.parse::<BackendKind>()
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        opts.backend = Some(b.clone());
+    }
     opts.give_up_after =
         (args.give_up_after_s > 0).then(|| Duration::from_secs(args.give_up_after_s));
     runtime()?.block_on(worker::client::run(opts))
@@ -216,7 +244,7 @@ pub fn status_text(s: &proto::Status) -> String {
     let mut out = format!(
         "{} on {}: {} episodes ({} evaluations), {} updates, policy v{}, gamma {:.3}\n\
          transitions {} received, {} rejected; replay {}\n\
-         recent evaluation: reward {:.4}, delay change {:+.1} %; actor grad norm {:.4}, critic loss {:.5}\n",
+         recent evaluation (on {}): reward {:.4}, delay change {:+.1} %; actor grad norm {:.4}, critic loss {:.5}\n",
         s.algo,
         s.scenario,
         s.episodes_completed,
@@ -227,6 +255,7 @@ pub fn status_text(s: &proto::Status) -> String {
         s.transitions_received,
         s.transitions_rejected,
         s.replay_size,
+        s.eval_backend,
         s.recent_avg_reward,
         s.recent_delay_change_pct,
         s.actor_grad_norm,
@@ -234,8 +263,8 @@ pub fn status_text(s: &proto::Status) -> String {
     );
     for w in &s.workers {
         out.push_str(&format!(
-            "  worker {} ({}): {} episodes, seen {:.1} s ago, policy lag {}\n",
-            w.id, w.name, w.episodes, w.last_seen_s, w.policy_lag
+            "  worker {} ({}, {}): {} episodes, seen {:.1} s ago, policy lag {}\n",
+            w.id, w.name, w.backend, w.episodes, w.last_seen_s, w.policy_lag
         ));
     }
     out

@@ -134,7 +134,26 @@ pub fn run(mut args: Args) -> Result<()> {
         .arg("--seed")
         .arg(cfg.seed.to_string())
         .arg("--eval-every")
-        .arg(cfg.eval_every.to_string());
+        .arg(cfg.eval_every.to_string())
+        .arg("--eval-backend")
+        .arg(cfg.eval_backend());
+    // Evaluation episodes on another backend run on one more worker.
+    let eval_worker = cfg.eval_backend() != cfg.backend;
+    if eval_worker && cfg.eval_backend() == "sumo" {
+        worker::sumo::find_sumo().map_err(|e| {
+            anyhow::anyhow!("--eval-backend sumo: {e}; install SUMO with scripts/setup-sumo")
+        })?;
+    }
+    if cfg.eval_backend() == "micro" {
+        let sumo = if worker::sumo::find_sumo().is_ok() {
+            "`--eval-backend sumo` judges it in SUMO instead"
+        } else {
+            "SUMO is not installed (scripts/setup-sumo), so nothing else can judge it"
+        };
+        eprintln!(
+            "note: the policy this run keeps as its best is judged by the built-in engine alone; {sumo}"
+        );
+    }
     if let Some(c) = &args.run.config {
         cmd.arg("--config").arg(c);
     }
@@ -176,23 +195,27 @@ pub fn run(mut args: Args) -> Result<()> {
     std::thread::spawn(move || for _ in reader.lines() {});
     let url = format!("http://{addr}");
 
-    let mut workers: Vec<Owned> = (0..args.workers)
+    let mut workers: Vec<Owned> = (0..args.workers + usize::from(eval_worker))
         .map(|i| -> Result<Owned> {
+            let evaluates = i == args.workers;
+            let (name, log) = if evaluates {
+                ("local-eval".to_string(), "worker-eval".to_string())
+            } else {
+                (format!("local-{}", i + 1), format!("worker-{}", i + 1))
+            };
+            let mut c = Command::new(&exe);
+            c.env("GREENWAVE_TOKEN", &token)
+                .args(["worker", "--learner", &url, "--name", &name]);
+            if evaluates {
+                c.args(["--backend", cfg.eval_backend()]);
+            }
             Ok(Owned {
-                name: format!("worker-{}", i + 1),
-                child: Command::new(&exe)
-                    .env("GREENWAVE_TOKEN", &token)
-                    .args([
-                        "worker",
-                        "--learner",
-                        &url,
-                        "--name",
-                        &format!("local-{}", i + 1),
-                    ])
+                name: log.clone(),
+                child: c
                     .stdout(Stdio::null())
-                    .stderr(log_file(&logs, &format!("worker-{}", i + 1))?)
+                    .stderr(log_file(&logs, &log)?)
                     .spawn()
-                    .with_context(|| format!("starting worker {}", i + 1))?,
+                    .with_context(|| format!("starting {log}"))?,
             })
         })
         .collect::<Result<_>>()?;
@@ -352,6 +375,19 @@ fn print_summary(s: &proto::Status, state_dir: &Path) -> Result<()> {
             state_dir.display()
         );
     }
+    println!(
+        "evaluations on {}: the kept best is judged by {}",
+        if s.eval_backend.is_empty() {
+            "micro"
+        } else {
+            &s.eval_backend
+        },
+        if s.eval_backend == "sumo" {
+            "Eclipse SUMO"
+        } else {
+            "the built-in engine alone"
+        }
+    );
     println!(
         "transitions {} received, {} rejected; gamma now {:.3}",
         s.transitions_received, s.transitions_rejected, s.gamma

@@ -50,6 +50,7 @@ fn wrong_or_missing_tokens_are_refused_and_nothing_is_stored() {
             .join(JoinRequest {
                 name: "intruder".into(),
                 previous_id: 0,
+                ..Default::default()
             })
             .await
             .unwrap_err();

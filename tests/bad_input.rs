@@ -53,6 +53,7 @@ fn malformed_transitions_unknown_workers_and_oversized_messages_are_refused() {
             .join(JoinRequest {
                 name: "probe".into(),
                 previous_id: 0,
+                ..Default::default()
             })
             .await
             .unwrap()
@@ -215,6 +216,7 @@ fn a_phases_learner_names_its_widths_and_refuses_other_shapes() {
             .join(JoinRequest {
                 name: "probe".into(),
                 previous_id: 0,
+                ..Default::default()
             })
             .await
             .unwrap()

@@ -39,6 +39,7 @@ fn a_flooding_client_is_refused_while_two_honest_workers_train() {
             .join(JoinRequest {
                 name: "flood".into(),
                 previous_id: 0,
+                ..Default::default()
             })
             .await
             .unwrap()

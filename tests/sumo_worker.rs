@@ -96,3 +96,79 @@ fn a_killed_sumo_is_retried_and_the_worker_keeps_training() {
         assert_ne!(p, victim);
     }
 }
+
+/// `train --eval-backend sumo`: the explore episodes run on the built-in
+/// engine, the evaluation episodes (which judge the kept best) on one more
+/// worker that runs SUMO, real processes on loopback; the status says which
+/// backend judges, and a worker on a backend the run does not use is refused.
+#[test]
+fn evaluation_episodes_run_in_sumo_on_their_own_worker() {
+    if !sumo_available() {
+        assert!(
+            !in_ci(),
+            "CI=true but SUMO is missing: run scripts/setup-sumo"
+        );
+        eprintln!("skipping: SUMO is not installed (scripts/setup-sumo)");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let state = dir.path().join("state");
+    let out = std::process::Command::new(exe())
+        .args([
+            "train",
+            "--scenario",
+            "network-a",
+            "--algo",
+            "dqn",
+            "--workers",
+            "1",
+        ])
+        .args([
+            "--episodes",
+            "10",
+            "--eval-every",
+            "5",
+            "--eval-backend",
+            "sumo",
+            "--json",
+        ])
+        .arg("--state-dir")
+        .arg(&state)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(s["eval_backend"], "sumo", "{s}");
+    assert_eq!(u(&s, "episodes_completed"), 10, "{s}");
+    assert_eq!(u(&s, "evaluations_completed"), 2, "{s}");
+    let workers = s["workers"].as_array().unwrap();
+    let by = |b: &str| -> Vec<&serde_json::Value> {
+        workers.iter().filter(|w| w["backend"] == b).collect()
+    };
+    assert_eq!(by("sumo").len(), 1, "{s}");
+    assert_eq!(by("sumo")[0]["episodes"], 2, "the evaluations: {s}");
+    assert_eq!(by("micro").len(), 1, "{s}");
+    assert_eq!(by("micro")[0]["episodes"], 8, "the explore episodes: {s}");
+
+    // A worker that asks for a backend the run does not use is refused.
+    let learner = start_learner(&dir.path().join("other"), "127.0.0.1:0", &[]);
+    let w = std::process::Command::new(exe())
+        .args([
+            "worker",
+            "--learner",
+            &learner.url(),
+            "--backend",
+            "sumo",
+            "--give-up-after-s",
+            "5",
+        ])
+        .output()
+        .unwrap();
+    let werr = String::from_utf8_lossy(&w.stderr);
+    assert!(!w.status.success(), "{werr}");
+    assert!(
+        werr.contains("backend 'sumo'") && werr.contains("run 'micro'"),
+        "{werr}"
+    );
+}

@@ -23,6 +23,10 @@ pub struct LearnerConfig {
     pub listen: String,
     /// Simulation backend the workers run.
     pub backend: String,
+    /// Backend of the evaluation episodes, which judge the kept best
+    /// policy (`--eval-backend`); empty: `backend`. Where it differs,
+    /// evaluation episodes go only to workers that run it.
+    pub eval_backend: String,
     /// Episodes to complete; 0 = until stopped.
     pub episodes: u64,
     /// Every n-th episode is an evaluation (no noise, fixed seeds).
@@ -75,6 +79,7 @@ impl Default for LearnerConfig {
             algo: Algo::Ddpg,
             listen: "127.0.0.1:50051".into(),
             backend: "micro".into(),
+            eval_backend: String::new(),
             episodes: 0,
             eval_every: 5,
             eval_seeds: 3,
@@ -98,6 +103,15 @@ impl Default for LearnerConfig {
 }
 
 impl LearnerConfig {
+    /// The backend evaluation episodes run on.
+    pub fn eval_backend(&self) -> &str {
+        if self.eval_backend.is_empty() {
+            &self.backend
+        } else {
+            &self.eval_backend
+        }
+    }
+
     pub fn from_toml_file(path: &Path) -> Result<LearnerConfig> {
         let text =
             std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;

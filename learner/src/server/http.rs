@@ -254,6 +254,8 @@ pub fn status_json(s: &proto::Status) -> serde_json::Value {
         "gamma": s.gamma,
         "recent_avg_reward": s.recent_avg_reward,
         "recent_delay_change_pct": s.recent_delay_change_pct,
+        // The backend evaluation episodes run on: it judges the kept best.
+        "eval_backend": s.eval_backend,
         // The best evaluation window so far; `policy_kept` is false while no
         // window has beaten the own program (policy-best runs it then).
         "best": (s.best_at_episode > 0).then(|| json!({
@@ -275,6 +277,7 @@ pub fn status_json(s: &proto::Status) -> serde_json::Value {
             "last_seen_s": w.last_seen_s,
             "policy_lag": w.policy_lag,
             "policy_version": w.policy_version,
+            "backend": w.backend,
         })).collect::<Vec<_>>(),
     })
 }

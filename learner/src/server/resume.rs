@@ -94,6 +94,7 @@ pub(super) fn resume(
         eval_seeds: cfg.eval_seeds,
         seed: cfg.seed,
         stale_after_s: cfg.stale_after_s,
+        split_eval: cfg.eval_backend() != cfg.backend,
     };
     state.gamma = cfg.ddpg.gamma.gamma(state.episodes_completed);
     algo.set_episodes_completed(state.episodes_completed);
@@ -112,6 +113,7 @@ pub(super) fn resume(
             algo: cfg.algo,
             scenario: scenario.config.name.clone(),
             backend: cfg.backend.clone(),
+            eval_backend: cfg.eval_backend().to_string(),
             mode,
             timing,
             dims,

@@ -22,6 +22,10 @@ pub struct Schedule {
     pub seed: u64,
     /// A worker silent for this long loses its in-flight episode to another.
     pub stale_after_s: f64,
+    /// Evaluation episodes run on another backend than explore episodes:
+    /// they go only to workers that [evaluate](WorkerInfo::evaluates),
+    /// explore episodes only to the others.
+    pub split_eval: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,6 +45,11 @@ pub struct WorkerInfo {
     pub policy_version: u64,
     /// Highest transition batch sequence number stored, so resent batches are stored once.
     pub last_batch_seq: Option<u64>,
+    /// The backend it runs.
+    pub backend: String,
+    /// It runs the run's evaluation backend, which differs from the
+    /// explore episodes' ([`Schedule::split_eval`]).
+    pub evaluates: bool,
 }
 
 /// An episode handed out, and to whom.
@@ -69,8 +78,10 @@ impl State {
         }
     }
 
-    /// Registers a worker; a worker that rejoins with its previous id keeps it.
-    pub fn join(&mut self, name: String, previous: u64) -> u64 {
+    /// Registers a worker; a worker that rejoins with its previous id keeps
+    /// it. `backend` is the one it runs; `evaluates`, whether that is the
+    /// run's evaluation backend where it differs from the explore one.
+    pub fn join(&mut self, name: String, previous: u64, backend: &str, evaluates: bool) -> u64 {
         let id = if previous > 0 && previous <= self.counters.next_worker_id {
             previous
         } else {
@@ -89,6 +100,8 @@ impl State {
                 last_seen: Instant::now(),
                 policy_version: old.as_ref().map_or(0, |w| w.policy_version),
                 last_batch_seq: None,
+                backend: backend.to_string(),
+                evaluates,
             },
         );
         id
@@ -125,25 +138,44 @@ impl State {
         for w in stale {
             self.release_worker(w);
         }
-        let a = if let Some(a) = self.requeue.pop_front() {
-            a
-        } else if schedule.episodes == 0 || self.counters.next_episode_id < schedule.episodes {
-            let e = self.counters.next_episode_id;
-            self.counters.next_episode_id += 1;
-            let evaluate = schedule.eval_every > 0 && (e + 1).is_multiple_of(schedule.eval_every);
-            let seed = if evaluate {
-                EVAL_SEED_BASE + ((e + 1) / schedule.eval_every - 1) % schedule.eval_seeds.max(1)
-            } else {
-                schedule.seed.wrapping_add(e)
-            };
-            Assignment {
-                episode_id: e,
-                seed,
-                explore: !evaluate,
+        // Which episodes this worker may run: any, or with split
+        // evaluation only evaluations (an evaluating worker) or only
+        // explore episodes (the others).
+        let wants_explore = match self.workers.get(&worker) {
+            Some(w) if schedule.split_eval => Some(!w.evaluates),
+            _ => None,
+        };
+        let fits = |a: &Assignment| wants_explore.is_none_or(|x| a.explore == x);
+        let a = loop {
+            if let Some(k) = self.requeue.iter().position(fits) {
+                break self.requeue.remove(k).expect("found above");
             }
-        } else if self.finished(schedule) || self.in_flight.is_empty() {
-            return Ok(None);
-        } else {
+            if schedule.episodes == 0 || self.counters.next_episode_id < schedule.episodes {
+                let e = self.counters.next_episode_id;
+                self.counters.next_episode_id += 1;
+                let evaluate =
+                    schedule.eval_every > 0 && (e + 1).is_multiple_of(schedule.eval_every);
+                let seed = if evaluate {
+                    EVAL_SEED_BASE
+                        + ((e + 1) / schedule.eval_every - 1) % schedule.eval_seeds.max(1)
+                } else {
+                    schedule.seed.wrapping_add(e)
+                };
+                let a = Assignment {
+                    episode_id: e,
+                    seed,
+                    explore: !evaluate,
+                };
+                if fits(&a) {
+                    break a;
+                }
+                // For a worker of the other kind.
+                self.requeue.push_back(a);
+                continue;
+            }
+            if self.finished(schedule) || (self.in_flight.is_empty() && self.requeue.is_empty()) {
+                return Ok(None);
+            }
             return Err(500);
         };
         self.in_flight.insert(
@@ -170,5 +202,71 @@ impl State {
                 )))
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn schedule(split_eval: bool) -> Schedule {
+        Schedule {
+            episodes: 20,
+            eval_every: 5,
+            eval_seeds: 3,
+            seed: 1,
+            stale_after_s: 60.0,
+            split_eval,
+        }
+    }
+
+    /// Runs the schedule to its end with the given workers, each completing
+    /// what it gets at once; returns (worker, assignment) in order.
+    fn run(s: &Schedule, workers: &[(&str, bool)]) -> Vec<(u64, Assignment)> {
+        let mut st = State::default();
+        let ids: Vec<u64> = workers
+            .iter()
+            .map(|(backend, eval)| st.join(format!("w-{backend}"), 0, backend, *eval))
+            .collect();
+        let mut out = Vec::new();
+        let mut done = vec![false; ids.len()];
+        while !done.iter().all(|d| *d) {
+            for (k, &id) in ids.iter().enumerate() {
+                if done[k] {
+                    continue;
+                }
+                match st.next_episode(id, s) {
+                    Ok(Some(a)) => {
+                        st.complete(id, a.episode_id).unwrap();
+                        st.episodes_completed += 1;
+                        out.push((id, a));
+                    }
+                    Ok(None) => done[k] = true,
+                    Err(_) => {}
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn evaluations_go_to_the_evaluating_worker_when_split() {
+        let s = schedule(true);
+        let got = run(&s, &[("micro", false), ("micro", false), ("sumo", true)]);
+        let eval_worker = 3;
+        let mut ids: Vec<u64> = got.iter().map(|(_, a)| a.episode_id).collect();
+        ids.sort_unstable();
+        assert_eq!(ids, (0..20).collect::<Vec<_>>(), "every episode once");
+        for (w, a) in &got {
+            assert_eq!(*w == eval_worker, !a.explore, "{w}: {a:?}");
+        }
+        assert_eq!(got.iter().filter(|(_, a)| !a.explore).count(), 4);
+        // Without the split any worker runs either kind.
+        let plain = run(&schedule(false), &[("micro", false), ("micro", false)]);
+        assert_eq!(plain.len(), 20);
+        assert!(
+            plain.iter().any(|(w, a)| *w == 1 && !a.explore)
+                || plain.iter().any(|(w, a)| *w == 2 && !a.explore)
+        );
     }
 }

@@ -221,6 +221,7 @@ impl LearnerService {
             best_at_episode: st.best.as_ref().map_or(0, |b| b.at_episode),
             best_delay_change_pct: st.best.as_ref().map_or(0.0, |b| b.delay_change_pct),
             best_avg_reward: st.best.as_ref().map_or(0.0, |b| b.avg_reward),
+            eval_backend: self.shared.run.eval_backend.clone(),
             actor_grad_norm: st.last_stats.actor_grad_norm,
             critic_loss: st.last_stats.critic_loss,
             workers: st
@@ -234,6 +235,7 @@ impl LearnerService {
                     policy_lag: version.saturating_sub(w.policy_version),
                     transitions: w.transitions,
                     policy_version: w.policy_version,
+                    backend: w.backend.clone(),
                 })
                 .collect(),
             requests_rejected: st.requests_rejected,
@@ -250,14 +252,36 @@ impl Learner for LearnerService {
     async fn join(&self, req: Request<JoinRequest>) -> Result<Response<JoinReply>, Status> {
         let req = req.into_inner();
         let s = &self.shared;
-        let id = s.lock().join(req.name.clone(), req.previous_id);
-        tracing::info!(worker = id, name = %req.name, "worker joined");
+        let backend = if req.backend.is_empty() {
+            s.run.backend.clone()
+        } else {
+            req.backend.clone()
+        };
+        if backend != s.run.backend && backend != s.run.eval_backend {
+            s.lock().requests_rejected += 1;
+            return Err(Status::invalid_argument(format!(
+                "worker {}: backend '{backend}': this run's workers run '{}'{}",
+                req.name,
+                s.run.backend,
+                if s.run.eval_backend != s.run.backend {
+                    format!(" (evaluations: '{}')", s.run.eval_backend)
+                } else {
+                    String::new()
+                }
+            )));
+        }
+        let evaluates = backend != s.run.backend;
+        let id = s
+            .lock()
+            .join(req.name.clone(), req.previous_id, &backend, evaluates);
+        tracing::info!(worker = id, name = %req.name, %backend, evaluates, "worker joined");
         Ok(Response::new(JoinReply {
             worker_id: id,
             config: Some(RunConfig {
                 algo: s.run.algo.to_string(),
                 scenario: s.run.scenario.clone(),
                 backend: s.run.backend.clone(),
+                eval_backend: s.run.eval_backend.clone(),
                 n_detectors: s.run.dims.state as u32,
                 n_actions: s.run.dims.action as u32,
                 mode: s.run.mode.name().to_string(),

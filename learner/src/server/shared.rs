@@ -31,6 +31,8 @@ pub struct RunInfo {
     pub algo: Algo,
     pub scenario: String,
     pub backend: String,
+    /// The backend of evaluation episodes (the kept best is judged by it).
+    pub eval_backend: String,
     /// How the run's policies control the junctions.
     pub mode: ControlMode,
     /// The `phases` mode's timing (the scenario's with the run's settings over it).

@@ -59,6 +59,9 @@ pub struct WorkerOptions {
     pub token: Option<String>,
     /// CA certificate (PEM) that signed the learner's TLS certificate.
     pub tls_ca: Option<PathBuf>,
+    /// The backend to run instead of the run's (`--backend`): the run's
+    /// evaluation backend, to run its evaluation episodes.
+    pub backend: Option<String>,
 }
 
 impl WorkerOptions {
@@ -73,6 +76,7 @@ impl WorkerOptions {
             scratch: None,
             token: None,
             tls_ca: None,
+            backend: None,
         }
     }
 }
@@ -251,13 +255,18 @@ async fn connect(
         .join(JoinRequest {
             name: opts.name.clone(),
             previous_id,
+            backend: opts.backend.clone().unwrap_or_default(),
         })
         .await
         .map_err(|s| anyhow!("Join refused: {}", s.message()))?
         .into_inner();
-    let config = reply
+    let mut config = reply
         .config
         .ok_or_else(|| anyhow!("Join reply without a run configuration"))?;
+    if let Some(b) = &opts.backend {
+        // The learner accepted it: the run's evaluation backend.
+        config.backend = b.clone();
+    }
     let bundle = reply
         .scenario
         .ok_or_else(|| anyhow!("Join reply without the scenario"))?;
