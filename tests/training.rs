@@ -150,7 +150,7 @@ fn a_restarted_learner_continues_from_its_checkpoint() {
 fn a_terminated_train_leaves_no_process_behind() {
     let dir = tempfile::tempdir().unwrap();
     let state = dir.path().join("state");
-    let mut train = std::process::Command::new(exe())
+    let train = std::process::Command::new(exe())
         .args([
             "train",
             "--scenario",

@@ -223,6 +223,7 @@ fn line_key(a: (f64, f64), b: (f64, f64)) -> (i64, i64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::corpus::params::Layout;
 
     #[test]
     fn a_network_smaller_than_the_drawn_trip_distance_still_gets_trips() {
