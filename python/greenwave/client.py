@@ -85,6 +85,7 @@ class WorkerStatus:
     policy_lag: int
     transitions: int
     policy_version: int
+    backend: str
 
 
 @dataclass(frozen=True)
@@ -114,6 +115,7 @@ class Status:
     best_at_episode: int
     best_delay_change_pct: float
     best_avg_reward: float
+    eval_backend: str
     workers: List[WorkerStatus] = field(default_factory=list)
 
     @classmethod
