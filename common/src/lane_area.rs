@@ -109,19 +109,19 @@ pub fn generate_lane_area_detectors(
                     LaneSide::Incoming => ("e2_in_", (len - reach).max(0.0), len),
                     LaneSide::Outgoing => ("e2_out_", 0.0, reach.min(len)),
                 };
-                out.push(generated(net, l, prefix, start, end));
-                out.last_mut().expect("just pushed").roles = roles[l].clone();
+                out.push(generated(net, l, prefix, start, end, roles[l].clone()));
                 if side == LaneSide::Incoming && len < reach {
                     for (p, start) in upstream_lanes(net, &roles, tl, l, reach - len) {
                         if !seen.insert((p, LaneSide::Incoming)) {
                             continue;
                         }
-                        let mut d = generated(net, p, "e2_up_", start, net.lanes[p].length);
-                        d.roles = roles[l]
+                        let incoming_roles = roles[l]
                             .iter()
                             .copied()
                             .filter(|r| r.side == LaneSide::Incoming)
                             .collect();
+                        let end = net.lanes[p].length;
+                        let mut d = generated(net, p, "e2_up_", start, end, incoming_roles);
                         d.extends = Some(l);
                         out.push(d);
                     }
@@ -133,8 +133,15 @@ pub fn generate_lane_area_detectors(
 }
 
 /// A generated detector `<prefix><lane id>` on lane `l` from `start` to
-/// `end`, without roles.
-fn generated(net: &Net, l: usize, prefix: &str, start: f64, end: f64) -> LaneAreaDetector {
+/// `end`, with `roles`.
+fn generated(
+    net: &Net,
+    l: usize,
+    prefix: &str,
+    start: f64,
+    end: f64,
+    roles: Vec<DetectorRole>,
+) -> LaneAreaDetector {
     let id = &net.lanes[l].id;
     LaneAreaDetector {
         id: format!("{prefix}{id}"),
@@ -146,7 +153,7 @@ fn generated(net: &Net, l: usize, prefix: &str, start: f64, end: f64) -> LaneAre
         speed_threshold: GENERATED_E2_SPEED_THRESHOLD,
         time_threshold: SUMO_E2_TIME_THRESHOLD,
         jam_threshold: SUMO_E2_JAM_THRESHOLD,
-        roles: Vec::new(),
+        roles,
         extends: None,
     }
 }

@@ -23,7 +23,8 @@
 //!   clearance times (all-red phases included, which sumo-rl does not
 //!   support). They depend on the current green only: switching i → j
 //!   plays what the program plays after i. [`ProgramPhases::abrupt_links`]
-//!   names links that would then go from green straight to red.
+//!   names links that would then go from green straight to red, and
+//!   [`ProgramPhases::switch_states`] the states that yellow them.
 
 use serde::{Deserialize, Serialize};
 

@@ -5,9 +5,10 @@
 //! controlled junction may pick its next green among its program's green
 //! phases; the min/max-green guards ([`PhaseTiming::guard`]) have the last
 //! word, and the backend plays the program's own inter-phases on a change.
-//! Those yellow what the program's *next* green stops, so a switch that
-//! skips a green may take a link from green straight to red
-//! ([`ProgramPhases::abrupt_links`]). Such switches stay allowed, as every
+//! Those yellow what the program's *next* green stops; a switch that skips
+//! a green also stops other links ([`ProgramPhases::abrupt_links`]), which
+//! the backends yellow in the same inter-phases
+//! ([`ProgramPhases::switch_states`]). Such switches stay allowed, as every
 //! switch is in RESCO's and sumo-rl's action spaces: offering only the
 //! yellow-complete ones (through the skipped greens, for min green each)
 //! made max-pressure 25–50 % worse than the own program on cologne1 and
@@ -135,10 +136,10 @@ struct Junction {
     /// (lane, its detector, the lane's speed limit) for the greens' in-lanes and out-lanes.
     incoming: Vec<(usize, Option<usize>, f64)>,
     outgoing: Vec<(usize, Option<usize>, f64)>,
-    /// For each incoming lane, the detectors that continue it upstream
-    /// ([`LaneAreaDetector::extends`]) with their lengths: the lane's
-    /// reading is its own detector's and theirs read as one.
-    upstream: Vec<Vec<(usize, f64)>>,
+    /// For each incoming lane, the detectors read as one for it, with their
+    /// lengths: its own, then those that continue it upstream
+    /// ([`LaneAreaDetector::extends`]).
+    parts: Vec<Vec<(usize, f64)>>,
 }
 
 /// The detector standing for `lane` on `side` of `tl`: on an incoming lane
@@ -187,12 +188,16 @@ impl Junction {
         };
         let incoming = lanes(LaneSide::Incoming);
         let dets = &scenario.lane_area_detectors;
-        let upstream = incoming
+        let parts = incoming
             .iter()
-            .map(|&(lane, _, _)| {
-                dets.iter()
+            .map(|&(lane, own, _)| {
+                let upstream = dets
+                    .iter()
                     .enumerate()
-                    .filter(|(_, d)| d.extends == Some(lane) && d.has_role(tl, LaneSide::Incoming))
+                    .filter(|(_, d)| d.extends == Some(lane) && d.has_role(tl, LaneSide::Incoming));
+                own.map(|k| (k, &dets[k]))
+                    .into_iter()
+                    .chain(upstream)
                     .map(|(k, d)| (k, d.length()))
                     .collect()
             })
@@ -203,32 +208,30 @@ impl Junction {
             n_phases: scenario.net.tl_logics[tl].phases.len(),
             incoming,
             outgoing: lanes(LaneSide::Outgoing),
-            upstream,
+            parts,
             program,
         }
     }
 
     /// The reading of incoming lane `i` (its detector's, joined with the
     /// ones continuing it upstream), `None` without any.
-    fn in_step(&self, i: usize, steps: &[LaneAreaStep], dets: &[f64]) -> Option<LaneAreaStep> {
-        let own = self.incoming[i].1;
-        let up = &self.upstream[i];
-        if up.is_empty() {
-            return own.map(|d| steps[d]);
+    fn in_step(&self, i: usize, steps: &[LaneAreaStep]) -> Option<LaneAreaStep> {
+        match self.parts[i].as_slice() {
+            [] => None,
+            [(k, _)] => Some(steps[*k]),
+            parts => {
+                let read: Vec<(&LaneAreaStep, f64)> =
+                    parts.iter().map(|&(k, len)| (&steps[k], len)).collect();
+                Some(LaneAreaStep::joined(&read))
+            }
         }
-        let parts: Vec<(&LaneAreaStep, f64)> = own
-            .map(|d| (&steps[d], dets[d]))
-            .into_iter()
-            .chain(up.iter().map(|&(k, len)| (&steps[k], len)))
-            .collect();
-        Some(LaneAreaStep::joined(&parts))
     }
 
     /// Every lane's reading, incoming lanes then outgoing ones, with the
     /// lane's speed limit.
-    fn lane_steps(&self, steps: &[LaneAreaStep], dets: &[f64]) -> Vec<(Option<LaneAreaStep>, f64)> {
+    fn lane_steps(&self, steps: &[LaneAreaStep]) -> Vec<(Option<LaneAreaStep>, f64)> {
         (0..self.incoming.len())
-            .map(|i| (self.in_step(i, steps, dets), self.incoming[i].2))
+            .map(|i| (self.in_step(i, steps), self.incoming[i].2))
             .chain(
                 self.outgoing
                     .iter()
@@ -237,8 +240,8 @@ impl Junction {
             .collect()
     }
 
-    fn readings(&self, steps: &[LaneAreaStep], dets: &[f64]) -> JunctionReadings {
-        let lanes = self.lane_steps(steps, dets);
+    fn readings(&self, steps: &[LaneAreaStep]) -> JunctionReadings {
+        let lanes = self.lane_steps(steps);
         let (inn, out) = lanes.split_at(self.incoming.len());
         let pick = |lanes: &[(usize, Option<usize>, f64)], read: &[(Option<LaneAreaStep>, f64)]| {
             lanes
@@ -254,9 +257,9 @@ impl Junction {
     }
 
     /// Vehicles halting on the incoming lanes' detectors.
-    fn halting_in(&self, steps: &[LaneAreaStep], dets: &[f64]) -> u32 {
+    fn halting_in(&self, steps: &[LaneAreaStep]) -> u32 {
         (0..self.incoming.len())
-            .filter_map(|i| self.in_step(i, steps, dets).map(|s| s.halting_number))
+            .filter_map(|i| self.in_step(i, steps).map(|s| s.halting_number))
             .sum()
     }
 
@@ -316,8 +319,6 @@ pub struct PhaseEpisode {
     timing: PhaseTiming,
     /// The scenario's end, in s.
     end: f64,
-    /// Every lane-area detector's length in m, to join readings.
-    lengths: Vec<f64>,
 }
 
 /// What one junction shows at a decision: (green, elapsed s, switching).
@@ -367,11 +368,6 @@ impl PhaseEpisode {
             junctions,
             timing,
             end: scenario.config.end,
-            lengths: scenario
-                .lane_area_detectors
-                .iter()
-                .map(|d| d.length())
-                .collect(),
         })
     }
 
@@ -437,7 +433,7 @@ impl PhaseEpisode {
             .zip(shown)
             .map(|(j, &(g, elapsed, _))| {
                 observation(
-                    &j.lane_steps(steps, &self.lengths),
+                    &j.lane_steps(steps),
                     j.program.greens.len(),
                     g,
                     elapsed,
@@ -454,11 +450,8 @@ impl PhaseEpisode {
         steps: &[LaneAreaStep],
         shown: &[Shown],
     ) -> (Vec<JunctionReadings>, Vec<Vec<bool>>, Vec<Vec<f32>>) {
-        let readings: Vec<JunctionReadings> = self
-            .junctions
-            .iter()
-            .map(|j| j.readings(steps, &self.lengths))
-            .collect();
+        let readings: Vec<JunctionReadings> =
+            self.junctions.iter().map(|j| j.readings(steps)).collect();
         let allowed: Vec<Vec<bool>> = self
             .junctions
             .iter()
@@ -600,10 +593,7 @@ impl PhaseEpisode {
         let rewards: Vec<f32> = self
             .junctions
             .iter()
-            .map(|j| {
-                j.halting_in(&b_steps, &self.lengths) as f32
-                    - j.halting_in(&a_steps, &self.lengths) as f32
-            })
+            .map(|j| j.halting_in(&b_steps) as f32 - j.halting_in(&a_steps) as f32)
             .collect();
         c.reward_sum += rewards.iter().map(|r| f64::from(*r)).sum::<f64>();
         c.shown = self.shown(agent, &c.targets)?;
