@@ -94,7 +94,7 @@ pub(super) fn resume(
         eval_seeds: cfg.eval_seeds,
         seed: cfg.seed,
         stale_after_s: cfg.stale_after_s,
-        split_eval: cfg.eval_backend() != cfg.backend,
+        eval_backend: (cfg.eval_backend() != cfg.backend).then(|| cfg.eval_backend().to_string()),
     };
     state.gamma = cfg.ddpg.gamma.gamma(state.episodes_completed);
     algo.set_episodes_completed(state.episodes_completed);

@@ -22,10 +22,10 @@ pub struct Schedule {
     pub seed: u64,
     /// A worker silent for this long loses its in-flight episode to another.
     pub stale_after_s: f64,
-    /// Evaluation episodes run on another backend than explore episodes:
-    /// they go only to workers that [evaluate](WorkerInfo::evaluates),
-    /// explore episodes only to the others.
-    pub split_eval: bool,
+    /// The backend evaluation episodes run on, where it is not the explore
+    /// episodes': they go only to workers on it, explore episodes only to
+    /// the others. `None`: any worker runs either kind.
+    pub eval_backend: Option<String>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -47,9 +47,6 @@ pub struct WorkerInfo {
     pub last_batch_seq: Option<u64>,
     /// The backend it runs.
     pub backend: String,
-    /// It runs the run's evaluation backend, which differs from the
-    /// explore episodes' ([`Schedule::split_eval`]).
-    pub evaluates: bool,
 }
 
 /// An episode handed out, and to whom.
@@ -78,10 +75,9 @@ impl State {
         }
     }
 
-    /// Registers a worker; a worker that rejoins with its previous id keeps
-    /// it. `backend` is the one it runs; `evaluates`, whether that is the
-    /// run's evaluation backend where it differs from the explore one.
-    pub fn join(&mut self, name: String, previous: u64, backend: &str, evaluates: bool) -> u64 {
+    /// Registers a worker that runs `backend`; a worker that rejoins with
+    /// its previous id keeps it.
+    pub fn join(&mut self, name: String, previous: u64, backend: &str) -> u64 {
         let id = if previous > 0 && previous <= self.counters.next_worker_id {
             previous
         } else {
@@ -101,7 +97,6 @@ impl State {
                 policy_version: old.as_ref().map_or(0, |w| w.policy_version),
                 last_batch_seq: None,
                 backend: backend.to_string(),
-                evaluates,
             },
         );
         id
@@ -138,11 +133,11 @@ impl State {
         for w in stale {
             self.release_worker(w);
         }
-        // Which episodes this worker may run: any, or with split
-        // evaluation only evaluations (an evaluating worker) or only
+        // Which episodes this worker may run: any, or with evaluations on
+        // their own backend only evaluations (a worker on it) or only
         // explore episodes (the others).
-        let wants_explore = match self.workers.get(&worker) {
-            Some(w) if schedule.split_eval => Some(!w.evaluates),
+        let wants_explore = match (self.workers.get(&worker), &schedule.eval_backend) {
+            (Some(w), Some(eval)) => Some(w.backend != *eval),
             _ => None,
         };
         let fits = |a: &Assignment| wants_explore.is_none_or(|x| a.explore == x);
@@ -209,24 +204,24 @@ impl State {
 mod tests {
     use super::*;
 
-    fn schedule(split_eval: bool) -> Schedule {
+    fn schedule(eval_backend: Option<&str>) -> Schedule {
         Schedule {
             episodes: 20,
             eval_every: 5,
             eval_seeds: 3,
             seed: 1,
             stale_after_s: 60.0,
-            split_eval,
+            eval_backend: eval_backend.map(str::to_string),
         }
     }
 
     /// Runs the schedule to its end with the given workers, each completing
     /// what it gets at once; returns (worker, assignment) in order.
-    fn run(s: &Schedule, workers: &[(&str, bool)]) -> Vec<(u64, Assignment)> {
+    fn run(s: &Schedule, workers: &[&str]) -> Vec<(u64, Assignment)> {
         let mut st = State::default();
         let ids: Vec<u64> = workers
             .iter()
-            .map(|(backend, eval)| st.join(format!("w-{backend}"), 0, backend, *eval))
+            .map(|backend| st.join(format!("w-{backend}"), 0, backend))
             .collect();
         let mut out = Vec::new();
         let mut done = vec![false; ids.len()];
@@ -251,8 +246,8 @@ mod tests {
 
     #[test]
     fn evaluations_go_to_the_evaluating_worker_when_split() {
-        let s = schedule(true);
-        let got = run(&s, &[("micro", false), ("micro", false), ("sumo", true)]);
+        let s = schedule(Some("sumo"));
+        let got = run(&s, &["micro", "micro", "sumo"]);
         let eval_worker = 3;
         let mut ids: Vec<u64> = got.iter().map(|(_, a)| a.episode_id).collect();
         ids.sort_unstable();
@@ -262,7 +257,7 @@ mod tests {
         }
         assert_eq!(got.iter().filter(|(_, a)| !a.explore).count(), 4);
         // Without the split any worker runs either kind.
-        let plain = run(&schedule(false), &[("micro", false), ("micro", false)]);
+        let plain = run(&schedule(None), &["micro", "micro"]);
         assert_eq!(plain.len(), 20);
         assert!(
             plain.iter().any(|(w, a)| *w == 1 && !a.explore)

@@ -270,11 +270,8 @@ impl Learner for LearnerService {
                 }
             )));
         }
-        let evaluates = backend != s.run.backend;
-        let id = s
-            .lock()
-            .join(req.name.clone(), req.previous_id, &backend, evaluates);
-        tracing::info!(worker = id, name = %req.name, %backend, evaluates, "worker joined");
+        let id = s.lock().join(req.name.clone(), req.previous_id, &backend);
+        tracing::info!(worker = id, name = %req.name, %backend, "worker joined");
         Ok(Response::new(JoinReply {
             worker_id: id,
             config: Some(RunConfig {
