@@ -77,8 +77,10 @@ services:
       learner:
         condition: service_healthy
     # Workers are interchangeable and hold no state: scale with
-    # `docker compose up -d --scale worker=N`.
+    # `docker compose up -d --scale worker=N`. podman-compose reads replicas
+    # only with the mode named (the Compose default, stated).
     deploy:
+      mode: replicated
       replicas: 2
     stop_grace_period: 10s
     restart: unless-stopped
