@@ -56,11 +56,13 @@ ARG SUMO_VERSION=1.28.0
 # greenwave links fontconfig and freetype (the figures' text); the
 # eclipse-sumo wheel bundles most of its libraries but links the others from
 # the system (X11 and GL for the optional GUI code compiled into sumo).
+# tini is PID 1: it passes SIGTERM on to greenwave (a worker, which sets no
+# handler, would ignore it as PID 1 and wait out the stop grace period).
 # A base without python3 (Debian's minbase) gets Debian's python3 and venv.
 RUN apt-get update \
     && apt-get install -y --no-install-recommends \
         ca-certificates libatomic1 libexpat1 libfontconfig1 libfreetype6 \
-        libgl1 libstdc++6 libx11-6 libxext6 libxrender1 zlib1g \
+        libgl1 libstdc++6 libx11-6 libxext6 libxrender1 tini zlib1g \
     && if ! command -v python3 > /dev/null; then \
         apt-get install -y --no-install-recommends python3 python3-venv; fi \
     && apt-get clean \
@@ -107,5 +109,5 @@ USER greenwave:greenwave
 WORKDIR /var/lib/greenwave
 # 50051: gRPC (learner service, grpc.health.v1, reflection); 9090: Prometheus.
 EXPOSE 50051 9090
-ENTRYPOINT ["greenwave"]
+ENTRYPOINT ["/usr/bin/tini", "--", "greenwave"]
 CMD ["--help"]
