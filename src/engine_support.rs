@@ -147,6 +147,7 @@ mod tests {
             detectors: Vec::new(),
             lane_area_detectors: Vec::new(),
             controlled_tls: Vec::new(),
+            unmodelled: Vec::new(),
         }
     }
 
@@ -165,6 +166,7 @@ mod tests {
             program_id: "0".into(),
             kind: "actuated".into(),
             offset: 0.0,
+            unmodelled: None,
             phases: vec![
                 Phase {
                     duration: 30.0,

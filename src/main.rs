@@ -8,6 +8,7 @@ mod engine_support;
 mod experiment;
 mod explain;
 mod export;
+mod published;
 mod report;
 mod scenario_cmd;
 mod serve;

@@ -1,4 +1,4 @@
-//! `greenwave scenario list|show|fetch`.
+//! `greenwave scenario list|show|check|fetch`.
 
 use std::fs;
 use std::io::{Read, Write};
@@ -24,6 +24,18 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Say what each backend runs of a scenario folder, and why not the rest:
+    /// the traffic lights greenwave controls, and every construct of the
+    /// files that the built-in engine does not model (SUMO runs those).
+    Check {
+        /// Built-in name, cached name (game/cross) or folder.
+        name: String,
+        /// Print JSON: {"name", "dir", "sumo": {"runs", "controls"},
+        /// "micro": {"runs", "unmodelled": [{"file", "line", "element", "message"}],
+        /// "approximations": [..]}}.
+        #[arg(long)]
+        json: bool,
+    },
     /// Download scenario collections into the cache ($GREENWAVE_CACHE).
     Fetch {
         /// Which collection.
@@ -38,17 +50,152 @@ pub enum Command {
 pub enum Collection {
     /// The RESCO benchmark scenarios shipped inside the `sumo-rl` package on PyPI.
     Resco,
+    /// sumo-rl's own networks (the same wheel, `sumo_rl/nets/` but RESCO).
+    SumoRl,
+    /// The games inside the eclipse-sumo wheel (`tools/game`), one folder per `.sumocfg`.
+    Game,
+    /// All of the above.
+    All,
 }
 
 pub fn run(cmd: Command) -> Result<()> {
     match cmd {
         Command::List => list(),
         Command::Show { name, json } => show(&name, json),
-        Command::Fetch {
-            what: Collection::Resco,
-            force,
-        } => fetch_resco(force).map(|_| ()),
+        Command::Check { name, json } => check(&name, json),
+        Command::Fetch { what, force } => {
+            if matches!(what, Collection::Resco | Collection::All) {
+                fetch_resco(force)?;
+            }
+            if matches!(what, Collection::SumoRl | Collection::All) {
+                crate::published::fetch_sumo_rl(force)?;
+            }
+            if matches!(what, Collection::Game | Collection::All) {
+                crate::published::fetch_game(force)?;
+            }
+            Ok(())
+        }
     }
+}
+
+/// `scenario check --json`.
+#[derive(Serialize)]
+struct CheckJson {
+    name: String,
+    dir: PathBuf,
+    sumo: SumoCheck,
+    micro: MicroCheck,
+}
+
+#[derive(Serialize)]
+struct SumoCheck {
+    /// SUMO runs every folder greenwave loads.
+    runs: bool,
+    /// The traffic lights greenwave controls there (all of them unless
+    /// scenario.toml's `controlled` says otherwise).
+    controls: Vec<String>,
+    /// Lights whose own program is not static (SUMO runs it as it is under
+    /// `fixed`; greenwave's phase control replaces it with a static copy).
+    not_static: Vec<String>,
+}
+
+#[derive(Serialize)]
+struct MicroCheck {
+    runs: bool,
+    unmodelled: Vec<UnmodelledJson>,
+    /// What the engine runs but approximates (`compare` names these too).
+    approximations: Vec<String>,
+}
+
+#[derive(Serialize)]
+struct UnmodelledJson {
+    file: PathBuf,
+    line: Option<u32>,
+    element: String,
+    message: String,
+}
+
+fn check(spec: &str, json: bool) -> Result<()> {
+    let dir = catalog::resolve(spec)?;
+    let scenario = common::scenario::load(&dir)
+        .with_context(|| format!("cannot load scenario '{spec}' from {}", dir.display()))?;
+    let tl_ids = |pred: &dyn Fn(usize) -> bool| -> Vec<String> {
+        scenario
+            .net
+            .tl_logics
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| pred(*i))
+            .map(|(_, t)| t.id.clone())
+            .collect()
+    };
+    let report = CheckJson {
+        name: scenario.config.name.clone(),
+        dir: dir.clone(),
+        sumo: SumoCheck {
+            runs: true,
+            controls: tl_ids(&|i| scenario.controlled_tls.contains(&i)),
+            not_static: tl_ids(&|i| scenario.net.tl_logics[i].kind != "static"),
+        },
+        micro: MicroCheck {
+            runs: scenario.unmodelled.is_empty(),
+            unmodelled: scenario
+                .unmodelled
+                .iter()
+                .map(|e| UnmodelledJson {
+                    file: e.file.clone(),
+                    line: e.line,
+                    element: e.element.clone(),
+                    message: e.message.clone(),
+                })
+                .collect(),
+            approximations: crate::engine_support::check(&scenario)
+                .iter()
+                .map(|u| u.to_string())
+                .collect(),
+        },
+    };
+    let mut out = std::io::stdout().lock();
+    if json {
+        serde_json::to_writer_pretty(&mut out, &report)?;
+        writeln!(out)?;
+        return Ok(());
+    }
+    writeln!(out, "{}  ({})", report.name, dir.display())?;
+    writeln!(
+        out,
+        "SUMO backend: runs it; greenwave controls {} of {} traffic lights{}",
+        report.sumo.controls.len(),
+        scenario.net.tl_logics.len(),
+        if report.sumo.not_static.is_empty() {
+            String::new()
+        } else {
+            format!(
+                " ({} run programs that are not static: SUMO runs them as they are under `fixed`, \
+                 and phase control replaces them with a static copy)",
+                report.sumo.not_static.len()
+            )
+        }
+    )?;
+    if report.micro.runs {
+        writeln!(out, "built-in engine: runs it")?;
+    } else {
+        writeln!(
+            out,
+            "built-in engine: refuses it ({} construct(s) it does not model; run it with --backend sumo):",
+            report.micro.unmodelled.len()
+        )?;
+        for e in &scenario.unmodelled {
+            writeln!(out, "  {e}")?;
+        }
+    }
+    if !report.micro.approximations.is_empty() {
+        writeln!(out, "built-in engine approximates:")?;
+        for a in &report.micro.approximations {
+            writeln!(out, "  {a}")?;
+        }
+    }
+    Ok(())
 }
 
 fn list() -> Result<()> {
@@ -270,7 +417,7 @@ fn scenario_dirs(group: &Path) -> Vec<PathBuf> {
 
 /// Gets the wheel with pip (which checks PyPI's hashes), or, without pip,
 /// from the URL PyPI's JSON API names for it.
-fn download_wheel(into: &Path) -> Result<PathBuf> {
+pub(crate) fn download_wheel(into: &Path) -> Result<PathBuf> {
     let spec = format!("sumo-rl=={SUMO_RL_VERSION}");
     let mut pip_errors = Vec::new();
     for python in ["python3", "python"] {

@@ -65,6 +65,7 @@ mod tests {
             detectors: Vec::new(),
             lane_area_detectors: Vec::new(),
             controlled_tls: Vec::new(),
+            unmodelled: Vec::new(),
         };
         assert!(SumoOptions::for_scenario(&scenario).extra_args.is_empty());
         let d = describe(&scenario);

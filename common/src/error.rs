@@ -16,6 +16,11 @@ pub struct ScenarioError {
     pub element: String,
     /// What was wrong and what was expected instead.
     pub message: String,
+    /// The input is valid SUMO that SUMO runs, but the built-in engine does
+    /// not model it (persons, stops, rail, actuated programs, ...): the
+    /// scenario still loads for the SUMO backend, and the built-in engine
+    /// refuses it with this error ([`crate::model::Scenario::unmodelled`]).
+    pub unmodelled: bool,
 }
 
 impl ScenarioError {
@@ -30,7 +35,14 @@ impl ScenarioError {
             line,
             element: element.into(),
             message: message.into(),
+            unmodelled: false,
         }
+    }
+
+    /// Marks the error as a construct SUMO runs and the built-in engine does not model.
+    pub fn unmodelled(mut self) -> Self {
+        self.unmodelled = true;
+        self
     }
 
     /// An error about a whole file (unreadable, missing, not XML).

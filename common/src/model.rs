@@ -21,6 +21,9 @@ pub struct Net {
     pub edge_index: HashMap<String, usize>,
     pub lane_index: HashMap<String, usize>,
     pub junction_index: HashMap<String, usize>,
+    /// What the network holds that SUMO runs and the built-in engine does
+    /// not model (rail crossings, ...). See [`Scenario::unmodelled`].
+    pub unmodelled: Vec<crate::error::ScenarioError>,
 }
 
 impl Net {
@@ -144,10 +147,15 @@ pub struct Connection {
 pub struct TlLogic {
     pub id: String,
     pub program_id: String,
-    /// `static`, `actuated`, ...; greenwave runs every program as static.
+    /// `static`, `actuated`, `delay_based`, ...
     pub kind: String,
     pub offset: f64,
     pub phases: Vec<Phase>,
+    /// Why the built-in engine cannot run this program as SUMO does (a type
+    /// other than `static`, phases with `next`, conditions); SUMO runs it,
+    /// and the SUMO backend's phase control replaces it when it controls
+    /// the light.
+    pub unmodelled: Option<crate::error::ScenarioError>,
 }
 
 #[derive(Debug, Clone)]
@@ -210,6 +218,9 @@ pub enum FlowRate {
     Period(f64),
     /// Probability of one insertion per second.
     Probability(f64),
+    /// SUMO's `period="exp(rate)"`: exponentially distributed headways with
+    /// `rate` vehicles per second (a Poisson process).
+    Exponential(f64),
     /// Total number, spread evenly.
     Number(u64),
 }
@@ -240,11 +251,20 @@ pub enum DepartSpeed {
 #[derive(Debug, Clone)]
 pub struct DemandItem {
     pub id: String,
-    /// Index into `Demand::vtypes`.
+    /// Index into `Demand::vtypes` (with a `vtype_mix`, its first member).
     pub vtype: usize,
+    /// A `<vTypeDistribution>` with several members: (index into
+    /// `Demand::vtypes`, probability), the probabilities summing to 1; each
+    /// vehicle draws its type ([`DemandItem::vtype_of`]). Empty: every
+    /// vehicle is of `vtype`.
+    pub vtype_mix: Vec<(usize, f64)>,
     /// The route as edge indices (trips: the fastest route on an empty
-    /// network, see [`crate::router`]).
+    /// network, see [`crate::router`]; with a `route_mix`, its first member).
     pub route: Vec<usize>,
+    /// A `<routeDistribution>` with several routes: (route, probability),
+    /// the probabilities summing to 1; each vehicle draws its route
+    /// ([`DemandItem::route_of`]). Empty: every vehicle takes `route`.
+    pub route_mix: Vec<(Vec<usize>, f64)>,
     /// A trip's stops as edge indices: origin, vias..., destination; empty
     /// for an item with an explicit route. SUMO routes trips again when
     /// they depart, on the travel times of the moment; so does the
@@ -274,6 +294,64 @@ pub enum DemandKind {
 pub struct Demand {
     pub vtypes: Vec<VType>,
     pub items: Vec<DemandItem>,
+    /// What the route files (and the demand in additional files) hold that
+    /// SUMO runs and the built-in engine does not model; the items it
+    /// concerns are left out of `items`. See [`Scenario::unmodelled`].
+    pub unmodelled: Vec<crate::error::ScenarioError>,
+}
+
+impl DemandItem {
+    /// The vehicle type of vehicle `vehicle` (its SUMO id) in a run with
+    /// `seed`: `vtype`, or a draw from `vtype_mix` that depends on the seed
+    /// and the id only, so that it does not change with the order in which
+    /// vehicles are inserted.
+    pub fn vtype_of(&self, vehicle: &str, seed: u64) -> usize {
+        if self.vtype_mix.is_empty() {
+            return self.vtype;
+        }
+        let k = pick(self.vtype_mix.iter().map(|m| m.1), draw(vehicle, seed, 1));
+        self.vtype_mix[k].0
+    }
+
+    /// The route of vehicle `vehicle` in a run with `seed`: `route`, or a
+    /// draw from `route_mix` (on the seed and the id only, like
+    /// [`DemandItem::vtype_of`], from a draw of its own).
+    pub fn route_of(&self, vehicle: &str, seed: u64) -> &[usize] {
+        if self.route_mix.is_empty() {
+            return &self.route;
+        }
+        let k = pick(self.route_mix.iter().map(|m| m.1), draw(vehicle, seed, 2));
+        &self.route_mix[k].0
+    }
+}
+
+/// A uniform number in [0, 1) from a vehicle id, a seed and which draw it
+/// is: FNV-1a over the id, mixed with both by splitmix64's finaliser.
+fn draw(vehicle: &str, seed: u64, which: u64) -> f64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in vehicle.bytes() {
+        h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+    }
+    let mut z =
+        h ^ seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ which.wrapping_mul(0xD6E8_FEB8_6659_FD93);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// The member that `u` in [0, 1) falls on, members weighted by `probs` (summing to 1).
+fn pick(probs: impl Iterator<Item = f64>, u: f64) -> usize {
+    let mut acc = 0.0;
+    let mut last = 0;
+    for (k, p) in probs.enumerate() {
+        acc += p;
+        last = k;
+        if u < acc {
+            return k;
+        }
+    }
+    last
 }
 
 /// One vehicle to insert, after flows are expanded for a seed.
@@ -417,6 +495,13 @@ pub struct ScenarioConfig {
     pub decision_interval: Option<f64>,
     pub min_green: Option<f64>,
     pub max_green: Option<f64>,
+    /// The `.sumocfg`'s other options that change how SUMO simulates
+    /// (`xml-validation`, `ignore-route-errors`, `default.*`, `tls.*`, ...),
+    /// as (name, value), passed on to every SUMO run of the scenario; file
+    /// values are resolved against the `.sumocfg`'s folder. Not part of
+    /// `scenario.toml`.
+    #[serde(skip)]
+    pub sumo_options: Vec<(String, String)>,
 }
 
 /// SUMO's own `--time-to-teleport` when nothing sets it: a vehicle that has
@@ -462,6 +547,7 @@ impl Default for ScenarioConfig {
             decision_interval: None,
             min_green: None,
             max_green: None,
+            sumo_options: Vec::new(),
         }
     }
 }
@@ -482,4 +568,10 @@ pub struct Scenario {
     /// Indices into `Net::tl_logics` that greenwave controls, in a stable order
     /// (the order of the action vector's junction groups).
     pub controlled_tls: Vec<usize>,
+    /// Constructs of the scenario's files that SUMO runs and the built-in
+    /// engine does not model (persons, vehicles with stops, rail, actuated
+    /// programs, ...), each naming its file, line and element. The SUMO
+    /// backend runs the scenario as it is; the built-in engine refuses it
+    /// while this is not empty, rather than simulate something different.
+    pub unmodelled: Vec<crate::error::ScenarioError>,
 }

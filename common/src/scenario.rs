@@ -21,8 +21,8 @@ use crate::model::{
     ScenarioConfig,
 };
 use crate::sumo::additional::read_additional;
-use crate::sumo::net::read_net;
-use crate::sumo::routes::read_route_files;
+use crate::sumo::net::{read_net, read_programs};
+use crate::sumo::routes::read_demand;
 use crate::sumo::sumocfg::{read_sumocfg, SumoConfig};
 
 /// The name of greenwave's own settings file inside a scenario folder.
@@ -49,14 +49,22 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
         None
     };
     let sumocfgs: Vec<&String> = entries.iter().filter(|n| n.ends_with(".sumocfg")).collect();
+    // Several: the one named after the folder, as published collections
+    // name their main run (`simple/simple.sumocfg` beside `simple-traci.sumocfg`).
+    let own_name = dir
+        .file_name()
+        .map(|n| format!("{}.sumocfg", n.to_string_lossy()));
     let sumocfg = match sumocfgs.as_slice() {
         [] => None,
         [one] => Some(read_sumocfg(&dir.join(one))?),
+        many if own_name.as_ref().is_some_and(|o| many.contains(&o)) => {
+            Some(read_sumocfg(&dir.join(own_name.as_ref().expect("checked")))?)
+        }
         many => {
             return Err(ScenarioError::file(
                 dir,
                 format!(
-                    "has {} .sumocfg files ({}); keep one, so that it is clear which run the scenario is",
+                    "has {} .sumocfg files ({}); keep one, or name the main one after the folder, so that it is clear which run the scenario is",
                     many.len(),
                     many.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
                 ),
@@ -114,6 +122,7 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
     } else {
         cfg_ref.and_then(|c| c.time_to_teleport)
     };
+    config.sumo_options = cfg_ref.map(|c| c.options.clone()).unwrap_or_default();
     config.decision_interval = from_toml.decision_interval;
     config.min_green = from_toml.min_green;
     config.max_green = from_toml.max_green;
@@ -195,7 +204,7 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
         } else if let Some(n) = cfg_ref.and_then(|c| c.net_file.clone()) {
             relative_to(dir, cfg_ref.expect("sumocfg"), &n)
         } else {
-            match by_ext(&[".net.xml"], &[]).as_slice() {
+            match by_ext(&[".net.xml", ".net.xml.gz"], &[]).as_slice() {
                 [one] => one.clone(),
                 [] => return Err(ScenarioError::file(
                     dir,
@@ -221,14 +230,11 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
             .map(|r| relative_to(dir, c, r))
             .collect()
     } else {
-        by_ext(&[".rou.xml", ".trips.xml"], &[".rou.alt.xml"])
+        by_ext(
+            &[".rou.xml", ".trips.xml", ".rou.xml.gz", ".trips.xml.gz"],
+            &[".rou.alt.xml", ".rou.alt.xml.gz"],
+        )
     };
-    if config.route_files.is_empty() {
-        return Err(ScenarioError::file(
-            dir,
-            "has no route files (*.rou.xml, *.trips.xml) and none are named in scenario.toml or the .sumocfg",
-        ));
-    }
     config.additional_files = if !from_toml.additional_files.is_empty() {
         from_toml.additional_files.clone()
     } else if let Some(c) = cfg_ref.filter(|c| !c.additional_files.is_empty()) {
@@ -237,13 +243,31 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
             .map(|r| relative_to(dir, c, r))
             .collect()
     } else {
-        by_ext(&[".add.xml", ".det.xml"], &[])
+        by_ext(&[".add.xml", ".det.xml", ".add.xml.gz"], &[])
     };
 
-    let net = read_net(&dir.join(&config.net_file))?;
+    let mut net = read_net(&dir.join(&config.net_file))?;
+    let add_paths: Vec<PathBuf> = config
+        .additional_files
+        .iter()
+        .map(|r| dir.join(r))
+        .collect();
+    // Programs in additional files replace the network's, in load order.
+    for path in &add_paths {
+        read_programs(path, &mut net)?;
+    }
     let mut demand = Demand::default();
     let route_paths: Vec<PathBuf> = config.route_files.iter().map(|r| dir.join(r)).collect();
-    read_route_files(&route_paths, &net, &mut demand)?;
+    read_demand(&add_paths, &route_paths, &net, &mut demand)?;
+    if config.route_files.is_empty() && demand.items.is_empty() && demand.unmodelled.is_empty() {
+        return Err(ScenarioError::file(
+            dir,
+            "has no route files (*.rou.xml, *.trips.xml), none are named in scenario.toml or the .sumocfg, and its additional files hold no vehicles",
+        ));
+    }
+    let mut unmodelled = std::mem::take(&mut net.unmodelled);
+    unmodelled.extend(net.tl_logics.iter().filter_map(|t| t.unmodelled.clone()));
+    unmodelled.append(&mut demand.unmodelled);
 
     let controlled_tls = resolve_controlled(&net, &config, toml.as_ref(), &toml_path)?;
 
@@ -259,7 +283,8 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
     };
     for add in &config.additional_files {
         let path = dir.join(add);
-        let found = read_additional(&path, &net)?;
+        let mut found = read_additional(&path, &net)?;
+        unmodelled.append(&mut found.unmodelled);
         for d in found.loops {
             if detectors.iter().any(|o| o.id == d.id) {
                 return Err(duplicate(&path, "inductionLoop", &d.id));
@@ -292,6 +317,7 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
         detectors,
         lane_area_detectors,
         controlled_tls,
+        unmodelled,
     })
 }
 
@@ -497,7 +523,8 @@ fn detector(net: &Net, prefix: &str, lane: usize, pos: f64) -> Detector {
 /// Flows are spaced as SUMO spaces them: `vehsPerHour`/`period` vehicles at
 /// `begin + k·period`, `number` vehicles at `begin + k·(end − begin)/number`;
 /// `probability` flows draw once per second from a generator seeded by
-/// `seed` and the flow's position, so one flow's draws do not depend on others.
+/// `seed` and the flow's position, so one flow's draws do not depend on others;
+/// `period="exp(rate)"` flows draw exponential headways from such a generator.
 /// Flow vehicles are named `flowid.k`, as SUMO names them.
 pub fn expand_departures(scenario: &Scenario, seed: u64) -> Vec<Departure> {
     let (begin, end) = (scenario.config.begin, scenario.config.end);
@@ -534,6 +561,21 @@ pub fn expand_departures(scenario: &Scenario, seed: u64) -> Vec<Departure> {
                     FlowRate::Number(n) => {
                         if n > 0 {
                             evenly((fe - fb) / n as f64, n, &mut push);
+                        }
+                    }
+                    FlowRate::Exponential(rate) => {
+                        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+                        rng.set_stream(i as u64);
+                        let mut k = 0u64;
+                        let mut t = fb;
+                        loop {
+                            // Inverse transform: −ln(1 − U)/rate, U in [0, 1).
+                            t += -(1.0 - rng.gen::<f64>()).ln() / rate;
+                            if t >= fe {
+                                break;
+                            }
+                            push(format!("{}.{k}", item.id), t, i);
+                            k += 1;
                         }
                     }
                     FlowRate::Probability(p) => {

@@ -729,18 +729,17 @@ fn link_index_beyond_the_traffic_light() {
 }
 
 #[test]
-fn second_program_for_a_traffic_light() {
-    let (_t, p, line) = broken_net(
+fn a_later_program_for_a_traffic_light_replaces_the_earlier() {
+    // SUMO runs the program loaded last; so does greenwave.
+    let (_t, p, _line) = broken_net(
         r#"    <junction id="A""#,
         "    <tlLogic id=\"J1\" type=\"static\" programID=\"night\" offset=\"0\"><phase duration=\"60\" state=\"GG\"/></tlLogic>\n    <junction id=\"A\"",
     );
-    assert_error(
-        read_net(&p).unwrap_err(),
-        &p,
-        r#"<tlLogic id="J1">"#,
-        Some(line),
-        "second program",
-    );
+    let net = read_net(&p).unwrap();
+    let tl = &net.tl_logics[net.tl_logic("J1").unwrap()];
+    assert_eq!(tl.program_id, "night");
+    assert_eq!(tl.phases.len(), 1);
+    assert_eq!(net.tl_logics.iter().filter(|t| t.id == "J1").count(), 1);
 }
 
 #[test]
@@ -817,17 +816,29 @@ fn flow_with_two_rates() {
 }
 
 #[test]
-fn multi_route_distribution_is_unsupported() {
-    let (t, p, line) = broken_routes(
-        "<routes>\n  <routeDistribution id=\"rd\"><!--BAD-->\n    <route id=\"a\" edges=\"W E\" probability=\"0.5\"/>\n    <route id=\"b\" edges=\"S E\" probability=\"0.5\"/>\n  </routeDistribution>\n</routes>\n",
+fn multi_route_distribution_draws_a_route_per_vehicle() {
+    let tmp = small_scenario();
+    write(
+        tmp.path(),
+        "t.rou.xml",
+        "<routes>\n  <routeDistribution id=\"rd\">\n    <route id=\"a\" edges=\"W E\" probability=\"3\"/>\n    <route id=\"b\" edges=\"S E\" probability=\"1\"/>\n  </routeDistribution>\n  <flow id=\"f\" route=\"rd\" begin=\"0\" end=\"3600\" period=\"1\"/>\n</routes>\n",
     );
-    assert_error(
-        read_broken_routes(t.path(), &p),
-        &p,
-        r#"<routeDistribution id="rd">"#,
-        Some(line),
-        "not supported",
-    );
+    let s = load(tmp.path()).unwrap();
+    assert!(s.unmodelled.is_empty(), "{:?}", s.unmodelled);
+    let item = &s.demand.items[0];
+    assert_eq!(item.route_mix.len(), 2);
+    assert!((item.route_mix[0].1 - 0.75).abs() < 1e-12);
+    let deps = expand_departures(&s, 5);
+    let west = s.net.edge("W").unwrap();
+    let via_west = deps
+        .iter()
+        .filter(|d| item.route_of(&d.id, 5)[0] == west)
+        .count() as f64;
+    let share = via_west / deps.len() as f64;
+    // 3,600 draws of p = 0.75: σ ≈ 0.007.
+    assert!((share - 0.75).abs() < 0.03, "share {share}");
+    // The draw depends on the seed and the vehicle, not on anything else.
+    assert_eq!(item.route_of("f.7", 5), item.route_of("f.7", 5));
 }
 
 #[test]
@@ -857,7 +868,7 @@ fn detector_beyond_its_lane() {
 }
 
 #[test]
-fn other_additional_elements_are_unsupported() {
+fn other_additional_elements_are_named_as_unmodelled() {
     let tmp = small_scenario();
     let p = write(
         tmp.path(),
@@ -865,13 +876,14 @@ fn other_additional_elements_are_unsupported() {
         "<additional>\n  <poly id=\"p\" shape=\"0,0 1,1\"/>\n  <rerouter id=\"rr\" edges=\"W\"/>\n</additional>\n",
     );
     let net = read_net(&tmp.path().join("t.net.xml")).unwrap();
-    assert_error(
-        read_detectors(&p, &net).unwrap_err(),
-        &p,
-        r#"<rerouter id="rr">"#,
-        Some(3),
-        "not supported",
-    );
+    let found = read_additional(&p, &net).unwrap();
+    assert_eq!(found.unmodelled.len(), 1, "{:?}", found.unmodelled);
+    let e = found.unmodelled[0].clone();
+    assert!(e.unmodelled);
+    assert_error(e, &p, r#"<rerouter id="rr">"#, Some(3), "not modelled");
+    // The folder loads (SUMO runs it) and names the rerouter.
+    let s = load(tmp.path()).unwrap();
+    assert_eq!(s.unmodelled.len(), 1);
 }
 
 #[test]
@@ -1261,4 +1273,213 @@ fn phase_timing_comes_from_scenario_toml_and_is_checked() {
         Some(1),
         "at least one simulation step",
     );
+}
+
+// Constructs of published SUMO scenarios (the eclipse-sumo wheel's games,
+// sumo-rl's networks): each hand-built on the small network above.
+
+fn gzip(text: &str) -> Vec<u8> {
+    use std::io::Write;
+    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
+    enc.write_all(text.as_bytes()).unwrap();
+    enc.finish().unwrap()
+}
+
+#[test]
+fn gzip_compressed_files_read_as_the_plain_ones() {
+    let tmp = tempfile::tempdir().unwrap();
+    std::fs::write(tmp.path().join("t.net.xml.gz"), gzip(NET)).unwrap();
+    std::fs::write(tmp.path().join("t.rou.xml.gz"), gzip(ROUTES)).unwrap();
+    let zipped = load(tmp.path()).unwrap();
+    let plain = load(small_scenario().path()).unwrap();
+    assert_eq!(zipped.config.net_file, "t.net.xml.gz");
+    assert_eq!(zipped.net.edges.len(), plain.net.edges.len());
+    assert_eq!(zipped.net.connections.len(), plain.net.connections.len());
+    assert_eq!(zipped.demand.items.len(), plain.demand.items.len());
+    assert_eq!(expand_departures(&zipped, 3), expand_departures(&plain, 3));
+}
+
+#[test]
+fn programs_and_demand_in_additional_files_with_any_root() {
+    let tmp = tempfile::tempdir().unwrap();
+    write(tmp.path(), "t.net.xml", NET);
+    // A `<tlLogics>` root (netconvert's --tllogic-output) replaces the
+    // network's program; an `<add>` root holds demand, some of it inside a
+    // `<routes>` container, as sumo-rl's 4x4loop writes it.
+    write(
+        tmp.path(),
+        "p.tll.xml",
+        "<tlLogics>\n  <tlLogic id=\"J1\" type=\"static\" programID=\"new\" offset=\"0\">\n    <phase duration=\"40\" state=\"GY\"/>\n    <phase duration=\"10\" state=\"rG\"/>\n  </tlLogic>\n</tlLogics>\n",
+    );
+    write(
+        tmp.path(),
+        "d.add.xml",
+        "<add>\n  <routes>\n    <route id=\"r\" edges=\"W E\"/>\n  </routes>\n  <flow id=\"f\" route=\"r\" begin=\"0\" end=\"100\" period=\"10\"/>\n</add>\n",
+    );
+    write(
+        tmp.path(),
+        "t.sumocfg",
+        "<configuration><input><net-file value=\"t.net.xml\"/><additional-files value=\"p.tll.xml,d.add.xml\"/></input>\n<time><end value=\"200\"/></time><processing><ignore-route-errors value=\"true\"/></processing>\n<gui_only><osg-view value=\"true\"/></gui_only></configuration>\n",
+    );
+    let s = load(tmp.path()).unwrap();
+    assert!(s.config.route_files.is_empty());
+    assert!(s.unmodelled.is_empty(), "{:?}", s.unmodelled);
+    let tl = &s.net.tl_logics[0];
+    assert_eq!(tl.program_id, "new");
+    assert_eq!(
+        tl.phases[0].state, "GY",
+        "`Y` is one of SUMO's signal letters"
+    );
+    assert_eq!(s.demand.items.len(), 1);
+    assert_eq!(expand_departures(&s, 1).len(), 10);
+    // The .sumocfg's simulation options go on to SUMO; the GUI's do not.
+    assert_eq!(
+        s.config.sumo_options,
+        vec![("ignore-route-errors".to_string(), "true".to_string())]
+    );
+}
+
+#[test]
+fn a_program_for_a_light_the_network_lacks_is_refused() {
+    let tmp = small_scenario();
+    let p = write(
+        tmp.path(),
+        "p.add.xml",
+        "<additional>\n  <tlLogic id=\"NOPE\" programID=\"1\" offset=\"0\"><phase duration=\"5\" state=\"G\"/></tlLogic>\n</additional>\n",
+    );
+    assert_error(
+        load(tmp.path()).unwrap_err(),
+        &p,
+        r#"<tlLogic id="NOPE">"#,
+        Some(2),
+        "does not define",
+    );
+}
+
+#[test]
+fn vtype_distribution_draws_a_type_per_vehicle() {
+    let tmp = small_scenario();
+    write(
+        tmp.path(),
+        "t.rou.xml",
+        "<routes>\n  <vTypeDistribution id=\"DEFAULT_VEHTYPE\">\n    <vType id=\"car\" probability=\"3\"/>\n    <vType id=\"lorry\" vClass=\"truck\" probability=\"1\"/>\n  </vTypeDistribution>\n  <flow id=\"f\" begin=\"0\" end=\"4000\" period=\"1\"><route edges=\"W E\"/></flow>\n</routes>\n",
+    );
+    let s = load(tmp.path()).unwrap();
+    let item = &s.demand.items[0];
+    let car = s.demand.vtypes.iter().position(|v| v.id == "car").unwrap();
+    let lorry = s
+        .demand
+        .vtypes
+        .iter()
+        .position(|v| v.id == "lorry")
+        .unwrap();
+    assert_eq!(item.vtype_mix, vec![(car, 0.75), (lorry, 0.25)]);
+    let deps = expand_departures(&s, 9);
+    let lorries = deps
+        .iter()
+        .filter(|d| item.vtype_of(&d.id, 9) == lorry)
+        .count() as f64;
+    // 4,000 draws of p = 0.25: σ ≈ 0.007.
+    assert!((lorries / deps.len() as f64 - 0.25).abs() < 0.03);
+    assert!(s.demand.vtypes[lorry].length > 7.0, "truck defaults");
+}
+
+#[test]
+fn exponential_periods_are_a_poisson_process() {
+    let tmp = small_scenario();
+    write(
+        tmp.path(),
+        "t.rou.xml",
+        "<routes>\n  <route id=\"r\" edges=\"W E\"/>\n  <flow id=\"f\" route=\"r\" begin=\"0\" end=\"3600\" period=\"exp(0.1)\"/>\n</routes>\n",
+    );
+    let s = load(tmp.path()).unwrap();
+    assert_eq!(
+        s.demand.items[0].kind,
+        DemandKind::Flow {
+            begin: 0.0,
+            end: 3600.0,
+            rate: FlowRate::Exponential(0.1)
+        }
+    );
+    let counts: Vec<usize> = (0..5)
+        .map(|seed| expand_departures(&s, seed).len())
+        .collect();
+    for &n in &counts {
+        // Poisson, mean 360, σ 19: within 4σ.
+        assert!((n as f64 - 360.0).abs() < 76.0, "{counts:?}");
+    }
+    assert!(
+        counts.windows(2).any(|w| w[0] != w[1]),
+        "the seed changes the draws: {counts:?}"
+    );
+    let deps = expand_departures(&s, 0);
+    assert!(deps.windows(2).all(|w| w[0].depart <= w[1].depart));
+}
+
+#[test]
+fn internal_lanes_numbered_zero_by_older_netconvert_read_in_file_order() {
+    let text = NET.replacen(
+        r#"<edge id=":J1_1" function="internal">
+        <lane id=":J1_1_0" index="0" speed="8.00" length="7.00" shape="100,-5 105,0"/>"#,
+        r#"<edge id=":J1_1" function="internal">
+        <lane id=":J1_1_0" index="0" speed="8.00" length="7.00" shape="100,-5 105,0"/>
+        <lane id=":J1_1_1" index="0" speed="8.00" length="7.00" shape="101,-5 106,0"/>"#,
+        1,
+    );
+    assert_ne!(text, NET);
+    let tmp = tempfile::tempdir().unwrap();
+    let p = write(tmp.path(), "t.net.xml", &text);
+    let net = read_net(&p).unwrap();
+    let e = &net.edges[net.edge(":J1_1").unwrap()];
+    let ids: Vec<&str> = e.lanes.iter().map(|&l| net.lanes[l].id.as_str()).collect();
+    assert_eq!(ids, [":J1_1_0", ":J1_1_1"]);
+    assert_eq!(net.lanes[e.lanes[1]].index, 1);
+    // A normal edge with a gap in its numbering stays an error.
+    let (_t, p, _) = broken_net(r#"<lane id="W_1" index="1""#, r#"<lane id="W_1" index="2""#);
+    assert!(read_net(&p).unwrap_err().message.contains("gap"));
+}
+
+#[test]
+fn what_the_engine_does_not_model_loads_and_is_named() {
+    let tmp = small_scenario();
+    let routes = write(
+        tmp.path(),
+        "t.rou.xml",
+        "<routes>\n  <route id=\"r\" edges=\"W E\"/>\n  <vType id=\"train\" vClass=\"rail\"/>\n  <vehicle id=\"ok\" route=\"r\" depart=\"0\"/>\n  <vehicle id=\"stops\" route=\"r\" depart=\"1\"><stop lane=\"E_0\" duration=\"20\"/></vehicle>\n  <vehicle id=\"rail\" type=\"train\" route=\"r\" depart=\"2\"/>\n  <person id=\"p\" depart=\"0\"><walk edges=\"W E\"/></person>\n</routes>\n",
+    );
+    let add = write(
+        tmp.path(),
+        "s.add.xml",
+        "<additional>\n  <busStop id=\"bs\" lane=\"E_0\" startPos=\"10\" endPos=\"30\"/>\n  <tlLogic id=\"J1\" type=\"actuated\" programID=\"a\" offset=\"0\"><phase duration=\"30\" minDur=\"5\" maxDur=\"50\" state=\"Gr\"/><phase duration=\"30\" state=\"rG\"/></tlLogic>\n</additional>\n",
+    );
+    let s = load(tmp.path()).unwrap();
+    let at: Vec<(PathBuf, Option<u32>)> = s
+        .unmodelled
+        .iter()
+        .map(|e| (e.file.clone(), e.line))
+        .collect();
+    for want in [
+        (add.clone(), Some(3)),    // the actuated program
+        (routes.clone(), Some(3)), // the rail type
+        (routes.clone(), Some(5)), // the vehicle with a stop
+        (routes.clone(), Some(7)), // the person
+        (add.clone(), Some(2)),    // the bus stop
+    ] {
+        assert!(at.contains(&want), "{want:?} not in {:#?}", s.unmodelled);
+    }
+    assert!(s
+        .unmodelled
+        .iter()
+        .all(|e| e.unmodelled && e.message.contains("not modelled")));
+    // What the engine models stays: the plain vehicle.
+    assert_eq!(s.demand.items.len(), 1);
+    assert_eq!(s.demand.items[0].id, "ok");
+    // Malformed input is still an error, not a construct to skip.
+    write(
+        tmp.path(),
+        "t.rou.xml",
+        "<routes>\n  <vehicle id=\"bad\" route=\"nowhere\" depart=\"0\"/>\n</routes>\n",
+    );
+    let e = load(tmp.path()).unwrap_err();
+    assert!(!e.unmodelled && e.message.contains("names no route"), "{e}");
 }

@@ -134,6 +134,8 @@ fn flow_item(id: &str, route: Vec<usize>, depart_lane: DepartLane) -> DemandItem
         depart_lane,
         depart_speed: DepartSpeed::Max,
         depart_pos: 0.0,
+        vtype_mix: Vec::new(),
+        route_mix: Vec::new(),
     }
 }
 
@@ -179,6 +181,7 @@ fn t_junction(flows: (f64, f64, f64), seed: u64) -> (Scenario, Vec<Departure>) {
                 state: "rrry".into(),
             },
         ],
+        unmodelled: None,
     });
     b.connect((inn, 0), (out, 0), Some((0, 0)), 20.0, speed);
     b.connect((inn, 1), (out, 1), Some((0, 1)), 20.0, speed);
@@ -194,6 +197,7 @@ fn t_junction(flows: (f64, f64, f64), seed: u64) -> (Scenario, Vec<Departure>) {
             flow_item("turn", vec![inn, down], DepartLane::Index(1)),
             flow_item("side", vec![north, out], DepartLane::Best),
         ],
+        unmodelled: Vec::new(),
     };
     let det = |id: &str, lane: &str, pos: f64| Detector {
         id: id.into(),
@@ -221,6 +225,7 @@ fn t_junction(flows: (f64, f64, f64), seed: u64) -> (Scenario, Vec<Departure>) {
         detectors,
         lane_area_detectors: vec![],
         controlled_tls: vec![0],
+        unmodelled: Vec::new(),
     };
 
     let departures = poisson_departures(&scenario, &[flows.0, flows.1, flows.2], seed);
@@ -283,6 +288,7 @@ fn one_phase_scenario(
             duration: 1800.0,
             state: state.into(),
         }],
+        unmodelled: None,
     });
     let items = items
         .into_iter()
@@ -299,10 +305,12 @@ fn one_phase_scenario(
         demand: Demand {
             vtypes: vec![VType::default()],
             items,
+            unmodelled: Vec::new(),
         },
         detectors: vec![],
         lane_area_detectors: vec![],
         controlled_tls: vec![0],
+        unmodelled: Vec::new(),
     }
 }
 

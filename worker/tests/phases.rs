@@ -113,6 +113,7 @@ fn crossing(vph: (f64, f64)) -> Scenario {
             phase(4.0, "ry"),
             phase(2.0, "rr"),
         ],
+        unmodelled: None,
     });
     let flow = |id: &str, route: Vec<usize>, rate: f64| DemandItem {
         id: id.into(),
@@ -127,6 +128,8 @@ fn crossing(vph: (f64, f64)) -> Scenario {
         depart_lane: DepartLane::Best,
         depart_speed: DepartSpeed::Max,
         depart_pos: 0.0,
+        vtype_mix: Vec::new(),
+        route_mix: Vec::new(),
     };
     let mut items = Vec::new();
     if vph.0 > 0.0 {
@@ -147,10 +150,12 @@ fn crossing(vph: (f64, f64)) -> Scenario {
         demand: Demand {
             vtypes: vec![VType::default()],
             items,
+            unmodelled: Vec::new(),
         },
         detectors: vec![],
         lane_area_detectors,
         controlled_tls: vec![0],
+        unmodelled: Vec::new(),
     }
 }
 

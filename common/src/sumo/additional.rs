@@ -7,7 +7,7 @@ use std::path::Path;
 
 use roxmltree::Node;
 
-use super::{parse_xml, read_text, xml_escape, XmlFile};
+use super::{parse_xml, read_text, top_elements, xml_escape, XmlFile};
 use crate::error::ScenarioError;
 use crate::lane_area::lane_roles;
 use crate::model::{
@@ -16,16 +16,48 @@ use crate::model::{
 };
 
 /// Elements of additional files that change neither the traffic nor what
-/// greenwave measures: drawing, and SUMO's own aggregated outputs.
+/// greenwave measures: drawing, SUMO's own outputs and detectors greenwave
+/// does not read, districts (used only by trips that name them, which the
+/// route reader judges).
 const IGNORED: &[&str] = &[
     "poly",
     "poi",
     "edgeData",
     "laneData",
+    "meandata",
     "param",
     "location",
     "edgeRelations",
     "tazRelation",
+    "timedEvent",
+    "routeProbe",
+    "vTypeProbe",
+    "entryExitDetector",
+    "e3Detector",
+    "instantInductionLoop",
+    "taz",
+    "tazs",
+    "include",
+    "viewsettings",
+    "breakpoints",
+];
+
+/// Elements of additional files that are demand or signal programs: the
+/// route reader ([`crate::sumo::routes::read_demand`]) and the program
+/// reader ([`crate::sumo::net::read_programs`]) read them.
+const READ_ELSEWHERE: &[&str] = &[
+    "vType",
+    "vTypeDistribution",
+    "route",
+    "routeDistribution",
+    "vehicle",
+    "trip",
+    "flow",
+    "person",
+    "personFlow",
+    "container",
+    "containerFlow",
+    "tlLogic",
 ];
 
 /// Aggregation period SUMO uses for loops written by [`write_detectors`]; it
@@ -39,6 +71,9 @@ pub struct Additional {
     pub loops: Vec<Detector>,
     /// `<laneAreaDetector>` / `<e2Detector>`, in file order.
     pub areas: Vec<LaneAreaDetector>,
+    /// Elements SUMO runs that change the traffic and that the built-in
+    /// engine does not model (bus stops, rerouters, WAUTs, ...).
+    pub unmodelled: Vec<ScenarioError>,
 }
 
 /// Reads the induction loops of an additional file.
@@ -60,16 +95,12 @@ pub fn read_additional(path: &Path, net: &Net) -> Result<Additional, ScenarioErr
     let text = read_text(path)?;
     let doc = parse_xml(path, &text)?;
     let f = XmlFile { path, doc: &doc };
+    // SUMO does not check the root element (`<additional>` is usual;
+    // `<add>`, `<tlLogics>` occur in published scenarios).
     let root = doc.root_element();
-    if root.tag_name().name() != "additional" {
-        return Err(f.error(
-            root,
-            "expected a SUMO additional file with root element <additional>",
-        ));
-    }
     let mut out = Additional::default();
     let mut roles: Option<Vec<Vec<DetectorRole>>> = None;
-    for node in root.children().filter(Node::is_element) {
+    for node in top_elements(root) {
         match node.tag_name().name() {
             "inductionLoop" | "e1Detector" => {
                 let d = read_loop(&f, node, net)?;
@@ -89,24 +120,20 @@ pub fn read_additional(path: &Path, net: &Net) -> Result<Additional, ScenarioErr
                 }
                 out.areas.push(d);
             }
-            name if IGNORED.contains(&name) => {}
-            "entryExitDetector" | "e3Detector" | "instantInductionLoop" => {
-                return Err(f.unsupported(
-                    node,
-                    "greenwave reads induction loops (<inductionLoop>) and lane-area detectors \
-                     (<laneAreaDetector>) only",
-                ))
-            }
-            name => {
-                return Err(f.unsupported(
-                    node,
-                    &format!(
-                    "<{name}> may change the traffic or what is measured; greenwave understands \
-                         <inductionLoop> and <laneAreaDetector> (and ignores {})",
+            name if IGNORED.contains(&name) || READ_ELSEWHERE.contains(&name) => {}
+            "busStop" | "trainStop" | "containerStop" | "parkingArea" | "chargingStation"
+            | "overheadWire" => out.unmodelled.push(f.unsupported(
+                node,
+                "the engine runs no stops; vehicles that stop there run in SUMO (--backend sumo)",
+            )),
+            name => out.unmodelled.push(f.unsupported(
+                node,
+                &format!(
+                    "<{name}> may change the traffic; the engine reads <inductionLoop>, \
+                     <laneAreaDetector>, signal programs and demand (and ignores {})",
                     IGNORED.join(", ")
                 ),
-                ))
-            }
+            )),
         }
     }
     Ok(out)

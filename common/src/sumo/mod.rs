@@ -23,10 +23,47 @@ use roxmltree::{Document, Node};
 
 use crate::error::ScenarioError;
 
-/// Reads a file into a string, naming the file when that fails.
+/// Reads a file into a string, naming the file when that fails. A
+/// gzip-compressed file (`*.net.xml.gz` and the like, which SUMO reads as
+/// they are) is recognised by its first bytes, whatever its name.
 pub(crate) fn read_text(path: &Path) -> Result<String, ScenarioError> {
-    std::fs::read_to_string(path)
-        .map_err(|e| ScenarioError::file(path, format!("cannot read the file: {e}")))
+    let bytes = std::fs::read(path)
+        .map_err(|e| ScenarioError::file(path, format!("cannot read the file: {e}")))?;
+    let bytes = if bytes.starts_with(&[0x1f, 0x8b]) {
+        let mut out = Vec::with_capacity(bytes.len() * 8);
+        std::io::Read::read_to_end(&mut flate2::read::MultiGzDecoder::new(&bytes[..]), &mut out)
+            .map_err(|e| {
+                ScenarioError::file(path, format!("cannot decompress the gzip file: {e}"))
+            })?;
+        out
+    } else {
+        bytes
+    };
+    String::from_utf8(bytes).map_err(|e| {
+        ScenarioError::file(
+            path,
+            format!(
+                "cannot read the file: it is not UTF-8 text (invalid byte at offset {})",
+                e.utf8_error().valid_up_to()
+            ),
+        )
+    })
+}
+
+/// The elements of a route or additional file as SUMO sees them: the
+/// root's children, with the children of containers it ignores (a
+/// `<routes>` inside an `<additionals>`, and the like) in their place.
+pub(crate) fn top_elements<'a, 'input>(root: Node<'a, 'input>) -> Vec<Node<'a, 'input>> {
+    const CONTAINERS: &[&str] = &["routes", "additional", "additionals", "add", "tlLogics"];
+    let mut out = Vec::new();
+    for node in root.children().filter(Node::is_element) {
+        if CONTAINERS.contains(&node.tag_name().name()) {
+            out.extend(top_elements(node));
+        } else {
+            out.push(node);
+        }
+    }
+    out
 }
 
 /// Parses XML text, turning a syntax error into a `ScenarioError` with its line.
@@ -121,14 +158,27 @@ impl<'a, 'input> XmlFile<'a, 'input> {
         }
     }
 
+    /// A construct SUMO runs and the built-in engine does not model: the
+    /// error is marked [`ScenarioError::unmodelled`], so that the scenario
+    /// still loads for the SUMO backend.
     pub fn unsupported(&self, node: Node, why: &str) -> ScenarioError {
         self.error(
             node,
             format!(
-                "element <{}> is not supported by greenwave: {why}",
+                "element <{}> is not modelled by greenwave's built-in engine: {why}",
                 node.tag_name().name()
             ),
         )
+        .unmodelled()
+    }
+
+    /// An attribute value SUMO runs and the built-in engine does not model.
+    pub fn unmodelled_value(&self, node: Node, attr: &str, raw: &str, why: &str) -> ScenarioError {
+        self.error(
+            node,
+            format!("attribute `{attr}`=\"{raw}\" is not modelled by greenwave's built-in engine: {why}"),
+        )
+        .unmodelled()
     }
 }
 

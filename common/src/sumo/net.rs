@@ -20,9 +20,9 @@ use crate::model::{
 /// hints, right-of-way already encoded in `<request>`).
 const IGNORED_TOP: &[&str] = &["location", "type", "roundabout", "param", "prohibition"];
 
-/// Traffic-light program types greenwave runs as fixed-time programs: their
-/// phases carry the durations SUMO uses when the program is not actuated.
-const STATIC_LIKE_TL: &[&str] = &["static", "actuated", "delay_based"];
+/// The signal letters of a phase's `state` that SUMO accepts (`Y` and `y`
+/// are both yellow).
+const SIGNAL_LETTERS: &str = "GgyYrsuoO";
 
 /// Reads a SUMO network file.
 pub fn read_net(path: &Path) -> Result<Net, ScenarioError> {
@@ -49,19 +49,14 @@ pub fn read_net(path: &Path) -> Result<Net, ScenarioError> {
                 }
                 net.junctions.push(j);
             }
+            // SUMO runs the program loaded last for a light (unless a WAUT
+            // or `--tls.*` option says otherwise): a later one replaces it.
             "tlLogic" => {
                 let tl = read_tl_logic(&f, node)?;
-                if let Some(other) = net.tl_logics.iter().find(|t| t.id == tl.id) {
-                    return Err(f.error(
-                        node,
-                        format!(
-                            "a second program (programID \"{}\") for traffic light \"{}\", which already has program \"{}\"; \
-                             greenwave runs exactly one program per traffic light: keep one <tlLogic> per id",
-                            tl.program_id, tl.id, other.program_id
-                        ),
-                    ));
+                match net.tl_logics.iter().position(|t| t.id == tl.id) {
+                    Some(i) => net.tl_logics[i] = tl,
+                    None => net.tl_logics.push(tl),
                 }
-                net.tl_logics.push(tl);
             }
             "connection" => {}
             name if IGNORED_TOP.contains(&name) => {}
@@ -78,8 +73,14 @@ pub fn read_net(path: &Path) -> Result<Net, ScenarioError> {
         .children()
         .filter(|n| n.is_element() && n.has_tag_name("connection"))
     {
-        let c = read_connection(&f, node, &net)?;
+        let (c, rail) = read_connection(&f, node, &net)?;
         net.connections.push(c);
+        if let Some(e) = rail {
+            // One note per rail crossing is enough.
+            if !net.unmodelled.iter().any(|u| u.message == e.message) {
+                net.unmodelled.push(e);
+            }
+        }
     }
 
     // Junction lane lists and requests refer to lanes by id; check them once
@@ -167,6 +168,20 @@ fn read_edge(f: &XmlFile, node: Node, net: &mut Net) -> Result<(), ScenarioError
     }
     if lanes.is_empty() {
         return Err(f.error(node, "an edge needs at least one <lane>"));
+    }
+    // Older netconvert versions wrote `index="0"` for every lane of some
+    // internal edges; SUMO numbers those lanes in file order, and so does
+    // greenwave.
+    let numbered_in_order = {
+        let mut seen: Vec<u32> = lanes.iter().map(|(i, _, _)| *i).collect();
+        seen.sort_unstable();
+        seen.windows(2).any(|w| w[0] == w[1])
+    };
+    if function == EdgeFunction::Internal && numbered_in_order {
+        for (k, (index, lane, _)) in lanes.iter_mut().enumerate() {
+            *index = k as u32;
+            lane.index = k as u32;
+        }
     }
     lanes.sort_by_key(|(i, _, _)| *i);
     let mut lane_ids = Vec::with_capacity(lanes.len());
@@ -315,13 +330,13 @@ fn read_request(f: &XmlFile, node: Node) -> Result<Request, ScenarioError> {
 fn read_tl_logic(f: &XmlFile, node: Node) -> Result<TlLogic, ScenarioError> {
     let id = f.req(node, "id")?.to_string();
     let kind = node.attribute("type").unwrap_or("static").to_string();
-    if !STATIC_LIKE_TL.contains(&kind.as_str()) {
-        return Err(f.error(
+    let mut unmodelled = None;
+    if kind != "static" {
+        unmodelled = Some(f.unmodelled_value(
             node,
-            format!(
-                "traffic-light type \"{kind}\" is not supported; expected one of {}",
-                STATIC_LIKE_TL.join(", ")
-            ),
+            "type",
+            &kind,
+            "the engine runs fixed-time (static) programs; SUMO runs this one as it is (--backend sumo)",
         ));
     }
     let program_id = node.attribute("programID").unwrap_or("0").to_string();
@@ -330,12 +345,15 @@ fn read_tl_logic(f: &XmlFile, node: Node) -> Result<TlLogic, ScenarioError> {
     for child in node.children().filter(Node::is_element) {
         match child.tag_name().name() {
             "phase" => {
-                if child.has_attribute("next") {
-                    return Err(f.error(
-                        child,
-                        "attribute `next` (a phase order other than the listed one) is not supported; \
-                         list the phases in the order they run",
-                    ));
+                if let Some(next) = child.attribute("next") {
+                    unmodelled.get_or_insert_with(|| {
+                        f.unmodelled_value(
+                            child,
+                            "next",
+                            next,
+                            "the engine runs the phases in the order they are listed",
+                        )
+                    });
                 }
                 let duration = f.req_num::<f64>(child, "duration")?;
                 f.checked(
@@ -346,10 +364,10 @@ fn read_tl_logic(f: &XmlFile, node: Node) -> Result<TlLogic, ScenarioError> {
                     "a positive duration in s",
                 )?;
                 let state = f.req(child, "state")?;
-                if let Some(bad) = state.chars().find(|c| !"GgyrsuoO".contains(*c)) {
+                if let Some(bad) = state.chars().find(|c| !SIGNAL_LETTERS.contains(*c)) {
                     return Err(f.error(
                         child,
-                        format!("attribute `state`=\"{state}\" has signal '{bad}'; expected letters of GgyrsuoO"),
+                        format!("attribute `state`=\"{state}\" has signal '{bad}'; expected letters of {SIGNAL_LETTERS}"),
                     ));
                 }
                 if let Some(first) = phases.first() {
@@ -370,10 +388,18 @@ fn read_tl_logic(f: &XmlFile, node: Node) -> Result<TlLogic, ScenarioError> {
                 });
             }
             "param" => {}
+            name @ ("condition" | "assignment" | "function") => {
+                unmodelled.get_or_insert_with(|| {
+                    f.unsupported(
+                        child,
+                        &format!("<{name}> makes the program switch on conditions; the engine runs fixed-time programs"),
+                    )
+                });
+            }
             name => {
                 return Err(f.error(
                     child,
-                    format!("element <{name}> inside <tlLogic> is not supported; expected <phase>"),
+                    format!("element <{name}> inside <tlLogic> is not one of phase, param, condition, assignment, function"),
                 ))
             }
         }
@@ -387,10 +413,18 @@ fn read_tl_logic(f: &XmlFile, node: Node) -> Result<TlLogic, ScenarioError> {
         kind,
         offset,
         phases,
+        unmodelled,
     })
 }
 
-fn read_connection(f: &XmlFile, node: Node, net: &Net) -> Result<Connection, ScenarioError> {
+/// A connection, and why the engine does not model it where it does not
+/// (a link of a rail crossing).
+fn read_connection(
+    f: &XmlFile,
+    node: Node,
+    net: &Net,
+) -> Result<(Connection, Option<ScenarioError>), ScenarioError> {
+    let mut rail = None;
     let edge = |attr: &str| -> Result<usize, ScenarioError> {
         let id = f.req(node, attr)?;
         net.edge(id).ok_or_else(|| {
@@ -434,12 +468,32 @@ fn read_connection(f: &XmlFile, node: Node, net: &Net) -> Result<Connection, Sce
     };
     let tl = match node.attribute("tl") {
         None => None,
-        Some(id) => Some(net.tl_logic(id).ok_or_else(|| {
-            f.error(
-                node,
-                format!("attribute `tl`=\"{id}\" names a traffic light without a <tlLogic> in this file"),
-            )
-        })?),
+        Some(id) => match net.tl_logic(id) {
+            Some(tl) => Some(tl),
+            // SUMO builds the signals of rail crossings and rail signals
+            // itself; they have no <tlLogic>.
+            None if net.junction_index.get(id).is_some_and(|&j| {
+                matches!(
+                    net.junctions[j].kind.as_str(),
+                    "rail_crossing" | "rail_signal"
+                )
+            }) =>
+            {
+                rail = Some(f.unmodelled_value(
+                    node,
+                    "tl",
+                    id,
+                    "a rail crossing or rail signal, which SUMO runs itself; the engine does not simulate trains",
+                ));
+                None
+            }
+            None => {
+                return Err(f.error(
+                    node,
+                    format!("attribute `tl`=\"{id}\" names a traffic light without a <tlLogic> in this file"),
+                ))
+            }
+        },
     };
     let link_index = f.opt_num::<i32>(node, "linkIndex")?;
     // netconvert writes linkIndex="-1" for links a traffic light does not control.
@@ -502,17 +556,66 @@ fn read_connection(f: &XmlFile, node: Node, net: &Net) -> Result<Connection, Sce
             ));
         }
     }
-    Ok(Connection {
-        from_edge,
-        from_lane,
-        to_edge,
-        to_lane,
-        via,
-        tl,
-        link_index,
-        dir,
-        state,
-    })
+    Ok((
+        Connection {
+            from_edge,
+            from_lane,
+            to_edge,
+            to_lane,
+            via,
+            tl,
+            link_index: if rail.is_some() { None } else { link_index },
+            dir,
+            state,
+        },
+        rail,
+    ))
+}
+
+/// Reads the signal programs (`<tlLogic>`) of an additional file into `net`:
+/// as in SUMO, a program loaded later replaces the one a light runs.
+pub fn read_programs(path: &Path, net: &mut Net) -> Result<(), ScenarioError> {
+    let text = read_text(path)?;
+    if !text.contains("<tlLogic") {
+        return Ok(());
+    }
+    let doc = parse_xml(path, &text)?;
+    let f = XmlFile { path, doc: &doc };
+    for node in super::top_elements(doc.root_element())
+        .into_iter()
+        .filter(|n| n.has_tag_name("tlLogic"))
+    {
+        let tl = read_tl_logic(&f, node)?;
+        let Some(i) = net.tl_logic(&tl.id) else {
+            return Err(f.error(
+                node,
+                format!(
+                    "a program for traffic light \"{}\", which the network does not define (its connections name no such `tl`)",
+                    tl.id
+                ),
+            ));
+        };
+        let links = net
+            .connections
+            .iter()
+            .filter(|c| c.tl == Some(i))
+            .filter_map(|c| c.link_index)
+            .max()
+            .map_or(0, |m| m as usize + 1);
+        let signals = tl.phases[0].state.len();
+        if signals < links {
+            return Err(f.error(
+                node,
+                format!(
+                    "its phases give {signals} signal(s), but traffic light \"{}\" controls {links} link(s) in the network (link indices 0..{})",
+                    tl.id,
+                    links - 1
+                ),
+            ));
+        }
+        net.tl_logics[i] = tl;
+    }
+    Ok(())
 }
 
 /// Convenience for callers that look connections up by edge pair.

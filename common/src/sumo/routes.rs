@@ -1,11 +1,16 @@
 //! SUMO route files → [`Demand`].
 //!
-//! Understood: `vType`, `route`, `vehicle`, `trip`, `flow`, and
-//! `routeDistribution` / `vTypeDistribution` holding a single member.
-//! Trips and flows given by `from`/`to` (and `via`) are routed at load time
-//! by shortest free-flow travel time ([`crate::router`]). Everything that
-//! would change the traffic and is not understood (stops, persons,
-//! multi-member distributions, random periods) is an error.
+//! Understood: `vType`, `route`, `vehicle`, `trip`, `flow` (with a fixed,
+//! probabilistic or exponentially distributed period), `vTypeDistribution`,
+//! and `routeDistribution` holding a single route. Trips and flows given by
+//! `from`/`to` (and `via`) are routed at load time by shortest free-flow
+//! travel time ([`crate::router`]). Demand may also sit in additional files,
+//! as SUMO allows; those are read before the route files.
+//!
+//! What SUMO runs and the built-in engine does not model (persons, stops,
+//! rail, multi-route distributions, ...) is recorded in
+//! [`Demand::unmodelled`] and the item left out, so that the scenario still
+//! runs in SUMO; malformed input is an error that names file, element and value.
 
 use std::collections::{HashMap, HashSet};
 use std::path::Path;
@@ -13,7 +18,7 @@ use std::path::Path;
 use roxmltree::Node;
 
 use super::vtype::{add_vtype, read_vtype};
-use super::{parse_time, parse_xml, read_text, split_list, XmlFile};
+use super::{parse_time, parse_xml, read_text, split_list, top_elements, XmlFile};
 use crate::error::ScenarioError;
 use crate::model::Demand;
 use crate::model::{
@@ -34,6 +39,26 @@ pub fn read_routes(path: &Path, net: &Net, demand: &mut Demand) -> Result<(), Sc
     read_route_files(&[path], net, demand)
 }
 
+/// Reads the demand of a SUMO run: the vehicle types, routes and vehicles
+/// of the additional files (SUMO loads these first), then the route files,
+/// in order. Elements of additional files that are not demand are left to
+/// [`crate::sumo::additional::read_additional`].
+pub fn read_demand<P: AsRef<Path>>(
+    additional: &[P],
+    routes: &[P],
+    net: &Net,
+    demand: &mut Demand,
+) -> Result<(), ScenarioError> {
+    let mut reader = RouteReader::new(net, demand);
+    for p in additional {
+        reader.read_file(p.as_ref(), demand, true)?;
+    }
+    for p in routes {
+        reader.read_file(p.as_ref(), demand, false)?;
+    }
+    Ok(())
+}
+
 /// Reads several route files in order, as SUMO's `route-files` does: vehicle
 /// types and named routes of one file are visible in the files after it.
 pub fn read_route_files<P: AsRef<Path>>(
@@ -41,15 +66,9 @@ pub fn read_route_files<P: AsRef<Path>>(
     net: &Net,
     demand: &mut Demand,
 ) -> Result<(), ScenarioError> {
-    let mut reader = RouteReader {
-        net,
-        router: Router::new(net),
-        routes: HashMap::new(),
-        vtype_alias: HashMap::new(),
-        vehicle_ids: demand.items.iter().map(|i| i.id.clone()).collect(),
-    };
+    let mut reader = RouteReader::new(net, demand);
     for p in paths {
-        reader.read_file(p.as_ref(), demand)?;
+        reader.read_file(p.as_ref(), demand, false)?;
     }
     Ok(())
 }
@@ -61,52 +80,90 @@ struct RouteReader<'a> {
     routes: HashMap<String, Vec<usize>>,
     /// Single-member `vTypeDistribution` ids → the member's id.
     vtype_alias: HashMap<String, String>,
+    /// Multi-member `vTypeDistribution` ids → (vtype index, probability).
+    vtype_mixes: HashMap<String, Vec<(usize, f64)>>,
+    /// Multi-route `routeDistribution` ids → (route, probability).
+    route_mixes: HashMap<String, Vec<(Vec<usize>, f64)>>,
+    /// Types, routes and distributions that the engine does not model, by
+    /// id: a vehicle naming one is not modelled either.
+    unmodelled_ids: HashMap<String, ScenarioError>,
     /// Ids of vehicles and flows so far: SUMO refuses a second vehicle with
     /// the same id, and departures are named after them.
     vehicle_ids: HashSet<String>,
 }
 
 impl<'a> RouteReader<'a> {
-    fn read_file(&mut self, path: &Path, demand: &mut Demand) -> Result<(), ScenarioError> {
+    fn new(net: &'a Net, demand: &Demand) -> Self {
+        RouteReader {
+            net,
+            router: Router::new(net),
+            routes: HashMap::new(),
+            vtype_alias: HashMap::new(),
+            vtype_mixes: HashMap::new(),
+            route_mixes: HashMap::new(),
+            unmodelled_ids: HashMap::new(),
+            vehicle_ids: demand.items.iter().map(|i| i.id.clone()).collect(),
+        }
+    }
+
+    /// Reads one file. SUMO does not check a file's root element, so
+    /// neither does greenwave (`<routes>` is usual). In an `additional` file,
+    /// elements other than demand belong to the additional reader.
+    fn read_file(
+        &mut self,
+        path: &Path,
+        demand: &mut Demand,
+        additional: bool,
+    ) -> Result<(), ScenarioError> {
         let text = read_text(path)?;
         let doc = parse_xml(path, &text)?;
         let f = XmlFile { path, doc: &doc };
         let root = doc.root_element();
-        if root.tag_name().name() != "routes" {
-            return Err(f.error(
-                root,
-                "expected a SUMO route file with root element <routes>",
-            ));
-        }
         // Definitions first, so a vehicle may name a type or route defined
         // further down (SUMO sorts these out by time; order in the file is
         // not significant for definitions).
-        for node in root.children().filter(Node::is_element) {
-            match node.tag_name().name() {
-                "vType" => {
-                    let vt = read_vtype(&f, node)?;
-                    add_vtype(&f, node, demand, vt)?;
-                }
-                "route" => {
+        for node in top_elements(root) {
+            let done = match node.tag_name().name() {
+                "vType" => read_vtype(&f, node).and_then(|vt| add_vtype(&f, node, demand, vt)),
+                "route" => (|| {
                     let id = f.req(node, "id")?.to_string();
-                    let edges = self.read_edges(&f, node)?;
-                    if self.routes.insert(id.clone(), edges).is_some() {
+                    if self.routes.contains_key(&id) || self.unmodelled_ids.contains_key(&id) {
                         return Err(f.error(node, format!("duplicate route id \"{id}\"")));
                     }
+                    let edges = self.read_edges(&f, node)?;
+                    self.routes.insert(id, edges);
+                    Ok(())
+                })(),
+                "routeDistribution" => self.read_route_distribution(&f, node),
+                "vTypeDistribution" => self.read_vtype_distribution(&f, node, demand),
+                _ => Ok(()),
+            };
+            if let Err(e) = done {
+                if !e.unmodelled {
+                    return Err(e);
                 }
-                "routeDistribution" => self.read_route_distribution(&f, node)?,
-                "vTypeDistribution" => self.read_vtype_distribution(&f, node, demand)?,
-                _ => {}
+                if let Some(id) = node.attribute("id") {
+                    self.unmodelled_ids.insert(id.to_string(), e.clone());
+                }
+                demand.unmodelled.push(e);
             }
         }
-        for node in root.children().filter(Node::is_element) {
+        for node in top_elements(root) {
             match node.tag_name().name() {
                 "vType" | "route" | "routeDistribution" | "vTypeDistribution" | "param" => {}
                 tag @ ("vehicle" | "trip" | "flow") => {
                     let item = if tag == "flow" {
-                        self.read_flow(&f, node, demand)?
+                        self.read_flow(&f, node, demand)
                     } else {
-                        self.read_vehicle(&f, node, demand)?
+                        self.read_vehicle(&f, node, demand)
+                    };
+                    let item = match item {
+                        Ok(item) => item,
+                        Err(e) if e.unmodelled => {
+                            demand.unmodelled.push(e);
+                            continue;
+                        }
+                        Err(e) => return Err(e),
                     };
                     if !self.vehicle_ids.insert(item.id.clone()) {
                         return Err(f.error(
@@ -116,15 +173,20 @@ impl<'a> RouteReader<'a> {
                     }
                     demand.items.push(item);
                 }
-                "person" | "personFlow" | "container" | "containerFlow" => {
-                    return Err(f.unsupported(node, "greenwave simulates vehicles only"))
-                }
-                name => {
-                    return Err(f.error(
-                        node,
-                        format!("unknown element <{name}> in a route file; expected vType, route, vehicle, trip, flow"),
-                    ))
-                }
+                "person" | "personFlow" | "container" | "containerFlow" => demand
+                    .unmodelled
+                    .push(f.unsupported(node, "greenwave's engine simulates vehicles only")),
+                // Demand of other kinds and everything else of an additional
+                // file is the additional reader's.
+                _ if additional => {}
+                "include" | "interval" => demand.unmodelled.push(f.unsupported(
+                    node,
+                    "greenwave's engine reads vehicles, trips and flows directly under the root",
+                )),
+                name => demand.unmodelled.push(f.unsupported(
+                    node,
+                    &format!("<{name}> is not demand greenwave's engine reads (vType, route, vehicle, trip, flow and their distributions)"),
+                )),
             }
         }
         Ok(())
@@ -149,6 +211,22 @@ impl<'a> RouteReader<'a> {
             }
             if let Some(&prev) = edges.last() {
                 if !self.router.is_connected(prev, e) {
+                    // Connected for other vehicle classes (rail, bicycles,
+                    // buses on their own lanes): SUMO judges that route.
+                    if self
+                        .net
+                        .connections
+                        .iter()
+                        .any(|c| c.from_edge == prev && c.to_edge == e)
+                    {
+                        return Err(f.unsupported(
+                            node,
+                            &format!(
+                                "the route goes from edge \"{}\" to edge \"{id}\" over a connection that passenger cars may not use; the engine routes passenger cars",
+                                self.net.edges[prev].id
+                            ),
+                        ));
+                    }
                     return Err(f.error(
                         node,
                         format!(
@@ -174,13 +252,20 @@ impl<'a> RouteReader<'a> {
         Ok(edges)
     }
 
+    /// A `<routeDistribution>`: its routes (embedded or `refId`, with their
+    /// `probability`; those its `routes` attribute names, weighted by
+    /// `probabilities`; 1 each by default, as in SUMO), normalised. A
+    /// vehicle naming it draws its route ([`DemandItem::route_of`]).
     fn read_route_distribution(&mut self, f: &XmlFile, node: Node) -> Result<(), ScenarioError> {
         let id = f.req(node, "id")?.to_string();
-        let mut members: Vec<Vec<usize>> = Vec::new();
+        let mut members: Vec<(Vec<usize>, f64)> = Vec::new();
         for child in node.children().filter(Node::is_element) {
             match child.tag_name().name() {
                 "route" => {
                     let edges = if let Some(r) = child.attribute("refId") {
+                        if let Some(e) = self.unmodelled_ids.get(r) {
+                            return Err(e.clone());
+                        }
                         self.routes.get(r).cloned().ok_or_else(|| {
                             f.error(
                                 child,
@@ -194,7 +279,9 @@ impl<'a> RouteReader<'a> {
                         }
                         edges
                     };
-                    members.push(edges);
+                    let p = f.opt_num::<f64>(child, "probability")?.unwrap_or(1.0);
+                    f.checked(child, "probability", p, p >= 0.0, "a non-negative weight")?;
+                    members.push((edges, p));
                 }
                 "param" => {}
                 _ => {
@@ -203,31 +290,71 @@ impl<'a> RouteReader<'a> {
             }
         }
         if let Some(list) = node.attribute("routes") {
-            for r in split_list(list) {
-                members.push(self.routes.get(r).cloned().ok_or_else(|| {
+            let names: Vec<&str> = split_list(list).collect();
+            let probs: Vec<f64> = match node.attribute("probabilities") {
+                None => vec![1.0; names.len()],
+                Some(raw) => {
+                    let p: Option<Vec<f64>> = split_list(raw)
+                        .map(|v| v.parse::<f64>().ok().filter(|p| p.is_finite() && *p >= 0.0))
+                        .collect();
+                    match p {
+                        Some(p) if p.len() == names.len() => p,
+                        _ => {
+                            return Err(f.error(
+                                node,
+                                format!("attribute `probabilities`=\"{raw}\" must give one non-negative number per route of `routes` ({})", names.len()),
+                            ))
+                        }
+                    }
+                }
+            };
+            for (r, p) in names.into_iter().zip(probs) {
+                if let Some(e) = self.unmodelled_ids.get(r) {
+                    return Err(e.clone());
+                }
+                let edges = self.routes.get(r).cloned().ok_or_else(|| {
                     f.error(
                         node,
                         format!(
                             "attribute `routes` names route \"{r}\", which is not defined before"
                         ),
                     )
-                })?);
+                })?;
+                members.push((edges, p));
             }
         }
-        members.dedup();
-        match members.len() {
+        let mut merged: Vec<(Vec<usize>, f64)> = Vec::new();
+        for (edges, p) in members {
+            match merged.iter_mut().find(|(e, _)| *e == edges) {
+                Some(m) => m.1 += p,
+                None => merged.push((edges, p)),
+            }
+        }
+        let total: f64 = merged.iter().map(|m| m.1).sum();
+        match merged.len() {
+            0 => Err(f.error(node, "a route distribution needs at least one route")),
             1 => {
-                self.routes.insert(id, members.pop().expect("one member"));
+                self.routes.insert(id, merged.pop().expect("one member").0);
                 Ok(())
             }
-            0 => Err(f.error(node, "a route distribution needs at least one route")),
-            n => Err(f.unsupported(
+            _ if total <= 0.0 => Err(f.error(
                 node,
-                &format!("a distribution over {n} different routes is not supported; give each vehicle or flow its route, or keep one route in the distribution"),
+                "the probabilities of the distribution's routes sum to 0; give at least one a positive weight",
             )),
+            _ => {
+                for m in &mut merged {
+                    m.1 /= total;
+                }
+                self.routes.insert(id.clone(), merged[0].0.clone());
+                self.route_mixes.insert(id, merged);
+                Ok(())
+            }
         }
     }
 
+    /// A `<vTypeDistribution>`: its members (embedded `<vType>`s with their
+    /// `probability`, and those its `vTypes` attribute names, weighted by
+    /// `probabilities`; 1 each by default, as in SUMO), normalised.
     fn read_vtype_distribution(
         &mut self,
         f: &XmlFile,
@@ -235,12 +362,16 @@ impl<'a> RouteReader<'a> {
         demand: &mut Demand,
     ) -> Result<(), ScenarioError> {
         let id = f.req(node, "id")?.to_string();
-        let mut members: Vec<String> = Vec::new();
+        let mut members: Vec<(String, f64)> = Vec::new();
+        let weight = |n: Node| -> Result<f64, ScenarioError> {
+            let p = f.opt_num::<f64>(n, "probability")?.unwrap_or(1.0);
+            f.checked(n, "probability", p, p >= 0.0, "a non-negative weight")
+        };
         for child in node.children().filter(Node::is_element) {
             match child.tag_name().name() {
                 "vType" => {
                     let vt = read_vtype(f, child)?;
-                    members.push(vt.id.clone());
+                    members.push((vt.id.clone(), weight(child)?));
                     add_vtype(f, child, demand, vt)?;
                 }
                 "param" => {}
@@ -250,19 +381,63 @@ impl<'a> RouteReader<'a> {
             }
         }
         if let Some(list) = node.attribute("vTypes") {
-            members.extend(split_list(list).map(str::to_string));
+            let names: Vec<&str> = split_list(list).collect();
+            let probs: Vec<f64> = match node.attribute("probabilities") {
+                None => vec![1.0; names.len()],
+                Some(raw) => {
+                    let p: Option<Vec<f64>> = split_list(raw)
+                        .map(|v| v.parse::<f64>().ok().filter(|p| p.is_finite() && *p >= 0.0))
+                        .collect();
+                    match p {
+                        Some(p) if p.len() == names.len() => p,
+                        _ => {
+                            return Err(f.error(
+                                node,
+                                format!("attribute `probabilities`=\"{raw}\" must give one non-negative number per type of `vTypes` ({})", names.len()),
+                            ))
+                        }
+                    }
+                }
+            };
+            for (name, p) in names.into_iter().zip(probs) {
+                if let Some(e) = self.unmodelled_ids.get(name) {
+                    return Err(e.clone());
+                }
+                members.push((name.to_string(), p));
+            }
         }
-        members.dedup();
-        match members.len() {
+        let mut merged: Vec<(String, f64)> = Vec::new();
+        for (name, p) in members {
+            match merged.iter_mut().find(|(n, _)| *n == name) {
+                Some(m) => m.1 += p,
+                None => merged.push((name, p)),
+            }
+        }
+        let total: f64 = merged.iter().map(|m| m.1).sum();
+        match merged.len() {
+            0 => Err(f.error(node, "a vehicle-type distribution needs at least one vType")),
             1 => {
-                self.vtype_alias.insert(id, members.pop().expect("one member"));
+                self.vtype_alias.insert(id, merged.pop().expect("one member").0);
                 Ok(())
             }
-            0 => Err(f.error(node, "a vehicle-type distribution needs at least one vType")),
-            n => Err(f.unsupported(
+            _ if total <= 0.0 => Err(f.error(
                 node,
-                &format!("a distribution over {n} vehicle types is not supported; split the demand into one flow per type"),
+                "the probabilities of the distribution's types sum to 0; give at least one a positive weight",
             )),
+            _ => {
+                let mut mix = Vec::with_capacity(merged.len());
+                for (name, p) in merged {
+                    let Some(i) = demand.vtypes.iter().position(|v| v.id == name) else {
+                        return Err(f.error(
+                            node,
+                            format!("attribute `vTypes` names type \"{name}\", which no <vType> before it defines"),
+                        ));
+                    };
+                    mix.push((i, p / total));
+                }
+                self.vtype_mixes.insert(id, mix);
+                Ok(())
+            }
         }
     }
 
@@ -274,6 +449,12 @@ impl<'a> RouteReader<'a> {
     ) -> Result<usize, ScenarioError> {
         let id = node.attribute("type").unwrap_or(DEFAULT_VTYPE_ID);
         let id = self.vtype_alias.get(id).map(String::as_str).unwrap_or(id);
+        if let Some(e) = self.unmodelled_ids.get(id) {
+            return Err(e.clone());
+        }
+        if let Some(mix) = self.vtype_mixes.get(id) {
+            return Ok(mix[0].0);
+        }
         if let Some(i) = demand.vtypes.iter().position(|v| v.id == id) {
             return Ok(i);
         }
@@ -330,10 +511,12 @@ impl<'a> RouteReader<'a> {
             "fromLonLat",
             "toLonLat",
         ] {
-            if node.has_attribute(attr) {
-                return Err(f.error(
+            if let Some(raw) = node.attribute(attr) {
+                return Err(f.unmodelled_value(
                     node,
-                    format!("attribute `{attr}` is not supported; give origin and destination as edges with `from` and `to`"),
+                    attr,
+                    raw,
+                    "the engine routes between edges given by `from` and `to`",
                 ));
             }
         }
@@ -342,6 +525,7 @@ impl<'a> RouteReader<'a> {
         match (named, embedded, od) {
             (Some(r), None, false) => match self.routes.get(r) {
                 Some(route) => Ok((route.clone(), Vec::new())),
+                None if self.unmodelled_ids.contains_key(r) => Err(self.unmodelled_ids[r].clone()),
                 None => Err(f.error(node, format!("attribute `route`=\"{r}\" names no route defined in the route files"))),
             },
             (None, Some(edges), false) => Ok((edges, Vec::new())),
@@ -408,10 +592,21 @@ impl<'a> RouteReader<'a> {
     ) -> Result<DemandItem, ScenarioError> {
         let id = f.req(node, "id")?.to_string();
         let raw = f.req(node, "depart")?;
+        if matches!(
+            raw.trim(),
+            "triggered" | "containerTriggered" | "split" | "begin"
+        ) {
+            return Err(f.unmodelled_value(
+                node,
+                "depart",
+                raw,
+                "the engine inserts vehicles at a given time",
+            ));
+        }
         let depart = parse_time(raw).ok_or_else(|| {
             f.error(
                 node,
-                format!("attribute `depart`=\"{raw}\" is not a time in s (triggered departures are not supported)"),
+                format!("attribute `depart`=\"{raw}\" is not a time in s or one of triggered, containerTriggered, split, begin"),
             )
         })?;
         f.checked(node, "depart", depart, depart >= 0.0, "a non-negative time")?;
@@ -454,12 +649,24 @@ impl<'a> RouteReader<'a> {
             }
             (a, b) => a.or(b),
         };
+        // `period="exp(rate)"`: exponentially distributed headways.
+        let mut exp_rate = None;
         let period = match node.attribute("period") {
             Some(raw) if raw.trim_start().starts_with("exp(") => {
-                return Err(f.error(
-                    node,
-                    format!("attribute `period`=\"{raw}\" (random, exponentially distributed periods) is not supported; use `probability` or a fixed period"),
-                ))
+                let rate = raw
+                    .trim()
+                    .strip_prefix("exp(")
+                    .and_then(|r| r.strip_suffix(')'))
+                    .and_then(|r| r.trim().parse::<f64>().ok())
+                    .filter(|r| r.is_finite() && *r > 0.0)
+                    .ok_or_else(|| {
+                        f.error(
+                            node,
+                            format!("attribute `period`=\"{raw}\" must be a time in s or exp(RATE) with a positive rate in vehicles per second"),
+                        )
+                    })?;
+                exp_rate = Some(rate);
+                Some(1.0 / rate)
             }
             _ => f.opt_num::<f64>(node, "period")?,
         };
@@ -540,6 +747,9 @@ impl<'a> RouteReader<'a> {
             }
             (vph, period, prob, None) => {
                 let rate = match (vph, period, prob) {
+                    (_, Some(_), _) if exp_rate.is_some() => {
+                        FlowRate::Exponential(exp_rate.expect("checked"))
+                    }
                     (Some(v), _, _) => FlowRate::VehsPerHour(v),
                     (_, Some(p), _) => FlowRate::Period(p),
                     (_, _, Some(p)) => FlowRate::Probability(p),
@@ -574,6 +784,18 @@ impl<'a> RouteReader<'a> {
         kind: DemandKind,
     ) -> Result<DemandItem, ScenarioError> {
         let first = &self.net.edges[route[0]];
+        let type_id = node.attribute("type").unwrap_or(DEFAULT_VTYPE_ID);
+        let type_id = self
+            .vtype_alias
+            .get(type_id)
+            .map(String::as_str)
+            .unwrap_or(type_id);
+        let vtype_mix = self.vtype_mixes.get(type_id).cloned().unwrap_or_default();
+        let route_mix = node
+            .attribute("route")
+            .and_then(|r| self.route_mixes.get(r))
+            .cloned()
+            .unwrap_or_default();
         let depart_lane = match node.attribute("departLane") {
             // SUMO 1.28's default (`--default.departlane` is `best_prob`):
             // lanes that serve the route, by their room.
@@ -652,7 +874,9 @@ impl<'a> RouteReader<'a> {
         Ok(DemandItem {
             id,
             vtype,
+            vtype_mix,
             route,
+            route_mix,
             trip_stops,
             kind,
             depart_lane,

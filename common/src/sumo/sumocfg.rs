@@ -28,6 +28,71 @@ pub struct SumoConfig {
     pub step_length: Option<f64>,
     /// `time-to-teleport` in s (negative: never teleport).
     pub time_to_teleport: Option<f64>,
+    /// Every other option that changes how SUMO simulates, as (name,
+    /// value), in file order; see [`passes_on`].
+    pub options: Vec<(String, String)>,
+}
+
+/// Whether a `.sumocfg` option goes on to greenwave's SUMO runs: not the
+/// ones greenwave sets itself (files, times, seed, outputs, TraCI, logging),
+/// and not those of the GUI, which the command-line `sumo` refuses.
+fn passes_on(name: &str, section: &str) -> bool {
+    const OWN: &[&str] = &[
+        "configuration-file",
+        "net-file",
+        "route-files",
+        "additional-files",
+        "begin",
+        "end",
+        "step-length",
+        "time-to-teleport",
+        "seed",
+        "random",
+        "remote-port",
+        "num-clients",
+        "summary",
+        "netstate-dump",
+        "log",
+        "message-log",
+        "error-log",
+        "verbose",
+        "print-options",
+        "no-step-log",
+        "step-log.period",
+        "duration-log.disable",
+        "duration-log.statistics",
+        "save-configuration",
+        "save-template",
+        "save-schema",
+        "output-prefix",
+        "precision",
+        "human-readable-time",
+        // sumo-gui only
+        "gui-settings-file",
+        "osg-view",
+        "start",
+        "quit-on-end",
+        "game",
+        "game.mode",
+        "delay",
+        "breakpoints",
+        "window-size",
+        "window-pos",
+        "demo",
+        "tracker-interval",
+        "registry-viewport",
+        "alternative-net-file",
+        "edgedata-files",
+        "gui-testing",
+        "gui-testing-debug",
+        "gui-testing.setting-output",
+        "input-gui-settings-file",
+    ];
+    !matches!(section, "gui_only" | "output")
+        && !OWN.contains(&name)
+        && !name.ends_with("-output")
+        && !name.contains("-output.")
+        && !name.ends_with(".output")
 }
 
 impl SumoConfig {
@@ -85,6 +150,26 @@ pub fn read_sumocfg(path: &Path) -> Result<SumoConfig, ScenarioError> {
                 cfg.step_length = Some(v);
             }
             "time-to-teleport" => cfg.time_to_teleport = Some(time("time-to-teleport")?),
+            name if node.has_attribute("value") => {
+                let section = node
+                    .parent_element()
+                    .filter(|p| *p != root)
+                    .map(|p| p.tag_name().name())
+                    .unwrap_or("");
+                if passes_on(name, section) {
+                    let raw = value()?;
+                    // Input files are named relative to the configuration.
+                    let v = if name.ends_with("-files") || name.ends_with("-file") {
+                        split_list(raw)
+                            .map(|p| cfg.resolve(p).display().to_string())
+                            .collect::<Vec<_>>()
+                            .join(",")
+                    } else {
+                        raw.to_string()
+                    };
+                    cfg.options.push((name.to_string(), v));
+                }
+            }
             _ => {}
         }
     }

@@ -67,18 +67,22 @@ pub(super) fn read_vtype(f: &XmlFile, node: Node) -> Result<VType, ScenarioError
     let id = f.req(node, "id")?.to_string();
     let vclass = node.attribute("vClass").unwrap_or("passenger");
     let mut vt = class_defaults(vclass).ok_or_else(|| {
-        f.error(
+        f.unmodelled_value(
             node,
-            format!("attribute `vClass`=\"{vclass}\" is not a road vehicle class greenwave simulates (passenger, taxi, bus, coach, truck, trailer, delivery, emergency, motorcycle, moped, bicycle)"),
+            "vClass",
+            vclass,
+            "the engine simulates the road vehicle classes (passenger, taxi, bus, coach, truck, trailer, delivery, emergency, motorcycle, moped, bicycle)",
         )
     })?;
     vt.id = id;
     match node.attribute("carFollowModel") {
         None | Some("Krauss") => {}
         Some(other) => {
-            return Err(f.error(
+            return Err(f.unmodelled_value(
                 node,
-                format!("attribute `carFollowModel`=\"{other}\" is not supported; greenwave's engine follows SUMO's default, Krauss"),
+                "carFollowModel",
+                other,
+                "the engine follows SUMO's default, Krauss",
             ))
         }
     }

@@ -35,6 +35,25 @@ pub(super) struct VehicleType {
     pub(super) speed_dev: f64,
 }
 
+/// The built-in engine's refusal of a scenario with constructs it does not
+/// model: the first one, how many there are, and where to run it instead.
+pub fn unmodelled_message(scenario: &Scenario, first: &common::error::ScenarioError) -> String {
+    let more = scenario.unmodelled.len() - 1;
+    let and_more = if more > 0 {
+        format!(
+            " (and {more} more; `greenwave scenario check {}` lists them)",
+            scenario.dir.display()
+        )
+    } else {
+        String::new()
+    };
+    format!(
+        "scenario {}: the built-in engine does not model what SUMO would run here: {first}{and_more}. \
+         Run it in SUMO with --backend sumo",
+        scenario.dir.display()
+    )
+}
+
 impl MicroSim {
     /// A simulation of `scenario` whose flows are expanded for `seed`.
     pub fn new(scenario: &Scenario, seed: u64) -> Result<MicroSim, BackendError> {
@@ -50,6 +69,9 @@ impl MicroSim {
     ) -> Result<MicroSim, BackendError> {
         let cfg = &scenario.config;
         let where_ = scenario.dir.display();
+        if let Some(first) = scenario.unmodelled.first() {
+            return Err(BackendError::Invalid(unmodelled_message(scenario, first)));
+        }
         if !(cfg.step_length > 0.0 && cfg.step_length.is_finite()) {
             return Err(BackendError::Invalid(format!(
                 "{where_}: step_length {} in scenario.toml, expected a positive number of seconds",
@@ -66,7 +88,6 @@ impl MicroSim {
 
         let mut routes = Vec::new();
         let mut item_route = Vec::new();
-        let mut item_type = Vec::new();
         let mut items = Vec::new();
         for item in &scenario.demand.items {
             if item.route.is_empty() {
@@ -75,7 +96,9 @@ impl MicroSim {
                     item.id
                 )));
             }
-            for w in item.route.windows(2) {
+            let all_routes =
+                std::iter::once(&item.route).chain(item.route_mix.iter().map(|m| &m.0));
+            for w in all_routes.flat_map(|r| r.windows(2)) {
                 let connected = net.edge_lanes[w[0]]
                     .iter()
                     .any(|&l| net.leads_to(l, w[1] as u32));
@@ -88,19 +111,25 @@ impl MicroSim {
             }
             item_route.push((routes.len() as u32, item.route.len() as u32));
             routes.extend(item.route.iter().map(|&e| e as u32));
-            let vt = scenario.demand.vtypes.get(item.vtype).ok_or_else(|| {
-                BackendError::Invalid(format!(
-                    "{where_}: '{}' refers to vehicle type #{}, which does not exist",
-                    item.id, item.vtype
-                ))
-            })?;
+            for t in std::iter::once(item.vtype).chain(item.vtype_mix.iter().map(|m| m.0)) {
+                if t >= scenario.demand.vtypes.len() {
+                    return Err(BackendError::Invalid(format!(
+                        "{where_}: '{}' refers to vehicle type #{t}, which does not exist",
+                        item.id
+                    )));
+                }
+            }
+            items.push((item.depart_lane, item.depart_speed, item.depart_pos));
+        }
+        let mut types = Vec::with_capacity(scenario.demand.vtypes.len());
+        for vt in &scenario.demand.vtypes {
             if !(vt.accel > 0.0 && vt.decel > 0.0 && vt.tau > 0.0 && vt.length > 0.0) {
                 return Err(BackendError::Invalid(format!(
                     "{where_}: vType '{}': accel, decel, tau and length must be positive (got {}, {}, {}, {})",
                     vt.id, vt.accel, vt.decel, vt.tau, vt.length
                 )));
             }
-            item_type.push(VehicleType {
+            types.push(VehicleType {
                 cf: Krauss {
                     accel: vt.accel,
                     decel: vt.decel,
@@ -114,7 +143,6 @@ impl MicroSim {
                 speed_factor: vt.speed_factor,
                 speed_dev: vt.speed_dev.max(0.0),
             });
-            items.push((item.depart_lane, item.depart_speed, item.depart_pos));
         }
         for d in &departures {
             if d.item >= items.len() {
@@ -126,7 +154,22 @@ impl MicroSim {
         }
         // Stable: equal times keep the readers' order, as SUMO's insertion does.
         departures.sort_by(|a, b| a.depart.total_cmp(&b.depart));
-        let dep_route = departures.iter().map(|d| item_route[d.item]).collect();
+        let mut dep_route = Vec::with_capacity(departures.len());
+        for d in &departures {
+            let item = &scenario.demand.items[d.item];
+            if item.route_mix.is_empty() {
+                dep_route.push(item_route[d.item]);
+            } else {
+                // A route drawn from a distribution: appended for this vehicle.
+                let r = item.route_of(&d.id, seed);
+                dep_route.push((routes.len() as u32, r.len() as u32));
+                routes.extend(r.iter().map(|&e| e as u32));
+            }
+        }
+        let dep_type = departures
+            .iter()
+            .map(|d| scenario.demand.items[d.item].vtype_of(&d.id, seed) as u32)
+            .collect();
         let trip_stops: Vec<Vec<usize>> = scenario
             .demand
             .items
@@ -172,7 +215,8 @@ impl MicroSim {
             dep_route,
             trip_stops,
             rerouting,
-            item_type,
+            types,
+            dep_type,
             departures,
             items,
             next_departure: 0,

@@ -24,13 +24,12 @@ impl MicroSim {
             if d.depart > now + 1e-9 {
                 break;
             }
-            let item = d.item;
             let n = self.next_departure;
             let (start, _) = self.dep_route[n];
             let edge = self.routes[start as usize];
             if self.rerouting.is_some() {
                 let (_, speed_factor) = self.driver(n as u32);
-                if let Some(route) = self.route_trip(item, speed_factor) {
+                if let Some(route) = self.route_trip(n as u32, speed_factor) {
                     self.dep_route[n] = route;
                 }
             }
@@ -60,18 +59,32 @@ impl MicroSim {
     /// Departure `d`'s driver: its random stream after the speed factor
     /// was drawn, and the speed factor.
     pub(super) fn driver(&self, d: u32) -> (u64, f64) {
-        let item = self.departures[d as usize].item;
         let VehicleType {
             speed_factor: sf_mean,
             speed_dev: sf_dev,
             ..
-        } = self.item_type[item];
+        } = self.types[self.dep_type[d as usize] as usize];
         let mut rng = self.seed ^ (d as u64).wrapping_mul(0xD1B5_4A32_D192_ED03);
         splitmix(&mut rng);
         let mut speed_factor = sf_mean;
         if sf_dev > 0.0 {
             let (lo, hi) = (SPEED_FACTOR_MIN * sf_mean, SPEED_FACTOR_MAX * sf_mean);
             speed_factor = (sf_mean + sf_dev * normal(&mut rng)).clamp(lo, hi);
+        }
+        // As in SUMO: a numeric departSpeed above the first edge's limit
+        // times the drawn factor raises the factor, so that the vehicle
+        // may depart at that speed.
+        let item = self.departures[d as usize].item;
+        if let (_, DepartSpeed::Value(v), _) = self.items[item] {
+            let (start, _) = self.dep_route[d as usize];
+            let edge = self.routes[start as usize] as usize;
+            let limit = self.net.edge_lanes[edge]
+                .iter()
+                .map(|&l| self.net.lanes[l as usize].speed)
+                .fold(0.0, f64::max);
+            if limit > 0.0 {
+                speed_factor = speed_factor.max(v / limit);
+            }
         }
         (rng, speed_factor)
     }
@@ -87,7 +100,7 @@ impl MicroSim {
             min_gap,
             max_speed: type_max,
             ..
-        } = self.item_type[item];
+        } = self.types[self.dep_type[d as usize] as usize];
         let (depart_lane, depart_speed, depart_pos) = self.items[item];
         let edge = self.routes[route_start as usize];
         let (rng, speed_factor) = self.driver(d);
@@ -175,7 +188,7 @@ impl MicroSim {
         };
         // SUMO routes a trip once more when it enters long after it was due.
         if now - intended > PRE_PERIOD_S + 1e-9 {
-            if let Some(route) = self.route_trip(item, speed_factor) {
+            if let Some(route) = self.route_trip(d, speed_factor) {
                 (route_start, route_len) = route;
                 self.dep_route[d as usize] = route;
             }

@@ -93,8 +93,10 @@ pub struct MicroSim {
     trip_stops: Vec<Vec<usize>>,
     /// Routing at departure; `None` when the demand has no trips.
     rerouting: Option<routing::Rerouting>,
-    /// Per demand item: its vehicle type.
-    item_type: Vec<VehicleType>,
+    /// Per vehicle type of the demand (`Demand::vtypes`).
+    types: Vec<VehicleType>,
+    /// Per departure: its vehicle type, an index into `types`.
+    dep_type: Vec<u32>,
     departures: Vec<Departure>,
     /// Demand items, kept for depart lane/speed/pos.
     items: Vec<(DepartLane, DepartSpeed, f64)>,

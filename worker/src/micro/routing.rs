@@ -146,13 +146,14 @@ impl MicroSim {
     /// to `routes` and its (start, length) returned. `None` when the engine
     /// has no routing (no trips) or the trip has no route now (it keeps
     /// the one it has).
-    pub(super) fn route_trip(&mut self, item: usize, speed_factor: f64) -> Option<(u32, u32)> {
+    pub(super) fn route_trip(&mut self, d: u32, speed_factor: f64) -> Option<(u32, u32)> {
+        let item = self.departures[d as usize].item;
+        let type_max = self.types[self.dep_type[d as usize] as usize].max_speed;
         let r = self.rerouting.as_mut()?;
         let stops = &self.trip_stops[item];
         if stops.is_empty() {
             return None;
         }
-        let type_max = self.item_type[item].max_speed;
         let graph = &r.graph;
         let speed = &r.speed;
         r.route.clear();

@@ -71,15 +71,23 @@ impl SumoOptions {
     /// `time_to_teleport` (scenario.toml or the `.sumocfg`) says, else
     /// SUMO's own default, so that every SUMO run of a scenario (simulate,
     /// compare, training) treats a stuck vehicle the same way.
+    ///
+    /// The `.sumocfg`'s own options that change how SUMO simulates
+    /// ([`ScenarioConfig::sumo_options`](common::model::ScenarioConfig::sumo_options))
+    /// come first, so that SUMO runs the folder as `sumo -c` would.
     pub fn for_scenario(scenario: &common::model::Scenario) -> SumoOptions {
         let mut options = SumoOptions::default();
+        for (name, value) in &scenario.config.sumo_options {
+            options.extra_args.push(format!("--{name}"));
+            options.extra_args.push(value.clone());
+        }
         if let Some(t) = scenario.config.time_to_teleport {
             let t = if t.fract() == 0.0 {
                 format!("{t:.0}")
             } else {
                 t.to_string()
             };
-            options.extra_args = vec!["--time-to-teleport".into(), t];
+            options.extra_args.extend(["--time-to-teleport".into(), t]);
         }
         options
     }

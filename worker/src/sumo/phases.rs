@@ -407,6 +407,11 @@ fn held_program(
     if items.len() != 5 {
         return Err(format!("the program has {} items, expected 5", items.len()));
     }
+    // Static: an actuated or delay-based original would otherwise cut
+    // the held greens short on its own detectors.
+    if matches!(items[1], Value::Int(_)) {
+        items[1] = Value::Int(0);
+    }
     items[2] = Value::Int(current.max(0));
     let Value::Compound(phases) = &mut items[3] else {
         return Err("the program's phases are not a compound".into());
