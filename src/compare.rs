@@ -46,6 +46,11 @@ pub struct Args {
     /// random, policy:STATE_DIR or policy-best:STATE_DIR.
     #[arg(long, default_value = "fixed")]
     pub controller: Controller,
+    /// Simulate at most this many seconds from the scenario's begin (both
+    /// backends), for folders published with very long runs (sumo-rl's end
+    /// at 100,000 s or more).
+    #[arg(long, conflicts_with = "corpus", value_name = "SECONDS")]
+    pub duration: Option<f64>,
     #[command(flatten)]
     pub corpus: crate::corpus::CorpusArgs,
 }
@@ -153,8 +158,12 @@ pub fn run(args: Args) -> Result<()> {
         .as_deref()
         .context("--scenario or --corpus is required")?;
     let dir = crate::catalog::resolve(spec)?;
-    let scenario =
+    let mut scenario =
         common::scenario::load(&dir).with_context(|| format!("loading scenario '{spec}'"))?;
+    crate::simulate::cap_duration(&mut scenario, args.duration, "compare")?;
+    if let Some(first) = scenario.unmodelled.first() {
+        anyhow::bail!("{}", worker::micro::unmodelled_message(&scenario, first));
+    }
     let unsupported = crate::engine_support::check(&scenario);
     for u in &unsupported {
         eprintln!(

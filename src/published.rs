@@ -215,8 +215,9 @@ fn extract_nets(wheel: &Path, group: &Path) -> Result<Vec<String>> {
 
 /// A folder whose `.sumocfg` names route files the folder does not hold
 /// (sumo-rl's 2way-single-intersection: its scripts pass one of several
-/// route files instead) gets a `scenario.toml` naming the first route file
-/// it does hold, and says so; SUMO could not run the folder as it is.
+/// route files instead) gets a `scenario.toml` naming the route file
+/// sumo-rl's experiments run there (else the first it holds), and says so;
+/// SUMO could not run the folder as it is.
 fn choose_missing_routes(dir: &Path) -> Result<Option<String>> {
     let mut cfgs: Vec<PathBuf> = fs::read_dir(dir)?
         .filter_map(|e| e.ok().map(|e| e.path()))
@@ -241,13 +242,20 @@ fn choose_missing_routes(dir: &Path) -> Result<Option<String>> {
         .filter(|n| n.ends_with(".rou.xml"))
         .collect();
     routes.sort();
-    let Some(first) = routes.first() else {
+    // sumo-rl's own experiments run this one on that folder.
+    let preferred = (dir
+        .file_name()
+        .is_some_and(|n| n == "2way-single-intersection"))
+    .then_some("single-intersection-vhvh.rou.xml")
+    .filter(|p| routes.iter().any(|r| r == p))
+    .map(str::to_string);
+    let Some(first) = preferred.as_ref().or(routes.first()) else {
         return Ok(None);
     };
     let missing: Vec<&str> = missing.iter().map(|m| m.as_str()).collect();
     let toml = format!(
         "# Written by `greenwave scenario fetch sumo-rl`: {} names {}, which the\n\
-         # package does not ship; this runs the folder's first route file instead.\n\
+         # package does not ship; this runs {first} instead.\n\
          route_files = [\"{first}\"]\n",
         cfg_path.file_name().unwrap_or_default().to_string_lossy(),
         missing.join(", "),

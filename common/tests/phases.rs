@@ -152,18 +152,26 @@ fn short_greens_are_inter_phases_and_skipping_a_green_can_be_abrupt() {
     assert_eq!(p.switch_states(0, 2), ["yyrrrr"]);
     assert_eq!(p.switch_states(0, 1), ["yGrrrr"]);
     // From green 1 to green 0: link 1 stays green through the short green
-    // phase 3 (before the chain's yellow), turns yellow in phase 4.
-    assert_eq!(p.switch_states(1, 0), ["rGrrrr", "ryrrrr"]);
-    assert_eq!(p.switch_states(1, 2), ["rGrrrr", "ryrrrr"]);
+    // phase 3 (before the chain's yellow), turns yellow in phase 4; link 2,
+    // which the program itself takes from green to red in phase 3, yellows
+    // there.
+    assert_eq!(p.switch_states(1, 0), ["rGyrrr", "ryrrrr"]);
+    assert_eq!(p.switch_states(1, 2), ["rGyrrr", "ryrrrr"]);
     // A link red in the yellow phase and green after it goes to red.
     assert_eq!(
-        yellowed(&[b"yrr", b"rGr"], b"rrG"),
+        yellowed(b"Grr", &[b"yrr", b"rGr"], b"rrG"),
         [b"yrr".to_vec(), b"rrr".to_vec()]
     );
     // Without a yellow phase the first inter-phase yellows.
     assert_eq!(
-        yellowed(&[b"Grr", b"rrr"], b"rrG"),
+        yellowed(b"Grr", &[b"Grr", b"rrr"], b"rrG"),
         [b"yrr".to_vec(), b"rrr".to_vec()]
+    );
+    // A link the program's own yellow phase takes from green to red (as
+    // published programs do) yellows there.
+    assert_eq!(
+        yellowed(b"GGr", &[b"yrr", b"rrr"], b"rrG"),
+        [b"yyr".to_vec(), b"rrr".to_vec()]
     );
 }
 

@@ -120,6 +120,10 @@ pub struct Args {
     /// Random seed (flows, drivers, the random controller).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Simulate at most this many seconds from the scenario's begin, for
+    /// folders published with very long runs (sumo-rl's end at 100,000 s).
+    #[arg(long, value_name = "SECONDS")]
+    pub duration: Option<f64>,
     /// Print one JSON object instead of the readable summary.
     #[arg(long)]
     pub json: bool,
@@ -161,8 +165,9 @@ pub(crate) struct Report {
 
 pub fn run(args: Args) -> Result<()> {
     let dir = crate::catalog::resolve(&args.scenario)?;
-    let scenario = common::scenario::load(&dir)
+    let mut scenario = common::scenario::load(&dir)
         .with_context(|| format!("loading scenario '{}'", args.scenario))?;
+    cap_duration(&mut scenario, args.duration, "simulate")?;
     if args.mode == Mode::Phases {
         return crate::simulate::phases::run(&args, &scenario);
     }
@@ -515,5 +520,29 @@ fn run_against_own(
         "  delay change {:+.1} %, average reward {:+.5}",
         report.delay_change_pct, report.avg_reward
     )?;
+    Ok(())
+}
+
+/// Ends `scenario` at most `duration` seconds after its begin (`--duration`),
+/// saying so on stderr when that shortens it.
+pub(crate) fn cap_duration(
+    scenario: &mut common::model::Scenario,
+    duration: Option<f64>,
+    who: &str,
+) -> Result<()> {
+    let Some(d) = duration else {
+        return Ok(());
+    };
+    if !(d.is_finite() && d > 0.0) {
+        anyhow::bail!("--duration {d}: expected a positive number of seconds");
+    }
+    let end = scenario.config.begin + d;
+    if end < scenario.config.end {
+        eprintln!(
+            "{who} {}: simulating {} s to {end} s (--duration {d}) instead of to {} s",
+            scenario.config.name, scenario.config.begin, scenario.config.end
+        );
+        scenario.config.end = end;
+    }
     Ok(())
 }

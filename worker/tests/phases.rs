@@ -712,9 +712,9 @@ fn an_approach_shorter_than_its_detector_is_not_starved() {
 /// Whatever greens a controller picks, in whatever order, no link goes from
 /// green straight to red (every switch's inter-phases yellow what the new
 /// green stops, `common::phases::program::yellowed`), and no vehicle enters
-/// a junction on red: on the shipped networks and every cached RESCO city,
-/// under random phase selection every 10 s (no min green) and under
-/// max-pressure.
+/// a junction on red: on the shipped networks and every cached scenario the
+/// engine models (the RESCO cities, sumo-rl's networks, SUMO's games), under
+/// random phase selection every 10 s (no min green) and under max-pressure.
 #[test]
 fn no_green_turns_red_without_yellow_and_nobody_crosses_on_red() {
     let mut scenarios: Vec<Scenario> = ["network-a", "network-b"]
@@ -732,7 +732,11 @@ fn no_green_turns_red_without_yellow_and_nobody_crosses_on_red() {
         eprintln!("RESCO cities skipped: run `greenwave scenario fetch resco`");
     }
     for (name, dir) in &cached {
-        scenarios.push(common::scenario::load(dir).unwrap_or_else(|e| panic!("{name}: {e}")));
+        let sc = common::scenario::load(dir).unwrap_or_else(|e| panic!("{name}: {e}"));
+        // What the engine refuses (persons, rail, ...) it does not run.
+        if sc.unmodelled.is_empty() {
+            scenarios.push(sc);
+        }
     }
     for sc in &scenarios {
         let name = &sc.config.name;

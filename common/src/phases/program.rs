@@ -93,17 +93,44 @@ fn is_green(c: char) -> bool {
     c == 'G' || c == 'g'
 }
 
+/// Which phases of `logic` a phase controller may select: the greens
+/// ([`Phase::is_controlled`](crate::model::Phase::is_controlled)) but a
+/// lead-in, a green followed straight by another green that keeps every
+/// link it gives green (real-city programs open a green in steps, as
+/// Ingolstadt's `ggGGrrrrrrrrr` → `ggGGgrrrrrrrr`). A lead-in plays on the
+/// way to the green it opens; selected itself, a switch away from it would
+/// have no inter-phase to yellow the links it stops. Both backends select
+/// by this, so that they agree on the greens.
+pub fn selectable_phases(logic: &crate::model::TlLogic) -> Vec<bool> {
+    let n = logic.phases.len();
+    (0..n)
+        .map(|i| {
+            let p = &logic.phases[i];
+            if !p.is_controlled() {
+                return false;
+            }
+            let next = &logic.phases[(i + 1) % n];
+            let lead_in = n > 1
+                && next.is_controlled()
+                && p.state
+                    .chars()
+                    .zip(next.state.chars())
+                    .all(|(a, b)| !is_green(a) || is_green(b));
+            !lead_in
+        })
+        .collect()
+}
+
 impl ProgramPhases {
     /// The phase structure of traffic light `tl` (an index into
     /// `Net::tl_logics`), with movements from the net's connections.
     pub fn new(net: &Net, tl: usize) -> ProgramPhases {
         let logic = &net.tl_logics[tl];
         let states: Vec<String> = logic.phases.iter().map(|p| p.state.clone()).collect();
-        let green_idx: Vec<usize> = logic
-            .phases
-            .iter()
+        let green_idx: Vec<usize> = selectable_phases(logic)
+            .into_iter()
             .enumerate()
-            .filter(|(_, p)| p.is_controlled())
+            .filter(|(_, s)| *s)
             .map(|(i, _)| i)
             .collect();
         // Vehicle links of this traffic light: (link index, from lane, to lane).
@@ -257,10 +284,14 @@ impl ProgramPhases {
             .iter()
             .map(|&p| self.states[p].as_bytes())
             .collect();
-        yellowed(&chain, self.states[self.greens[to].phase].as_bytes())
-            .into_iter()
-            .map(|s| String::from_utf8(s).expect("signal states are ASCII"))
-            .collect()
+        yellowed(
+            self.states[self.greens[from].phase].as_bytes(),
+            &chain,
+            self.states[self.greens[to].phase].as_bytes(),
+        )
+        .into_iter()
+        .map(|s| String::from_utf8(s).expect("signal states are ASCII"))
+        .collect()
     }
 
     /// Total duration in s of the inter-phases of `from` → `to`, with the
@@ -274,15 +305,18 @@ impl ProgramPhases {
 }
 
 /// The states of a switch's inter-phases such that no link goes from green
-/// straight to red: `chain` holds the inter-phases' own states in the order
-/// they play, `target` the state of the green switched to. A link green in
-/// an inter-phase and red (`r`, `s`) in `target` shows yellow (`y`) in the
-/// chain's first yellow phase (one showing `y`/`Y`; the first inter-phase
-/// when none does) and red after it; before it, it keeps its green. That is
-/// what the program's own yellow does for the links its next green stops,
-/// and what RESCO's and sumo-rl's derived yellows do. A switch without
-/// inter-phases (one green straight after another) has nothing to yellow.
-pub fn yellowed(chain: &[&[u8]], target: &[u8]) -> Vec<Vec<u8>> {
+/// straight to red: `before` is the green shown before them, `chain` holds
+/// the inter-phases' own states in the order they play, `target` the state
+/// of the green switched to. A link green in an inter-phase and red (`r`,
+/// `s`) in `target` shows yellow (`y`) in the chain's first yellow phase
+/// (one showing `y`/`Y`; the first inter-phase when none does) and red after
+/// it; before it, it keeps its green. That is what the program's own yellow
+/// does for the links its next green stops, and what RESCO's and sumo-rl's
+/// derived yellows do. A link that the program's own inter-phases take from
+/// green straight to red (published programs do) shows yellow in the
+/// inter-phase where it turns red. A switch without inter-phases (one green
+/// straight after another) has nothing to yellow.
+pub fn yellowed(before: &[u8], chain: &[&[u8]], target: &[u8]) -> Vec<Vec<u8>> {
     let yellow_at = chain
         .iter()
         .position(|s| s.iter().any(|c| matches!(c, b'y' | b'Y')))
@@ -298,6 +332,15 @@ pub fn yellowed(chain: &[&[u8]], target: &[u8]) -> Vec<Vec<u8>> {
                     *c = if i == yellow_at { b'y' } else { b'r' };
                 }
                 _ => {}
+            }
+        }
+    }
+    for i in 0..out.len() {
+        let (done, rest) = out.split_at_mut(i);
+        let prev: &[u8] = if i == 0 { before } else { &done[i - 1] };
+        for (c, p) in rest[0].iter_mut().zip(prev) {
+            if matches!(c, b'r' | b's') && matches!(p, b'G' | b'g') {
+                *c = b'y';
             }
         }
     }

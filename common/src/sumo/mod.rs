@@ -53,12 +53,23 @@ pub(crate) fn read_text(path: &Path) -> Result<String, ScenarioError> {
 /// The elements of a route or additional file as SUMO sees them: the
 /// root's children, with the children of containers it ignores (a
 /// `<routes>` inside an `<additionals>`, and the like) in their place.
+/// A root that is not a container is an element itself (a file holding
+/// one `<tlLogic>` and nothing else, as SUMO's games ship them).
 pub(crate) fn top_elements<'a, 'input>(root: Node<'a, 'input>) -> Vec<Node<'a, 'input>> {
-    const CONTAINERS: &[&str] = &["routes", "additional", "additionals", "add", "tlLogics"];
+    if !CONTAINERS.contains(&root.tag_name().name()) {
+        return vec![root];
+    }
+    children_of_containers(root)
+}
+
+/// Elements that only group others; SUMO reads what they hold.
+const CONTAINERS: &[&str] = &["routes", "additional", "additionals", "add", "tlLogics"];
+
+fn children_of_containers<'a, 'input>(root: Node<'a, 'input>) -> Vec<Node<'a, 'input>> {
     let mut out = Vec::new();
     for node in root.children().filter(Node::is_element) {
         if CONTAINERS.contains(&node.tag_name().name()) {
-            out.extend(top_elements(node));
+            out.extend(children_of_containers(node));
         } else {
             out.push(node);
         }

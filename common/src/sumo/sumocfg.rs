@@ -67,6 +67,9 @@ fn passes_on(name: &str, section: &str) -> bool {
         "output-prefix",
         "precision",
         "human-readable-time",
+        // greenwave's runs are about the lights: a folder that switches
+        // them all off (a taxi demo, say) runs with its programs.
+        "tls.all-off",
         // sumo-gui only
         "gui-settings-file",
         "osg-view",

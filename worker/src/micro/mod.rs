@@ -49,6 +49,7 @@ use common::measures::{DetectorInterval, LaneAreaStep, TripSummary};
 use common::model::{DepartLane, DepartSpeed, Departure};
 
 use crate::backend::{BackendError, Simulation};
+pub use build::unmodelled_message;
 use build::VehicleType;
 pub use edge_data::EdgeData;
 pub use gridlock::{Gridlock, Wait, WaitReason};

@@ -54,7 +54,7 @@ impl TlState {
             own_ms,
             current: 0,
             phase_start_ms: begin_ms,
-            selectable: logic.phases.iter().map(|p| p.is_controlled()).collect(),
+            selectable: common::phases::program::selectable_phases(logic),
             target: None,
             switch_states: Vec::new(),
         };
@@ -90,7 +90,8 @@ impl TlState {
                 .take_while(|&q| !self.selectable[q])
                 .collect();
             let own: Vec<&[u8]> = chain.iter().map(|&q| self.states[q].as_slice()).collect();
-            let states = common::phases::program::yellowed(&own, &self.states[phase]);
+            let states =
+                common::phases::program::yellowed(&self.states[from], &own, &self.states[phase]);
             self.switch_states = chain.into_iter().zip(states).collect();
         }
         if self.selectable[self.current] && self.current != phase {

@@ -446,8 +446,10 @@ fn held_program(
         };
         let own: Vec<String> = chain.iter().map(|&k| state(k)).collect::<Result<_, _>>()?;
         let target = state(to)?;
+        // The green the chain follows: the phase before its first.
+        let before = state((chain[0] + phases.len() - 1) % phases.len())?;
         let own: Vec<&[u8]> = own.iter().map(|s| s.as_bytes()).collect();
-        let states = common::phases::program::yellowed(&own, target.as_bytes());
+        let states = common::phases::program::yellowed(before.as_bytes(), &own, target.as_bytes());
         for (&k, st) in chain.iter().zip(states) {
             if let Some(Value::Compound(f)) = phases.get_mut(k) {
                 f[1] = Value::String(String::from_utf8(st).expect("signal states are ASCII"));
