@@ -273,8 +273,29 @@ pub struct DemandItem {
     pub kind: DemandKind,
     pub depart_lane: DepartLane,
     pub depart_speed: DepartSpeed,
-    /// SUMO's `departPos` as metres from the lane start (default 0; `base`).
+    /// SUMO's `departPos` as metres from the lane start (default 0; `base`),
+    /// when `depart_pos_mode` is [`DepartPosMode::Given`].
     pub depart_pos: f64,
+    /// How the position is found: given, or one of SUMO's procedures.
+    pub depart_pos_mode: DepartPosMode,
+}
+
+/// SUMO's `departPos` procedures (`MSLane::insertVehicle`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DepartPosMode {
+    /// A number, or `base` (the lane start): `DemandItem::depart_pos`.
+    #[default]
+    Given,
+    /// `random`: a uniform position on the lane, drawn at every attempt.
+    Random,
+    /// `free`: behind the lane's last vehicle, else the first gap along the
+    /// lane that fits the vehicle with the secure gaps on both sides.
+    Free,
+    /// `random_free`: ten random positions, then as `free`.
+    RandomFree,
+    /// `last`: behind the lane's last vehicle at a secure gap, or at the
+    /// lane's end when the lane is empty.
+    Last,
 }
 
 #[derive(Debug, Clone, PartialEq)]

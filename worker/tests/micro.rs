@@ -136,6 +136,7 @@ fn flow_item(id: &str, route: Vec<usize>, depart_lane: DepartLane) -> DemandItem
         depart_pos: 0.0,
         vtype_mix: Vec::new(),
         route_mix: Vec::new(),
+        depart_pos_mode: common::model::DepartPosMode::Given,
     }
 }
 

@@ -130,6 +130,7 @@ fn crossing(vph: (f64, f64)) -> Scenario {
         depart_pos: 0.0,
         vtype_mix: Vec::new(),
         route_mix: Vec::new(),
+        depart_pos_mode: common::model::DepartPosMode::Given,
     };
     let mut items = Vec::new();
     if vph.0 > 0.0 {

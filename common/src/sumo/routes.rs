@@ -22,7 +22,8 @@ use super::{parse_time, parse_xml, read_text, split_list, top_elements, XmlFile}
 use crate::error::ScenarioError;
 use crate::model::Demand;
 use crate::model::{
-    DemandItem, DemandKind, DepartLane, DepartSpeed, EdgeFunction, FlowRate, Net, VType,
+    DemandItem, DemandKind, DepartLane, DepartPosMode, DepartSpeed, EdgeFunction, FlowRate, Net,
+    VType,
 };
 use crate::router::Router;
 
@@ -844,9 +845,13 @@ impl<'a> RouteReader<'a> {
             };
             self.net.lanes[lane].length
         };
-        // Random or gap-seeking insertion positions are inserted at the lane
-        // start (SUMO's `base`): the engine's insertion is deterministic and
-        // waits for space, which is what these modes approximate on entry edges.
+        let depart_pos_mode = match node.attribute("departPos") {
+            Some("random") => DepartPosMode::Random,
+            Some("free") => DepartPosMode::Free,
+            Some("random_free") => DepartPosMode::RandomFree,
+            Some("last") => DepartPosMode::Last,
+            _ => DepartPosMode::Given,
+        };
         let depart_pos = match node.attribute("departPos") {
             None | Some("base" | "random" | "free" | "random_free" | "last") => 0.0,
             Some(raw) => match raw.parse::<f64>() {
@@ -882,6 +887,7 @@ impl<'a> RouteReader<'a> {
             depart_lane,
             depart_speed,
             depart_pos,
+            depart_pos_mode,
         })
     }
 }

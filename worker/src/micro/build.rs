@@ -119,7 +119,12 @@ impl MicroSim {
                     )));
                 }
             }
-            items.push((item.depart_lane, item.depart_speed, item.depart_pos));
+            items.push((
+                item.depart_lane,
+                item.depart_speed,
+                item.depart_pos,
+                item.depart_pos_mode,
+            ));
         }
         let mut types = Vec::with_capacity(scenario.demand.vtypes.len());
         for vt in &scenario.demand.vtypes {

@@ -2,9 +2,10 @@
 //! queues until their entry lane has room, then enter with a driver drawn
 //! from their own random stream.
 
-use common::model::{DepartLane, DepartSpeed};
+use common::model::{DepartLane, DepartPosMode, DepartSpeed};
 
 use super::build::VehicleType;
+use super::krauss::Krauss;
 use super::network::NONE;
 use super::routing::PRE_PERIOD_S;
 use super::vehicle::{normal, splitmix, Vehicle};
@@ -75,7 +76,7 @@ impl MicroSim {
         // times the drawn factor raises the factor, so that the vehicle
         // may depart at that speed.
         let item = self.departures[d as usize].item;
-        if let (_, DepartSpeed::Value(v), _) = self.items[item] {
+        if let (_, DepartSpeed::Value(v), _, _) = self.items[item] {
             let (start, _) = self.dep_route[d as usize];
             let edge = self.routes[start as usize] as usize;
             let limit = self.net.edge_lanes[edge]
@@ -101,7 +102,7 @@ impl MicroSim {
             max_speed: type_max,
             ..
         } = self.types[self.dep_type[d as usize] as usize];
-        let (depart_lane, depart_speed, depart_pos) = self.items[item];
+        let (depart_lane, depart_speed, depart_pos, mode) = self.items[item];
         let edge = self.routes[route_start as usize];
         let (rng, speed_factor) = self.driver(d);
 
@@ -147,44 +148,33 @@ impl MicroSim {
             }
         };
         let lane_len = self.net.lanes[lane as usize].length;
-        let pos = depart_pos.max(length).min(lane_len);
         let lane_max = (self.net.lanes[lane as usize].speed * speed_factor).min(type_max);
-
-        let list = &self.lane_veh[lane as usize];
-        let at =
-            list.partition_point(|&x| self.vehicles[x as usize].as_ref().expect("live").pos < pos);
-        let mut safe = lane_max;
-        if let Some(&l) = list.get(at) {
-            let leader = self.vehicles[l as usize].as_ref().expect("live");
-            let gap = leader.pos - leader.length - pos - min_gap;
-            if gap < 0.0 {
-                return false;
+        let base = depart_pos.max(length).min(lane_len);
+        let fit = |pos: f64| self.insertion_speed(lane, pos, d, lane_max, depart_speed, mode);
+        let found = match mode {
+            DepartPosMode::Given => fit(base).map(|v| (base, v)),
+            DepartPosMode::Random => {
+                let pos = self.random_depart_pos(d, 0, lane_len, length);
+                fit(pos).map(|v| (pos, v))
             }
-            safe = safe.min(cf.safe_follow_speed(gap, 0.0, leader.speed, leader.cf.decel, self.dt));
-        }
-        if at > 0 {
-            let follower = self.vehicles[list[at - 1] as usize].as_ref().expect("live");
-            if pos - length - follower.pos - follower.min_gap < 0.0 {
-                return false;
-            }
-        }
-        let speed = match depart_speed {
-            DepartSpeed::Zero => 0.0,
-            DepartSpeed::Max => safe,
-            DepartSpeed::Avg if list.is_empty() => safe,
-            DepartSpeed::Avg => {
-                let sum: f64 = list
-                    .iter()
-                    .map(|&x| self.vehicles[x as usize].as_ref().expect("live").speed)
-                    .sum();
-                safe.min(sum / list.len() as f64)
-            }
-            DepartSpeed::Value(v) => {
-                if v > safe + 1e-9 {
-                    return false;
-                }
-                v.min(lane_max)
-            }
+            DepartPosMode::RandomFree => (0..10)
+                .map(|k| self.random_depart_pos(d, k, lane_len, length))
+                .find_map(|pos| fit(pos).map(|v| (pos, v)))
+                .or_else(|| {
+                    self.free_depart_positions(lane, base, d, lane_max)
+                        .into_iter()
+                        .find_map(|pos| fit(pos).map(|v| (pos, v)))
+                }),
+            DepartPosMode::Free => self
+                .free_depart_positions(lane, base, d, lane_max)
+                .into_iter()
+                .find_map(|pos| fit(pos).map(|v| (pos, v))),
+            DepartPosMode::Last => self
+                .last_depart_pos(lane, d, lane_max)
+                .and_then(|pos| fit(pos).map(|v| (pos, v))),
+        };
+        let Some((pos, speed)) = found else {
+            return false;
         };
         // SUMO routes a trip once more when it enters long after it was due.
         if now - intended > PRE_PERIOD_S + 1e-9 {
@@ -238,10 +228,145 @@ impl MicroSim {
         true
     }
 
+    /// The speed departure `d` enters `lane` with, its front at `pos`, or
+    /// `None` when it does not fit there now: the leader's back and the
+    /// follower's front must leave the vehicles' minimum gaps, and away from
+    /// the lane start (SUMO's `free`, `random`, `last`) the follower's
+    /// secure gap too, so that nobody behind has to brake hard.
+    fn insertion_speed(
+        &self,
+        lane: u32,
+        pos: f64,
+        d: u32,
+        lane_max: f64,
+        depart_speed: DepartSpeed,
+        mode: DepartPosMode,
+    ) -> Option<f64> {
+        let VehicleType {
+            cf,
+            length,
+            min_gap,
+            ..
+        } = self.types[self.dep_type[d as usize] as usize];
+        let list = &self.lane_veh[lane as usize];
+        let at =
+            list.partition_point(|&x| self.vehicles[x as usize].as_ref().expect("live").pos < pos);
+        let mut safe = lane_max;
+        if let Some(&l) = list.get(at) {
+            let leader = self.vehicles[l as usize].as_ref().expect("live");
+            let gap = leader.pos - leader.length - pos - min_gap;
+            if gap < 0.0 {
+                return None;
+            }
+            safe = safe.min(cf.safe_follow_speed(gap, 0.0, leader.speed, leader.cf.decel, self.dt));
+        } else if mode == DepartPosMode::Last && list.is_empty() {
+            // At the lane's end: able to stop at it, whatever the signal.
+            safe = safe.min(cf.safe_stop_speed(
+                self.net.lanes[lane as usize].length - pos,
+                0.0,
+                self.dt,
+            ));
+        }
+        let speed = match depart_speed {
+            DepartSpeed::Zero => 0.0,
+            DepartSpeed::Max => safe,
+            DepartSpeed::Avg if list.is_empty() => safe,
+            DepartSpeed::Avg => {
+                let sum: f64 = list
+                    .iter()
+                    .map(|&x| self.vehicles[x as usize].as_ref().expect("live").speed)
+                    .sum();
+                safe.min(sum / list.len() as f64)
+            }
+            DepartSpeed::Value(v) => {
+                if v > safe + 1e-9 {
+                    return None;
+                }
+                v.min(lane_max)
+            }
+        };
+        if at > 0 {
+            let follower = self.vehicles[list[at - 1] as usize].as_ref().expect("live");
+            let mut need = follower.min_gap;
+            if mode != DepartPosMode::Given {
+                need += secure_gap(&follower.cf, follower.speed, speed, cf.decel, self.dt);
+            }
+            if pos - length - follower.pos < need {
+                return None;
+            }
+        }
+        Some(speed)
+    }
+
+    /// A uniform position on a lane of length `lane_len` for the `k`-th
+    /// draw of departure `d` at this step (SUMO draws again at every
+    /// attempt), no nearer the lane start than the vehicle is long.
+    fn random_depart_pos(&self, d: u32, k: u64, lane_len: f64, length: f64) -> f64 {
+        let mut h = self.seed
+            ^ (d as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+            ^ self.steps.wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
+            ^ k.wrapping_mul(0x1656_67B1_9E37_79F9);
+        let u = (splitmix(&mut h) >> 11) as f64 / (1u64 << 53) as f64;
+        (u * lane_len).max(length.min(lane_len))
+    }
+
+    /// SUMO's `free` candidates on `lane` (`MSLane::freeInsertion`): the
+    /// lane start (`base`) behind the last vehicle, then just ahead of each
+    /// vehicle at its secure gap, upstream to downstream.
+    fn free_depart_positions(&self, lane: u32, base: f64, d: u32, lane_max: f64) -> Vec<f64> {
+        let length = self.types[self.dep_type[d as usize] as usize].length;
+        let decel = self.types[self.dep_type[d as usize] as usize].cf.decel;
+        let lane_len = self.net.lanes[lane as usize].length;
+        let mut out = vec![base];
+        for &f in &self.lane_veh[lane as usize] {
+            let f = self.vehicles[f as usize].as_ref().expect("live");
+            let speed = lane_max.min(f.speed.max(0.0));
+            let pos = f.pos
+                + f.min_gap
+                + secure_gap(&f.cf, f.speed, speed, decel, self.dt)
+                + length
+                + 0.1;
+            if pos <= lane_len {
+                out.push(pos);
+            }
+        }
+        out
+    }
+
+    /// SUMO's `last` position on `lane` (`MSLane::lastInsertion`): behind
+    /// the lane's last vehicle at the secure gap for entering at `lane_max`,
+    /// or the lane's end when it is empty; `None` when the last vehicle
+    /// leaves no room.
+    fn last_depart_pos(&self, lane: u32, d: u32, lane_max: f64) -> Option<f64> {
+        let VehicleType {
+            cf,
+            length,
+            min_gap,
+            ..
+        } = self.types[self.dep_type[d as usize] as usize];
+        let lane_len = self.net.lanes[lane as usize].length;
+        let end = (lane_len - 0.1).max(length.min(lane_len));
+        let Some(&last) = self.lane_veh[lane as usize].first() else {
+            return Some(end);
+        };
+        let last = self.vehicles[last as usize].as_ref().expect("live");
+        let back = last.pos - last.length;
+        let need = secure_gap(&cf, lane_max, last.speed, last.cf.decel, self.dt) + min_gap + 0.1;
+        (back >= need).then(|| (back - need).min(end).max(length.min(lane_len)))
+    }
+
     /// Departures due (intended depart before now) that were never inserted.
     pub(super) fn waiting(&self) -> u64 {
         let now = self.time();
         let due = self.departures.partition_point(|d| d.depart < now - 1e-9) as u64;
         due.saturating_sub(self.inserted)
     }
+}
+
+/// SUMO's secure gap for Krauss (`MSCFModel::getSecureGap`): the distance a
+/// follower at `speed` needs behind a leader at `leader_speed` braking with
+/// `leader_decel`, so that it can always stop in time.
+fn secure_gap(cf: &Krauss, speed: f64, leader_speed: f64, leader_decel: f64, dt: f64) -> f64 {
+    let own = Krauss::brake_gap(speed, cf.decel, dt) + speed * cf.tau;
+    (own - Krauss::brake_gap(leader_speed, leader_decel, dt)).max(0.0)
 }

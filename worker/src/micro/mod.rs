@@ -46,7 +46,7 @@ mod vehicle;
 use std::collections::VecDeque;
 
 use common::measures::{DetectorInterval, LaneAreaStep, TripSummary};
-use common::model::{DepartLane, DepartSpeed, Departure};
+use common::model::{DepartLane, DepartPosMode, DepartSpeed, Departure};
 
 use crate::backend::{BackendError, Simulation};
 pub use build::unmodelled_message;
@@ -100,7 +100,7 @@ pub struct MicroSim {
     dep_type: Vec<u32>,
     departures: Vec<Departure>,
     /// Demand items, kept for depart lane/speed/pos.
-    items: Vec<(DepartLane, DepartSpeed, f64)>,
+    items: Vec<(DepartLane, DepartSpeed, f64, DepartPosMode)>,
     /// Index of the next departure (sorted by time) not yet queued.
     next_departure: usize,
     /// Per edge, departures waiting for insertion, in departure order.

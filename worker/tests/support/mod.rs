@@ -15,6 +15,7 @@ pub fn scenario_dir(name: &str) -> PathBuf {
         .join(name)
 }
 
+#[allow(dead_code)]
 pub fn network_a() -> Scenario {
     common::scenario::load(&scenario_dir("network-a")).expect("network-a loads")
 }
