@@ -168,21 +168,30 @@ fn t_junction(flows: (f64, f64, f64), seed: u64) -> (Scenario, Vec<Departure>) {
             Phase {
                 duration: 31.0,
                 state: "GGGr".into(),
+                min_dur: None,
+                max_dur: None,
             },
             Phase {
                 duration: 4.0,
                 state: "yyyr".into(),
+                min_dur: None,
+                max_dur: None,
             },
             Phase {
                 duration: 20.0,
                 state: "rrrG".into(),
+                min_dur: None,
+                max_dur: None,
             },
             Phase {
                 duration: 4.0,
                 state: "rrry".into(),
+                min_dur: None,
+                max_dur: None,
             },
         ],
         unmodelled: None,
+        params: Vec::new(),
     });
     b.connect((inn, 0), (out, 0), Some((0, 0)), 20.0, speed);
     b.connect((inn, 1), (out, 1), Some((0, 1)), 20.0, speed);
@@ -288,8 +297,11 @@ fn one_phase_scenario(
         phases: vec![Phase {
             duration: 1800.0,
             state: state.into(),
+            min_dur: None,
+            max_dur: None,
         }],
         unmodelled: None,
+        params: Vec::new(),
     });
     let items = items
         .into_iter()
@@ -444,6 +456,8 @@ fn free_flow_travel_time_matches_the_speed_limit() {
     sc.net.tl_logics[0].phases = vec![Phase {
         duration: 100.0,
         state: "GGGG".into(),
+        min_dur: None,
+        max_dur: None,
     }];
     for vt in &mut sc.demand.vtypes {
         vt.speed_dev = 0.0;
@@ -476,6 +490,8 @@ fn red_light_holds_traffic() {
     sc.net.tl_logics[0].phases = vec![Phase {
         duration: 60.0,
         state: "rrrG".into(),
+        min_dur: None,
+        max_dur: None,
     }];
     sc.config.time_to_teleport = Some(-1.0);
     let mut sim = MicroSim::with_departures(&sc, 5, deps.clone()).unwrap();
@@ -526,6 +542,8 @@ fn stop_then_go_link_passes_after_a_stop() {
     sc.net.tl_logics[0].phases = vec![Phase {
         duration: 60.0,
         state: "rrsG".into(),
+        min_dur: None,
+        max_dur: None,
     }];
     let mut sim = MicroSim::with_departures(&sc, 2, deps.clone()).unwrap();
     let (summary, _) = run(&mut sim, &sc, |_, _| {}, true);
@@ -565,6 +583,8 @@ fn vehicles_change_lanes_to_pass_a_lane_held_at_red() {
     sc.net.tl_logics[0].phases = vec![Phase {
         duration: 60.0,
         state: "GrGr".into(),
+        min_dur: None,
+        max_dur: None,
     }];
     let lane1 = sc.net.lane("in_1").unwrap();
     let mut sim = MicroSim::with_departures(&sc, 3, deps).unwrap();
@@ -600,6 +620,8 @@ fn minor_link_yields_to_its_foes() {
     sc.net.tl_logics[0].phases = vec![Phase {
         duration: 60.0,
         state: "GGGg".into(),
+        min_dur: None,
+        max_dur: None,
     }];
     let side = sc.net.lane("north_0").unwrap();
     let queue_at_end = |sc: &Scenario| {
@@ -635,6 +657,8 @@ fn side_road_merge(state: &str) -> Scenario {
     sc.net.tl_logics[0].phases = vec![Phase {
         duration: 1800.0,
         state: state.into(),
+        min_dur: None,
+        max_dur: None,
     }];
     sc.demand.items[0].depart_lane = DepartLane::Index(0);
     sc.net
@@ -932,6 +956,8 @@ fn red_first(sc: &mut Scenario, state: &str) {
         Phase {
             duration: 900.0,
             state: state.into(),
+            min_dur: None,
+            max_dur: None,
         },
     );
 }
@@ -1093,6 +1119,8 @@ fn avg_depart_speed_is_the_lanes_mean_speed() {
     sc.net.tl_logics[0].phases = vec![Phase {
         duration: 600.0,
         state: "rrrG".into(),
+        min_dur: None,
+        max_dur: None,
     }];
     let deps: Vec<Departure> = (0..8)
         .map(|k| Departure {

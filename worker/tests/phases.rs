@@ -99,6 +99,8 @@ fn crossing(vph: (f64, f64)) -> Scenario {
     let phase = |duration: f64, state: &str| Phase {
         duration,
         state: state.into(),
+        min_dur: None,
+        max_dur: None,
     };
     net.tl_logics.push(TlLogic {
         id: "C".into(),
@@ -114,6 +116,7 @@ fn crossing(vph: (f64, f64)) -> Scenario {
             phase(2.0, "rr"),
         ],
         unmodelled: None,
+        params: Vec::new(),
     });
     let flow = |id: &str, route: Vec<usize>, rate: f64| DemandItem {
         id: id.into(),

@@ -40,14 +40,27 @@ impl MicroSim {
             self.insert_queue[edge as usize].push_back(n as u32);
             self.next_departure += 1;
         }
+        // As SUMO's `MSEdge::insertVehicle`: a vehicle that does not fit
+        // blocks its lane for the rest of the step, not the edge; the
+        // vehicles after it in the queue may still enter the other lanes.
         let mut i = 0;
+        let mut failed: Vec<u32> = Vec::new();
         while i < self.queued_edges.len() {
             let edge = self.queued_edges[i];
-            while let Some(&d) = self.insert_queue[edge as usize].front() {
-                if !self.try_insert(d, now) {
-                    break;
+            let n_lanes = self.net.edge_lanes[edge as usize].len();
+            failed.clear();
+            let mut k = 0;
+            while k < self.insert_queue[edge as usize].len() && failed.len() < n_lanes {
+                let d = self.insert_queue[edge as usize][k];
+                match self.try_insert(d, now, &failed) {
+                    Ok(()) => {
+                        self.insert_queue[edge as usize].remove(k);
+                    }
+                    Err(lane) => {
+                        failed.extend(lane);
+                        k += 1;
+                    }
                 }
-                self.insert_queue[edge as usize].pop_front();
             }
             if self.insert_queue[edge as usize].is_empty() {
                 self.queued_edges.remove(i);
@@ -90,7 +103,10 @@ impl MicroSim {
         (rng, speed_factor)
     }
 
-    fn try_insert(&mut self, d: u32, now: f64) -> bool {
+    /// Inserts departure `d` if it fits on the lane it departs on; else
+    /// `Err` with that lane, or `Err(None)` when the lane is one of `failed`
+    /// (tried and full this step).
+    fn try_insert(&mut self, d: u32, now: f64, failed: &[u32]) -> Result<(), Option<u32>> {
         let dep = &self.departures[d as usize];
         let item = dep.item;
         let intended = dep.depart;
@@ -147,6 +163,9 @@ impl MicroSim {
                 }
             }
         };
+        if failed.contains(&lane) {
+            return Err(None);
+        }
         let lane_len = self.net.lanes[lane as usize].length;
         let lane_max = (self.net.lanes[lane as usize].speed * speed_factor).min(type_max);
         let base = depart_pos.max(length).min(lane_len);
@@ -174,7 +193,7 @@ impl MicroSim {
                 .and_then(|pos| fit(pos).map(|v| (pos, v))),
         };
         let Some((pos, speed)) = found else {
-            return false;
+            return Err(Some(lane));
         };
         // SUMO routes a trip once more when it enters long after it was due.
         if now - intended > PRE_PERIOD_S + 1e-9 {
@@ -225,7 +244,7 @@ impl MicroSim {
         self.lane_brutto[lane as usize] += brutto;
         self.update_reaches(slot);
         self.inserted += 1;
-        true
+        Ok(())
     }
 
     /// The speed departure `d` enters `lane` with, its front at `pos`, or
