@@ -1,7 +1,7 @@
 //! What the built-in engine does not model, found in a loaded scenario
 //! before it is compared with SUMO. The engine reads such networks without
 //! complaint and would simulate something else than SUMO does (an all-way
-//! stop as a free-flowing junction, an actuated program as a fixed one), so
+//! stop as a free-flowing junction, a delay-based program as a fixed one), so
 //! `greenwave compare` names them instead of reporting a silent mismatch.
 
 use std::collections::BTreeMap;
@@ -59,10 +59,10 @@ pub fn check(scenario: &Scenario) -> Vec<Unsupported> {
         }
     }
     for tl in &net.tl_logics {
-        if tl.kind != "static" {
+        if !matches!(tl.kind.as_str(), "static" | "actuated") {
             note(
                 format!(
-                    "traffic-light type {} (the engine runs every program as static)",
+                    "traffic-light type {} (the engine runs static and actuated programs)",
                     tl.kind
                 ),
                 &tl.id,
@@ -164,19 +164,24 @@ mod tests {
         s.net.tl_logics = vec![TlLogic {
             id: "a".into(),
             program_id: "0".into(),
-            kind: "actuated".into(),
+            kind: "delay_based".into(),
             offset: 0.0,
             unmodelled: None,
             phases: vec![
                 Phase {
                     duration: 30.0,
                     state: "GgrrGgrr".into(),
+                    min_dur: None,
+                    max_dur: None,
                 },
                 Phase {
                     duration: 3.0,
                     state: "ooooyyyy".into(),
+                    min_dur: None,
+                    max_dur: None,
                 },
             ],
+            params: Vec::new(),
         }];
         let found = check(&s);
         let kinds: Vec<&str> = found.iter().map(|u| u.kind.as_str()).collect();
@@ -185,7 +190,7 @@ mod tests {
             [
                 "junction type allway_stop (every vehicle stops, first come first served)",
                 "signal state 'o'",
-                "traffic-light type actuated (the engine runs every program as static)",
+                "traffic-light type delay_based (the engine runs static and actuated programs)",
             ]
         );
         assert_eq!(found[0].detail, "at 2 places: 'b', 'c'");

@@ -151,6 +151,9 @@ pub struct TlLogic {
     pub kind: String,
     pub offset: f64,
     pub phases: Vec<Phase>,
+    /// The program's `<param key value>` children (an actuated program's
+    /// `max-gap`, `detector-gap`, ...).
+    pub params: Vec<(String, String)>,
     /// Why the built-in engine cannot run this program as SUMO does (a type
     /// other than `static`, phases with `next`, conditions); SUMO runs it,
     /// and the SUMO backend's phase control replaces it when it controls
@@ -164,6 +167,10 @@ pub struct Phase {
     pub duration: f64,
     /// One letter per link index: `G`, `g`, `y`, `r`, `s`, `u`, `o`, `O`.
     pub state: String,
+    /// `minDur` and `maxDur` in s, for actuated programs (absent: the
+    /// `duration`, so that the phase is not actuated).
+    pub min_dur: Option<f64>,
+    pub max_dur: Option<f64>,
 }
 
 impl Phase {

@@ -1450,7 +1450,7 @@ fn what_the_engine_does_not_model_loads_and_is_named() {
     let add = write(
         tmp.path(),
         "s.add.xml",
-        "<additional>\n  <busStop id=\"bs\" lane=\"E_0\" startPos=\"10\" endPos=\"30\"/>\n  <tlLogic id=\"J1\" type=\"actuated\" programID=\"a\" offset=\"0\"><phase duration=\"30\" minDur=\"5\" maxDur=\"50\" state=\"Gr\"/><phase duration=\"30\" state=\"rG\"/></tlLogic>\n</additional>\n",
+        "<additional>\n  <busStop id=\"bs\" lane=\"E_0\" startPos=\"10\" endPos=\"30\"/>\n  <tlLogic id=\"J1\" type=\"delay_based\" programID=\"a\" offset=\"0\"><phase duration=\"30\" minDur=\"5\" maxDur=\"50\" state=\"Gr\"/><phase duration=\"30\" state=\"rG\"/></tlLogic>\n</additional>\n",
     );
     let s = load(tmp.path()).unwrap();
     let at: Vec<(PathBuf, Option<u32>)> = s
@@ -1459,7 +1459,7 @@ fn what_the_engine_does_not_model_loads_and_is_named() {
         .map(|e| (e.file.clone(), e.line))
         .collect();
     for want in [
-        (add.clone(), Some(3)),    // the actuated program
+        (add.clone(), Some(3)),    // the delay-based program
         (routes.clone(), Some(3)), // the rail type
         (routes.clone(), Some(5)), // the vehicle with a stop
         (routes.clone(), Some(7)), // the person

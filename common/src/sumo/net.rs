@@ -331,17 +331,18 @@ fn read_tl_logic(f: &XmlFile, node: Node) -> Result<TlLogic, ScenarioError> {
     let id = f.req(node, "id")?.to_string();
     let kind = node.attribute("type").unwrap_or("static").to_string();
     let mut unmodelled = None;
-    if kind != "static" {
+    if !matches!(kind.as_str(), "static" | "actuated") {
         unmodelled = Some(f.unmodelled_value(
             node,
             "type",
             &kind,
-            "the engine runs fixed-time (static) programs; SUMO runs this one as it is (--backend sumo)",
+            "the engine runs static and actuated programs; SUMO runs this one as it is (--backend sumo)",
         ));
     }
     let program_id = node.attribute("programID").unwrap_or("0").to_string();
     let offset = f.opt_num::<f64>(node, "offset")?.unwrap_or(0.0);
     let mut phases: Vec<Phase> = Vec::new();
+    let mut params: Vec<(String, String)> = Vec::new();
     for child in node.children().filter(Node::is_element) {
         match child.tag_name().name() {
             "phase" => {
@@ -382,12 +383,21 @@ fn read_tl_logic(f: &XmlFile, node: Node) -> Result<TlLogic, ScenarioError> {
                         ));
                     }
                 }
+                let min_dur = f.opt_num::<f64>(child, "minDur")?;
+                let max_dur = f.opt_num::<f64>(child, "maxDur")?;
                 phases.push(Phase {
                     duration,
                     state: state.to_string(),
+                    min_dur,
+                    max_dur,
                 });
             }
-            "param" => {}
+            "param" => {
+                params.push((
+                    f.req(child, "key")?.to_string(),
+                    child.attribute("value").unwrap_or_default().to_string(),
+                ));
+            }
             name @ ("condition" | "assignment" | "function") => {
                 unmodelled.get_or_insert_with(|| {
                     f.unsupported(
@@ -413,6 +423,7 @@ fn read_tl_logic(f: &XmlFile, node: Node) -> Result<TlLogic, ScenarioError> {
         kind,
         offset,
         phases,
+        params,
         unmodelled,
     })
 }

@@ -6,6 +6,7 @@ use std::collections::VecDeque;
 
 use common::model::{Departure, Scenario};
 
+use super::actuated::Actuated;
 use super::krauss::Krauss;
 use super::lane_area::LaneAreas;
 use super::movement::DetectorAcc;
@@ -187,12 +188,22 @@ impl MicroSim {
             .then(|| Rerouting::new(&scenario.net, to_ms(cfg.begin)));
 
         let begin_ms = to_ms(cfg.begin);
-        let tls = scenario
+        let mut tls = scenario
             .net
             .tl_logics
             .iter()
             .map(|logic| TlState::start(logic, begin_ms))
             .collect::<Vec<_>>();
+        for (i, tl) in tls.iter_mut().enumerate() {
+            // SUMO picks an actuated program's first phase as a static
+            // one's, but starts it at the begin and decides first after
+            // its minDur.
+            if let Some(mut a) = Actuated::build(&scenario.net, i, begin_ms) {
+                tl.phase_start_ms = begin_ms;
+                a.next_check_ms = begin_ms + a.min_ms(tl.current);
+                tl.actuated = Some(Box::new(a));
+            }
+        }
         for (tl, logic) in tls.iter().zip(&scenario.net.tl_logics) {
             if tl.states.is_empty() {
                 return Err(BackendError::Invalid(format!(

@@ -25,6 +25,7 @@
 //! adds an `impl MicroSim` block to the one struct, so that every pass of
 //! the step reads and writes the same flat per-lane arrays.
 
+mod actuated;
 mod build;
 mod edge_data;
 mod gridlock;

@@ -4,6 +4,7 @@
 
 use common::model::TlLogic;
 
+use super::actuated::Actuated;
 use super::krauss::Krauss;
 use super::network::{Link, NONE};
 use super::vehicle::Vehicle;
@@ -37,6 +38,8 @@ pub(super) struct TlState {
     /// show instead of their own (`common::phases::program::yellowed`):
     /// (program phase, state).
     switch_states: Vec<(usize, Vec<u8>)>,
+    /// An actuated program's loops and gap control; `None`: fixed-time.
+    pub(super) actuated: Option<Box<Actuated>>,
 }
 
 impl TlState {
@@ -57,6 +60,7 @@ impl TlState {
             selectable: common::phases::program::selectable_phases(logic),
             target: None,
             switch_states: Vec::new(),
+            actuated: None,
         };
         // SUMO runs the program in advance by (begin - offset) mod cycle.
         let cycle: i64 = tl.own_ms.iter().sum();
@@ -145,9 +149,31 @@ impl TlState {
 
 impl MicroSim {
     pub(super) fn update_signals(&mut self, now_ms: i64) {
+        self.update_actuated_loops(now_ms);
         for tl in &mut self.tls {
             if tl.target.is_some() {
                 tl.skip_empty(now_ms);
+                continue;
+            }
+            if let Some(a) = tl.actuated.as_mut() {
+                // SUMO's trySwitch, whenever the last one said to decide again.
+                let n = tl.states.len();
+                let mut guard = n;
+                while now_ms >= a.next_check_ms && guard > 0 {
+                    let act = now_ms - tl.phase_start_ms;
+                    match a.keep(tl.current, act, now_ms) {
+                        Some(next) => {
+                            a.next_check_ms = now_ms + next;
+                            break;
+                        }
+                        None => {
+                            tl.current = (tl.current + 1) % n;
+                            tl.phase_start_ms = now_ms;
+                            a.next_check_ms = now_ms + a.min_ms(tl.current);
+                            guard -= 1;
+                        }
+                    }
+                }
                 continue;
             }
             // A phase shortened below its elapsed time ends now; zero-length phases are skipped.
@@ -159,6 +185,27 @@ impl MicroSim {
                     guard = tl.durations_ms.len();
                 } else {
                     guard -= 1;
+                }
+            }
+        }
+    }
+
+    /// Notes, for every actuated light's loop, whether a vehicle is over
+    /// it or passed it in the last step (SUMO's time since the last
+    /// detection is then about 0).
+    fn update_actuated_loops(&mut self, now_ms: i64) {
+        let dt = self.dt;
+        for tl in &mut self.tls {
+            let Some(a) = tl.actuated.as_mut() else {
+                continue;
+            };
+            for (k, l) in a.loops.iter().enumerate() {
+                let hit = self.lane_veh[l.lane as usize].iter().any(|&v| {
+                    let v = self.vehicles[v as usize].as_ref().expect("live");
+                    v.pos - v.length - v.speed * dt <= l.pos && l.pos <= v.pos
+                });
+                if hit {
+                    a.last_detect_ms[k] = now_ms;
                 }
             }
         }
