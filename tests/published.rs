@@ -165,3 +165,39 @@ fn published_folders_run_in_both_backends_under_their_programs_and_max_pressure(
         }
     }
 }
+
+#[test]
+fn phase_control_replaces_an_actuated_program_in_both_backends() {
+    let Some(names) = published() else { return };
+    if !names.iter().any(|n| n == "game/cross_demo") {
+        assert!(!ci(), "game/cross_demo missing (CI=true)");
+        return;
+    }
+    let mut arrived = Vec::new();
+    for backend in ["micro", "sumo"] {
+        let args = [
+            "simulate",
+            "--scenario",
+            "game/cross_demo",
+            "--backend",
+            backend,
+            "--mode",
+            "phases",
+            "--controller",
+            "max-pressure",
+            "--duration",
+            "600",
+            "--seed",
+            "1",
+            "--json",
+        ];
+        let r = json(&gw(&args), &args.join(" "));
+        // The controller's greens show: it switches, and traffic flows.
+        assert!(r["switches"].as_u64().unwrap() >= 10, "{backend}: {r}");
+        arrived.push(r["agent"]["vehicles_arrived"].as_f64().unwrap());
+    }
+    assert!(
+        (arrived[0] - arrived[1]).abs() <= 0.05 * arrived[1],
+        "arrivals micro / SUMO: {arrived:?}"
+    );
+}

@@ -21,6 +21,10 @@ use super::codec::{id, Answer, Request, Value};
 use super::sim::Session;
 use crate::backend::BackendError;
 
+/// The program id of the static copy that replaces a light's own program
+/// when that one is not static.
+const HELD_PROGRAM_ID: &str = "greenwave-held";
+
 /// Duration in s that held greens get: longer than any simulation.
 pub(super) const HOLD: f64 = 1e7;
 
@@ -407,9 +411,11 @@ fn held_program(
     if items.len() != 5 {
         return Err(format!("the program has {} items, expected 5", items.len()));
     }
-    // Static: an actuated or delay-based original would otherwise cut
-    // the held greens short on its own detectors.
-    if matches!(items[1], Value::Int(_)) {
+    // An actuated or delay-based original would run the held greens on
+    // its own detectors, and SUMO keeps a program's type when its phases
+    // are replaced: the copy is a static program of its own.
+    if matches!(items[1], Value::Int(t) if t != 0) {
+        items[0] = Value::String(HELD_PROGRAM_ID.into());
         items[1] = Value::Int(0);
     }
     items[2] = Value::Int(current.max(0));
