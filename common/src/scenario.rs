@@ -522,7 +522,8 @@ fn detector(net: &Net, prefix: &str, lane: usize, pos: f64) -> Detector {
 ///
 /// Flows are spaced as SUMO spaces them: `vehsPerHour`/`period` vehicles at
 /// `begin + k·period`, `number` vehicles at `begin + k·(end − begin)/number`;
-/// `probability` flows draw once per second from a generator seeded by
+/// `probability` flows draw once per simulation step (with the probability
+/// times the step length, as SUMO draws them) from a generator seeded by
 /// `seed` and the flow's position, so one flow's draws do not depend on others;
 /// `period="exp(rate)"` flows draw exponential headways from such a generator.
 /// Flow vehicles are named `flowid.k`, as SUMO names them.
@@ -579,16 +580,24 @@ pub fn expand_departures(scenario: &Scenario, seed: u64) -> Vec<Departure> {
                         }
                     }
                     FlowRate::Probability(p) => {
+                        // As SUMO: one draw per simulation step, with
+                        // probability p times the step length.
+                        let dt = scenario.config.step_length;
                         let mut rng = ChaCha8Rng::seed_from_u64(seed);
                         rng.set_stream(i as u64);
                         let mut k = 0u64;
-                        let mut t = fb;
-                        while t < fe {
-                            if rng.gen::<f64>() < p {
+                        let first = ((fb - begin) / dt - 1e-9).ceil().max(0.0) as u64;
+                        let mut step = first;
+                        loop {
+                            let t = begin + step as f64 * dt;
+                            if t >= fe {
+                                break;
+                            }
+                            if rng.gen::<f64>() < p * dt {
                                 push(format!("{}.{k}", item.id), t, i);
                                 k += 1;
                             }
-                            t += 1.0;
+                            step += 1;
                         }
                     }
                 }

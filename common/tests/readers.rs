@@ -454,7 +454,11 @@ fn routes_trips_and_flows() {
         "p=0.25 over 3600 s: {}",
         prob.len()
     );
-    assert!(prob.iter().all(|t| t.fract() == 0.0), "one draw per second");
+    let dt = s.config.step_length;
+    assert!(
+        prob.iter().all(|t| ((t / dt) - (t / dt).round()).abs() < 1e-9),
+        "one draw per simulation step of {dt} s"
+    );
     assert_eq!(
         deps,
         expand_departures(&s, 42),
