@@ -456,7 +456,8 @@ fn routes_trips_and_flows() {
     );
     let dt = s.config.step_length;
     assert!(
-        prob.iter().all(|t| ((t / dt) - (t / dt).round()).abs() < 1e-9),
+        prob.iter()
+            .all(|t| ((t / dt) - (t / dt).round()).abs() < 1e-9),
         "one draw per simulation step of {dt} s"
     );
     assert_eq!(
