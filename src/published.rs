@@ -4,7 +4,6 @@
 //! greenwave writes nothing into them: the loader generates what they lack.
 
 use std::fs;
-use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context, Result};
@@ -156,58 +155,15 @@ pub fn fetch_sumo_rl(force: bool) -> Result<Vec<PathBuf>> {
     Ok(dirs)
 }
 
+/// sumo-rl's networks but RESCO, nested folders kept.
 fn extract_nets(wheel: &Path, group: &Path) -> Result<Vec<String>> {
-    let file = fs::File::open(wheel).with_context(|| format!("cannot open {}", wheel.display()))?;
-    let mut zip = zip::ZipArchive::new(file)
-        .with_context(|| format!("{} is not a wheel (zip) file", wheel.display()))?;
-    let staging = tempfile::Builder::new()
-        .prefix(".sumo-rl.")
-        .tempdir_in(group)
-        .with_context(|| format!("cannot create a folder in {}", group.display()))?;
-    let mut names: Vec<String> = Vec::new();
-    for i in 0..zip.len() {
-        let mut entry = zip
-            .by_index(i)
-            .with_context(|| format!("{}: cannot read zip entry {i}", wheel.display()))?;
-        let Some(rest) = entry.name().strip_prefix(SUMO_RL_NETS).map(str::to_owned) else {
-            continue;
-        };
-        let parts: Vec<&str> = rest.split('/').collect();
-        if entry.is_dir() || parts.len() < 2 || parts[0] == "RESCO" {
-            continue;
-        }
-        if parts
-            .iter()
-            .any(|p| p.is_empty() || *p == "." || *p == ".." || p.contains(['\\', ':']))
-        {
-            bail!("{}: unsafe entry name {}", wheel.display(), entry.name());
-        }
-        let target = parts
-            .iter()
-            .fold(staging.path().to_path_buf(), |p, c| p.join(c));
-        if let Some(parent) = target.parent() {
-            fs::create_dir_all(parent)?;
-        }
-        let mut bytes = Vec::with_capacity(entry.size() as usize);
-        entry
-            .read_to_end(&mut bytes)
-            .with_context(|| format!("{}: cannot unpack {}", wheel.display(), entry.name()))?;
-        fs::write(&target, &bytes).with_context(|| format!("cannot write {}", target.display()))?;
-        if !names.iter().any(|n| n == parts[0]) {
-            names.push(parts[0].to_string());
-        }
-    }
+    let names = crate::scenario_cmd::extract_wheel_folders(wheel, group, SUMO_RL_NETS, &|parts| {
+        parts.len() >= 2 && parts[0] != "RESCO"
+    })?;
     if names.is_empty() {
         bail!("{} holds no networks under {SUMO_RL_NETS}", wheel.display());
     }
-    names.sort();
     for name in &names {
-        let to = group.join(name);
-        if to.exists() {
-            fs::remove_dir_all(&to).with_context(|| format!("cannot replace {}", to.display()))?;
-        }
-        fs::rename(staging.path().join(name), &to)
-            .with_context(|| format!("cannot move the scenario into {}", to.display()))?;
         eprintln!("  sumo-rl/{name}");
     }
     Ok(names)

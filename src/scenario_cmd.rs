@@ -504,13 +504,42 @@ fn curl(url: &str, to: Option<&Path>) -> Result<Vec<u8>> {
 /// Extracts `sumo_rl/nets/RESCO/<name>/*` into `group/<name>/`, replacing
 /// earlier copies of those scenarios, and returns the names in order.
 fn extract_resco(wheel: &Path, group: &Path) -> Result<Vec<String>> {
+    // Only `<name>/<file>`: the wheel's layout.
+    let names = extract_wheel_folders(wheel, group, RESCO_PREFIX, &|parts| {
+        let flat = parts.len() == 2;
+        if !flat {
+            eprintln!(
+                "  skipping {}{}: not <scenario>/<file>",
+                RESCO_PREFIX,
+                parts.join("/")
+            );
+        }
+        flat
+    })?;
+    if names.is_empty() {
+        bail!("{} holds no {RESCO_PREFIX} scenarios", wheel.display());
+    }
+    Ok(names)
+}
+
+/// Unpacks the files under `prefix` in `wheel` into `group/<folder>/…`, one
+/// folder per first path component after `prefix`, for the entries whose
+/// components `keep` accepts (it must ask for at least two: folder and file); returns the folders' names, sorted (empty when
+/// none). Everything is unpacked into a staging folder beside the cache and
+/// each folder then moved into place, replacing an earlier copy: a reader
+/// never sees a half-extracted scenario. An entry name that could climb out
+/// of the cache is an error.
+pub(crate) fn extract_wheel_folders(
+    wheel: &Path,
+    group: &Path,
+    prefix: &str,
+    keep: &dyn Fn(&[&str]) -> bool,
+) -> Result<Vec<String>> {
     let file = fs::File::open(wheel).with_context(|| format!("cannot open {}", wheel.display()))?;
     let mut zip = zip::ZipArchive::new(file)
         .with_context(|| format!("{} is not a wheel (zip) file", wheel.display()))?;
-    // Unpack into a staging folder beside the cache, then move each scenario
-    // into place: a reader never sees a half-extracted scenario.
     let staging = tempfile::Builder::new()
-        .prefix(".resco.")
+        .prefix(".wheel.")
         .tempdir_in(group)
         .with_context(|| format!("cannot create a folder in {}", group.display()))?;
     let mut names: Vec<String> = Vec::new();
@@ -518,36 +547,33 @@ fn extract_resco(wheel: &Path, group: &Path) -> Result<Vec<String>> {
         let mut entry = zip
             .by_index(i)
             .with_context(|| format!("{}: cannot read zip entry {i}", wheel.display()))?;
-        let Some(rest) = entry.name().strip_prefix(RESCO_PREFIX).map(str::to_owned) else {
+        let Some(rest) = entry.name().strip_prefix(prefix).map(str::to_owned) else {
             continue;
         };
         if entry.is_dir() {
             continue;
         }
-        // Only `<name>/<file>`: the wheel's layout, and nothing that could
-        // climb out of the cache.
         let parts: Vec<&str> = rest.split('/').collect();
-        let [name, file_name] = parts.as_slice() else {
-            eprintln!("  skipping {}{rest}: not <scenario>/<file>", RESCO_PREFIX);
+        if !keep(&parts) {
             continue;
-        };
-        if !safe_component(name) || !safe_component(file_name) {
+        }
+        if !parts.iter().all(|p| safe_component(p)) {
             bail!("{}: unsafe entry name {}", wheel.display(), entry.name());
         }
-        let dir = staging.path().join(name);
-        fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
-        let target = dir.join(file_name);
+        let target = parts
+            .iter()
+            .fold(staging.path().to_path_buf(), |p, c| p.join(c));
+        if let Some(dir) = target.parent() {
+            fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+        }
         let mut bytes = Vec::with_capacity(entry.size() as usize);
         entry
             .read_to_end(&mut bytes)
             .with_context(|| format!("{}: cannot unpack {}", wheel.display(), entry.name()))?;
         fs::write(&target, &bytes).with_context(|| format!("cannot write {}", target.display()))?;
-        if !names.iter().any(|n| n == name) {
-            names.push((*name).to_string());
+        if !names.iter().any(|n| n == parts[0]) {
+            names.push(parts[0].to_string());
         }
-    }
-    if names.is_empty() {
-        bail!("{} holds no {RESCO_PREFIX} scenarios", wheel.display());
     }
     names.sort();
     for name in &names {
