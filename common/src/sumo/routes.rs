@@ -290,26 +290,8 @@ impl<'a> RouteReader<'a> {
                 }
             }
         }
-        if let Some(list) = node.attribute("routes") {
-            let names: Vec<&str> = split_list(list).collect();
-            let probs: Vec<f64> = match node.attribute("probabilities") {
-                None => vec![1.0; names.len()],
-                Some(raw) => {
-                    let p: Option<Vec<f64>> = split_list(raw)
-                        .map(|v| v.parse::<f64>().ok().filter(|p| p.is_finite() && *p >= 0.0))
-                        .collect();
-                    match p {
-                        Some(p) if p.len() == names.len() => p,
-                        _ => {
-                            return Err(f.error(
-                                node,
-                                format!("attribute `probabilities`=\"{raw}\" must give one non-negative number per route of `routes` ({})", names.len()),
-                            ))
-                        }
-                    }
-                }
-            };
-            for (r, p) in names.into_iter().zip(probs) {
+        if let Some(named) = weighted_list(f, node, "routes", "route")? {
+            for (r, p) in named {
                 if let Some(e) = self.unmodelled_ids.get(r) {
                     return Err(e.clone());
                 }
@@ -324,14 +306,7 @@ impl<'a> RouteReader<'a> {
                 members.push((edges, p));
             }
         }
-        let mut merged: Vec<(Vec<usize>, f64)> = Vec::new();
-        for (edges, p) in members {
-            match merged.iter_mut().find(|(e, _)| *e == edges) {
-                Some(m) => m.1 += p,
-                None => merged.push((edges, p)),
-            }
-        }
-        let total: f64 = merged.iter().map(|m| m.1).sum();
+        let (mut merged, total) = merge_weights(members);
         match merged.len() {
             0 => Err(f.error(node, "a route distribution needs at least one route")),
             1 => {
@@ -381,40 +356,15 @@ impl<'a> RouteReader<'a> {
                 }
             }
         }
-        if let Some(list) = node.attribute("vTypes") {
-            let names: Vec<&str> = split_list(list).collect();
-            let probs: Vec<f64> = match node.attribute("probabilities") {
-                None => vec![1.0; names.len()],
-                Some(raw) => {
-                    let p: Option<Vec<f64>> = split_list(raw)
-                        .map(|v| v.parse::<f64>().ok().filter(|p| p.is_finite() && *p >= 0.0))
-                        .collect();
-                    match p {
-                        Some(p) if p.len() == names.len() => p,
-                        _ => {
-                            return Err(f.error(
-                                node,
-                                format!("attribute `probabilities`=\"{raw}\" must give one non-negative number per type of `vTypes` ({})", names.len()),
-                            ))
-                        }
-                    }
-                }
-            };
-            for (name, p) in names.into_iter().zip(probs) {
+        if let Some(named) = weighted_list(f, node, "vTypes", "type")? {
+            for (name, p) in named {
                 if let Some(e) = self.unmodelled_ids.get(name) {
                     return Err(e.clone());
                 }
                 members.push((name.to_string(), p));
             }
         }
-        let mut merged: Vec<(String, f64)> = Vec::new();
-        for (name, p) in members {
-            match merged.iter_mut().find(|(n, _)| *n == name) {
-                Some(m) => m.1 += p,
-                None => merged.push((name, p)),
-            }
-        }
-        let total: f64 = merged.iter().map(|m| m.1).sum();
+        let (mut merged, total) = merge_weights(members);
         match merged.len() {
             0 => Err(f.error(node, "a vehicle-type distribution needs at least one vType")),
             1 => {
@@ -890,4 +840,51 @@ impl<'a> RouteReader<'a> {
             depart_pos_mode,
         })
     }
+}
+
+/// A distribution's `list` attribute (`routes`, `vTypes`) with its weights:
+/// `probabilities`, one non-negative number per name, 1 each when absent
+/// (as in SUMO); `None` without the attribute.
+fn weighted_list<'n>(
+    f: &XmlFile,
+    node: Node<'n, '_>,
+    list: &str,
+    what: &str,
+) -> Result<Option<Vec<(&'n str, f64)>>, ScenarioError> {
+    let Some(raw_list) = node.attribute(list) else {
+        return Ok(None);
+    };
+    let names: Vec<&str> = split_list(raw_list).collect();
+    let probs: Vec<f64> = match node.attribute("probabilities") {
+        None => vec![1.0; names.len()],
+        Some(raw) => {
+            let p: Option<Vec<f64>> = split_list(raw)
+                .map(|v| v.parse::<f64>().ok().filter(|p| p.is_finite() && *p >= 0.0))
+                .collect();
+            match p {
+                Some(p) if p.len() == names.len() => p,
+                _ => {
+                    return Err(f.error(
+                        node,
+                        format!("attribute `probabilities`=\"{raw}\" must give one non-negative number per {what} of `{list}` ({})", names.len()),
+                    ))
+                }
+            }
+        }
+    };
+    Ok(Some(names.into_iter().zip(probs).collect()))
+}
+
+/// A distribution's members with equal ones merged (their weights summed),
+/// in order of first appearance, and the weights' total.
+fn merge_weights<T: PartialEq>(members: Vec<(T, f64)>) -> (Vec<(T, f64)>, f64) {
+    let mut merged: Vec<(T, f64)> = Vec::new();
+    for (m, p) in members {
+        match merged.iter_mut().find(|(n, _)| *n == m) {
+            Some(e) => e.1 += p,
+            None => merged.push((m, p)),
+        }
+    }
+    let total = merged.iter().map(|m| m.1).sum();
+    (merged, total)
 }
