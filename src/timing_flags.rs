@@ -17,6 +17,11 @@ pub struct TimingFlags {
     /// else scenario.toml's, else 60).
     #[arg(long)]
     pub max_green: Option<f64>,
+    /// `phases` mode: a link with a vehicle waiting that has had no green
+    /// this long, in s, is served at the next decision min green allows
+    /// (else the run's or [phases], else scenario.toml's, else 0: no bound).
+    #[arg(long)]
+    pub max_red: Option<f64>,
 }
 
 impl TimingFlags {
@@ -26,6 +31,7 @@ impl TimingFlags {
             decision_interval: self.decision_interval,
             min_green: self.min_green,
             max_green: self.max_green,
+            max_red: self.max_red,
         }
     }
 }

@@ -161,6 +161,7 @@ pub fn run(mut args: Args) -> Result<()> {
         ("--decision-interval", cfg.phases.decision_interval),
         ("--min-green", cfg.phases.min_green),
         ("--max-green", cfg.phases.max_green),
+        ("--max-red", cfg.phases.max_red),
     ] {
         if let Some(v) = value {
             cmd.arg(flag).arg(v.to_string());

@@ -457,6 +457,8 @@ fn the_phases_timing_flags_reach_the_workers_the_replay_and_the_export() {
         "10",
         "--max-green",
         "80",
+        "--max-red",
+        "90",
     ];
     let s = train_with(Algo::Dqn, &state, 3, &timing);
     // What a decision every 20 s gives on network-a, one junction.
@@ -470,9 +472,11 @@ fn the_phases_timing_flags_reach_the_workers_the_replay_and_the_export() {
     assert_eq!(r["decision_interval_s"].as_f64(), Some(20.0), "{r}");
     assert_eq!(r["min_green_s"].as_f64(), Some(10.0), "{r}");
     assert_eq!(r["max_green_s"].as_f64(), Some(80.0), "{r}");
+    assert_eq!(r["max_red_s"].as_f64(), Some(90.0), "{r}");
     assert_eq!(u(&r, "decisions"), decisions, "{r}");
     let meta = export(&state, &dir.path().join("n.safetensors"), &[]);
     assert_eq!(meta["decision_interval_s"].as_f64(), Some(20.0), "{meta}");
+    assert_eq!(meta["max_red_s"].as_f64(), Some(90.0), "{meta}");
 
     // Errors name the flag; splits algorithms take none of them.
     let fails = |algo: &str, extra: &[&str]| {
@@ -501,4 +505,9 @@ fn the_phases_timing_flags_reach_the_workers_the_replay_and_the_export() {
     );
     let e = fails("dqn", &["--max-green", "5"]);
     assert!(e.contains("--max-green") && e.contains("5"), "{e}");
+    let e = fails("dqn", &["--max-red", "3"]);
+    assert!(
+        e.contains("--max-red") && e.contains("at least one decision interval"),
+        "{e}"
+    );
 }

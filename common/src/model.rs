@@ -523,6 +523,7 @@ pub struct ScenarioConfig {
     pub decision_interval: Option<f64>,
     pub min_green: Option<f64>,
     pub max_green: Option<f64>,
+    pub max_red: Option<f64>,
     /// The `.sumocfg`'s other options that change how SUMO simulates
     /// (`xml-validation`, `ignore-route-errors`, `default.*`, `tls.*`, ...),
     /// as (name, value), passed on to every SUMO run of the scenario; file
@@ -555,6 +556,7 @@ impl ScenarioConfig {
             decision_interval: self.decision_interval.unwrap_or(d.decision_interval),
             min_green: self.min_green.unwrap_or(d.min_green),
             max_green: self.max_green.unwrap_or(d.max_green),
+            max_red: self.max_red.unwrap_or(d.max_red),
         }
     }
 }
@@ -575,6 +577,7 @@ impl Default for ScenarioConfig {
             decision_interval: None,
             min_green: None,
             max_green: None,
+            max_red: None,
             sumo_options: Vec::new(),
         }
     }

@@ -126,6 +126,7 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
     config.decision_interval = from_toml.decision_interval;
     config.min_green = from_toml.min_green;
     config.max_green = from_toml.max_green;
+    config.max_red = from_toml.max_red;
 
     let source_error = |key: &str, cfg_key: &str, from: Origin, msg: String| match from {
         Origin::Toml => toml.as_ref().expect("toml origin").error(key, msg),
@@ -177,7 +178,7 @@ pub fn load(dir: &Path) -> Result<Scenario, ScenarioError> {
 
     // The `phases` timing is checked where the file sets some of it (the
     // defaults only matter to the `phases` mode, which checks them itself).
-    let timing_keys = ["decision_interval", "min_green", "max_green"];
+    let timing_keys = ["decision_interval", "min_green", "max_green", "max_red"];
     if let (Some(t), Some(first_given)) = (toml.as_ref(), timing_keys.iter().find(|k| has(k))) {
         if let Err(e) = config.phase_timing().validate(config.step_length) {
             // A default setting is off because of one the file gives: name that one.

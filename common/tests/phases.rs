@@ -11,6 +11,7 @@ use common::phases::pressure::{
     best_allowed, greedy, max_pressure, pressures, waves, JunctionReadings, LaneReading,
 };
 use common::phases::program::{yellowed, PhaseTiming, ProgramPhases};
+use common::phases::starvation::{pick_allowed, RedClock};
 use common::sumo::net::read_net;
 
 /// Junction C with four arms. Links: 0 north → south, 1 south → north
@@ -231,6 +232,63 @@ fn timing_defaults_guards_and_validation() {
         ..t
     });
     assert_eq!(e.setting, "decision_interval");
+    // Max red: 0 is no bound, else at least one decision interval.
+    assert_eq!(t.max_red, 0.0);
+    PhaseTiming { max_red: 10.0, ..t }.validate(1.0).unwrap();
+    let e = bad(PhaseTiming { max_red: 9.0, ..t });
+    assert_eq!(e.setting, "max_red");
+    assert!(
+        e.to_string()
+            .contains("0 (no bound) or at least one decision interval (10 s)"),
+        "{e}"
+    );
+    assert_eq!(bad(PhaseTiming { max_red: -5.0, ..t }).setting, "max_red");
+    assert_eq!(
+        bad(PhaseTiming {
+            max_red: f64::INFINITY,
+            ..t
+        })
+        .setting,
+        "max_red"
+    );
+}
+
+/// The starvation bound: a link is overdue once it has had no green for
+/// max red with a vehicle on its lane's detector; only the greens serving
+/// the longest-waiting one stay allowed, and a choice outside them falls
+/// to the first of them after the current green.
+#[test]
+fn max_red_serves_the_longest_waiting_link_with_a_vehicle() {
+    let (_tmp, net) = read(CROSS);
+    let p = ProgramPhases::new(&net, 0);
+    let mut clock = RedClock::new(&p, 0.0);
+    // NS (green 0) shown until 20 s; EW's links have had no green since 0.
+    clock.shown(&p, 0, 20.0);
+    let nobody = readings(&net, &[], &[]);
+    let west = readings(&net, &[("w_in_1", 0, 1)], &[]);
+    assert_eq!(clock.overdue(&p, &west, 59.0, 60.0), None);
+    assert_eq!(clock.overdue(&p, &nobody, 60.0, 60.0), None);
+    // Link 4 (w_in_1 → north) is the one with a vehicle.
+    assert_eq!(clock.overdue(&p, &west, 60.0, 60.0), Some((4, 0.0)));
+    let mut allowed = vec![true, true];
+    assert_eq!(clock.restrict(&p, &west, 60.0, 60.0, &mut allowed), Some(4));
+    assert_eq!(allowed, [false, true]);
+    assert_eq!(pick_allowed(&allowed, 0, 0), 1);
+    // Min green holds NS: nothing to narrow to, the guards stand.
+    let mut held = vec![true, false];
+    assert_eq!(clock.restrict(&p, &west, 60.0, 60.0, &mut held), None);
+    assert_eq!(held, [true, false]);
+    assert_eq!(pick_allowed(&held, 0, 1), 0);
+    // EW shown at 70 s: served; now NS (last at 20 s) waits longest.
+    clock.shown(&p, 1, 70.0);
+    let both = readings(&net, &[("n_in_0", 2, 0), ("e_in_0", 1, 0)], &[]);
+    assert_eq!(clock.overdue(&p, &both, 80.0, 60.0), Some((0, 20.0)));
+    assert_eq!(clock.overdue(&p, &both, 80.0, 61.0), None);
+    // pick_allowed is the guards' rule: the wanted green if allowed, else
+    // the first allowed from the current one on.
+    assert_eq!(pick_allowed(&[true, false, true], 1, 1), 2);
+    assert_eq!(pick_allowed(&[true, false, false], 2, 1), 0);
+    assert_eq!(pick_allowed(&[false, false], 1, 0), 1);
 }
 
 /// Readings keyed by lane id: (halting, approaching).

@@ -1249,13 +1249,21 @@ fn phase_timing_comes_from_scenario_toml_and_is_checked() {
     write(
         tmp.path(),
         "scenario.toml",
-        "name = \"x\"\ndecision_interval = 15.0\nmax_green = 45.0\n",
+        "name = \"x\"\ndecision_interval = 15.0\nmax_green = 45.0\nmax_red = 90.0\n",
     );
     let sc = load(tmp.path()).unwrap();
     let t = sc.config.phase_timing();
     assert_eq!(
-        (t.decision_interval, t.min_green, t.max_green),
-        (15.0, 5.0, 45.0)
+        (t.decision_interval, t.min_green, t.max_green, t.max_red),
+        (15.0, 5.0, 45.0, 90.0)
+    );
+    let p = write(tmp.path(), "scenario.toml", "name = \"x\"\nmax_red = 4.0\n");
+    assert_error(
+        load(tmp.path()).unwrap_err(),
+        &p,
+        "`max_red`",
+        Some(2),
+        "0 (no bound) or at least one decision interval (10 s)",
     );
     // Off against a default: the error names the key the file sets.
     let p = write(

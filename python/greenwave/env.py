@@ -60,6 +60,7 @@ def make_engine(
     decision_interval: Optional[float] = None,
     min_green: Optional[float] = None,
     max_green: Optional[float] = None,
+    max_red: Optional[float] = None,
 ) -> Engine:
     """The engine under both environments (``greenwave._engine.Engine``)."""
     if not isinstance(scenario, str):
@@ -72,6 +73,7 @@ def make_engine(
         decision_interval=decision_interval,
         min_green=min_green,
         max_green=max_green,
+        max_red=max_red,
     )
 
 
@@ -80,12 +82,16 @@ class _Paired:
     conversion of its observations, actions and end-of-episode measures."""
 
     @classmethod
-    def open(cls, scenario, backend, mode, observation, decision_interval, min_green, max_green, render_mode):
+    def open(
+        cls, scenario, backend, mode, observation, decision_interval, min_green, max_green, render_mode, max_red=None
+    ):
         """What both environments' constructors do with their arguments."""
         if render_mode is not None:
             raise ValueError(f"render_mode {render_mode!r}: greenwave's environments do not render")
         # The engine checks the mode, the observation and their pairing.
-        engine = make_engine(scenario, backend, mode, observation, decision_interval, min_green, max_green)
+        engine = make_engine(
+            scenario, backend, mode, observation, decision_interval, min_green, max_green, max_red
+        )
         return cls(engine)
 
     def __init__(self, engine: Engine):
@@ -209,9 +215,10 @@ class GreenwaveEnv(gymnasium.Env):
         min_green: Optional[float] = None,
         max_green: Optional[float] = None,
         render_mode: Optional[str] = None,
+        max_red: Optional[float] = None,
     ):
         self._p = _Paired.open(
-            scenario, backend, mode, observation, decision_interval, min_green, max_green, render_mode
+            scenario, backend, mode, observation, decision_interval, min_green, max_green, render_mode, max_red
         )
         p = self._p
         n = len(p.junctions)
@@ -304,9 +311,10 @@ class GreenwaveParallelEnv(ParallelEnv):
         min_green: Optional[float] = None,
         max_green: Optional[float] = None,
         render_mode: Optional[str] = None,
+        max_red: Optional[float] = None,
     ):
         self._p = _Paired.open(
-            scenario, backend, mode, observation, decision_interval, min_green, max_green, render_mode
+            scenario, backend, mode, observation, decision_interval, min_green, max_green, render_mode, max_red
         )
         p = self._p
         # In splits a junction without a controlled phase has nothing to decide.

@@ -263,7 +263,9 @@ impl Engine {
     /// control `mode` (`splits` or `phases`); the `phases` timing defaults
     /// to the scenario's.
     #[new]
-    #[pyo3(signature = (scenario, backend = "micro", mode = "phases", observation = "lanes", decision_interval = None, min_green = None, max_green = None))]
+    // Python's keyword arguments, one per setting.
+    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (scenario, backend = "micro", mode = "phases", observation = "lanes", decision_interval = None, min_green = None, max_green = None, max_red = None))]
     fn new(
         scenario: &str,
         backend: &str,
@@ -272,6 +274,7 @@ impl Engine {
         decision_interval: Option<f64>,
         min_green: Option<f64>,
         max_green: Option<f64>,
+        max_red: Option<f64>,
     ) -> PyResult<Engine> {
         let backend: BackendKind = backend
             .parse()
@@ -316,6 +319,9 @@ impl Engine {
                 }
                 if let Some(v) = max_green {
                     timing.max_green = v;
+                }
+                if let Some(v) = max_red {
+                    timing.max_red = v;
                 }
                 let ep = PhaseEpisode::new(&scenario, timing).map_err(invalid)?;
                 if ep.n_junctions() == 0 {
@@ -402,6 +408,7 @@ impl Engine {
                 d.set_item("seconds_per_step", timing.decision_interval)?;
                 d.set_item("min_green", timing.min_green)?;
                 d.set_item("max_green", timing.max_green)?;
+                d.set_item("max_red", timing.max_red)?;
                 d.set_item("max_greens", ep.max_greens())?;
                 d.set_item("feature_names", FEATURE_NAMES.to_vec())?;
                 d.set_item("green_features", GREEN_FEATURES)?;

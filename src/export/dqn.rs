@@ -47,6 +47,10 @@ pub struct DqnSidecar {
     pub decision_interval_s: f64,
     pub min_green_s: f64,
     pub max_green_s: f64,
+    /// The starvation bound the run trained with (0: none): a link with a
+    /// vehicle waiting that has had no green this long is served next.
+    #[serde(default)]
+    pub max_red_s: f64,
     /// The columns of one row, in order; counts are divided by `count_scale`.
     pub row_features: Vec<String>,
     pub count_scale: f32,
@@ -98,6 +102,7 @@ pub fn export(run: &Trained, scenario: &Scenario, out: &Path, sidecar: &Path) ->
         decision_interval_s: timing.decision_interval,
         min_green_s: timing.min_green,
         max_green_s: timing.max_green,
+        max_red_s: timing.max_red,
         row_features: FEATURE_NAMES.iter().map(|s| s.to_string()).collect(),
         count_scale: COUNT_SCALE,
         junctions,

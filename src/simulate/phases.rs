@@ -39,6 +39,8 @@ pub(crate) struct PhasesReport {
     decision_interval_s: f64,
     min_green_s: f64,
     max_green_s: f64,
+    /// The starvation bound (`--max-red`), 0: none.
+    max_red_s: f64,
     junctions: usize,
     decisions: u32,
     /// Decisions that started a change of green, over all junctions.
@@ -178,6 +180,7 @@ pub(crate) fn episode_report(
         decision_interval_s: timing.decision_interval,
         min_green_s: timing.min_green,
         max_green_s: timing.max_green,
+        max_red_s: timing.max_red,
         junctions: episode.n_junctions(),
         decisions: outcome.decisions,
         switches: outcome.switches,
@@ -202,7 +205,7 @@ fn print(report: &PhasesReport, json: bool) -> Result<()> {
     }
     writeln!(
         out,
-        "{} on {}: {} phase selection at {} junctions vs the own program, seed {}, {} decisions every {} s (green {}–{} s), {} switches, {:.3} s wall",
+        "{} on {}: {} phase selection at {} junctions vs the own program, seed {}, {} decisions every {} s (green {}–{} s{}), {} switches, {:.3} s wall",
         report.scenario,
         report.backend,
         report.controller,
@@ -212,6 +215,11 @@ fn print(report: &PhasesReport, json: bool) -> Result<()> {
         report.decision_interval_s,
         report.min_green_s,
         report.max_green_s,
+        if report.max_red_s > 0.0 {
+            format!(", red at most {} s with a vehicle waiting", report.max_red_s)
+        } else {
+            String::new()
+        },
         report.switches,
         report.wall_seconds
     )?;

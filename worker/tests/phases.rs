@@ -396,6 +396,7 @@ fn min_and_max_green_bound_every_selected_green() {
         decision_interval: 5.0,
         min_green: 12.0,
         max_green: 40.0,
+        max_red: 0.0,
     };
     let step = sc.config.step_length;
     let interval = f64::from(timing.decision_steps(step)) * step;
@@ -800,5 +801,164 @@ fn no_green_turns_red_without_yellow_and_nobody_crosses_on_red() {
             sc.config.phase_timing(),
         );
         assert_eq!(agent.crossings().red, 0, "{name}: {:?}", agent.crossings());
+    }
+}
+
+/// worker/tests/data/long-approach: the west approach is 700 m long and
+/// carries more than its share of the program's green passes, so its queue
+/// grows far past the generated 100 m detector; the other three carry 250
+/// vehicles an hour.
+fn long_approach() -> Scenario {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/long-approach");
+    common::scenario::load(&dir).unwrap_or_else(|e| panic!("long-approach: {e}"))
+}
+
+/// Under max-pressure and greedy the long approach is served although its
+/// detector sees only its first 100 m: every vehicle gets in (the own
+/// program leaves 55 waiting to enter at the end), and delay falls below
+/// the own program's, in the built-in engine and in SUMO.
+#[test]
+fn an_approach_longer_than_its_detector_is_not_starved() {
+    let sc = long_approach();
+    let check =
+        |backend: &str, agent: &mut dyn Simulation, baseline: &mut dyn Simulation, name: &str| {
+            let mut c = phase_controller(name).unwrap();
+            let (out, _) = episode(&sc, agent, baseline, c.as_mut(), sc.config.phase_timing());
+            let change = delay_change_pct(out.agent.mean_delay_s, out.baseline.mean_delay_s);
+            eprintln!("{backend} {name}: {change:+.1} %, {:?}", out.agent);
+            assert!(out.baseline.vehicles_waiting > 20, "{:?}", out.baseline);
+            assert_eq!(
+                out.agent.vehicles_waiting, 0,
+                "{backend} {name}: {:?}",
+                out.agent
+            );
+            assert!(change < -20.0, "{backend} {name}: {change:+.1} %");
+        };
+    for name in ["max-pressure", "greedy"] {
+        let (mut a, mut b) = (
+            MicroSim::new(&sc, 1).unwrap(),
+            MicroSim::new(&sc, 1).unwrap(),
+        );
+        check("micro", &mut a, &mut b, name);
+    }
+    if let Err(e) = worker::sumo::SumoBinary::find() {
+        assert_ne!(
+            std::env::var("CI").as_deref(),
+            Ok("true"),
+            "SUMO is required when CI=true: {e}"
+        );
+        eprintln!("skipping the SUMO half: {e}");
+        return;
+    }
+    let open = || worker::sumo::SumoSim::new(&sc, 1, worker::sumo::SumoOptions::default()).unwrap();
+    for name in ["max-pressure", "greedy"] {
+        check("sumo", &mut open(), &mut open(), name);
+    }
+}
+
+/// Wraps a controller and measures, at its decisions, the longest time a
+/// link of any junction has been without green while a vehicle stood or
+/// approached on its lane's detector (time counted in decisions from the
+/// scenario's begin).
+struct LongestRed<'c> {
+    inner: &'c mut dyn PhaseController,
+    interval: f64,
+    decisions: u32,
+    /// (junction, link) → time its link was last seen green.
+    last_green: std::collections::HashMap<(usize, u32), f64>,
+    longest: f64,
+}
+
+impl PhaseController for LongestRed<'_> {
+    fn begin_episode(&mut self, seed: u64) {
+        self.inner.begin_episode(seed);
+    }
+    fn decide(&mut self, junctions: &[JunctionView<'_>]) -> Vec<Option<usize>> {
+        let now = f64::from(self.decisions) * self.interval;
+        self.decisions += 1;
+        for (k, j) in junctions.iter().enumerate() {
+            if !j.switching {
+                for m in &j.program.greens[j.green].movements {
+                    self.last_green.insert((k, m.link_index), now);
+                }
+            }
+            for m in j.program.greens.iter().flat_map(|g| &g.movements) {
+                let waiting = j
+                    .readings
+                    .incoming
+                    .get(&m.from_lane)
+                    .is_some_and(|r| r.halting + r.approaching > 0);
+                let since = *self.last_green.get(&(k, m.link_index)).unwrap_or(&0.0);
+                if waiting {
+                    self.longest = self.longest.max(now - since);
+                }
+            }
+        }
+        self.inner.decide(junctions)
+    }
+}
+
+/// `--max-red`: no link with a vehicle waiting stays red much past the
+/// bound (one decision to notice, one for min green, the inter-phases, one
+/// to see the green), under max-pressure and greedy, on the long approach,
+/// on it with a light west approach beside busy others, and on network-b.
+/// Without the bound, max-pressure and greedy leave the light approach's
+/// lone vehicles red for minutes (250 s and 370 s measured).
+#[test]
+fn max_red_bounds_how_long_a_waiting_link_stays_red() {
+    // The long approach turned light (60 vehicles an hour) beside busy
+    // others: max-pressure and greedy leave its lone vehicles waiting
+    // while the other greens' queues stay longer.
+    let mut light_west = long_approach();
+    for item in &mut light_west.demand.items {
+        let rate = match item.id.as_str() {
+            "we" => 60.0,
+            "ew" => 700.0,
+            _ => 500.0,
+        };
+        if let DemandKind::Flow { rate: r, .. } = &mut item.kind {
+            *r = FlowRate::VehsPerHour(rate);
+        }
+    }
+    let light_name = "long-approach, light west";
+    light_west.config.name = light_name.into();
+    let mut scenarios = vec![long_approach(), light_west];
+    scenarios.extend(shipped("network-b"));
+    for sc in &scenarios {
+        for name in ["max-pressure", "greedy"] {
+            let longest = |max_red: f64| {
+                let timing = PhaseTiming {
+                    max_red,
+                    ..sc.config.phase_timing()
+                };
+                let mut inner = phase_controller(name).unwrap();
+                let mut rec = LongestRed {
+                    inner: inner.as_mut(),
+                    interval: f64::from(timing.decision_steps(sc.config.step_length))
+                        * sc.config.step_length,
+                    decisions: 0,
+                    last_green: Default::default(),
+                    longest: 0.0,
+                };
+                let (mut a, mut b) = (MicroSim::new(sc, 1).unwrap(), MicroSim::new(sc, 1).unwrap());
+                let (out, _) = episode(sc, &mut a, &mut b, &mut rec, timing);
+                (rec.longest, rec.interval, out)
+            };
+            let (free, interval, _) = longest(0.0);
+            let max_red = 60.0;
+            let (bounded, _, out) = longest(max_red);
+            eprintln!(
+                "{} {name}: longest red with a vehicle waiting {free:.0} s, with --max-red {max_red}: {bounded:.0} s; {:?}",
+                sc.config.name, out.agent
+            );
+            assert!(
+                bounded <= max_red + 3.0 * interval + 6.0 + 1e-6,
+                "{} {name}: {bounded} s",
+                sc.config.name
+            );
+            if sc.config.name == light_name {
+                assert!(free > 2.0 * max_red, "{light_name} {name}: {free} s");
+            }
+        }
     }
 }

@@ -9,9 +9,11 @@
 //!   the timing guards;
 //! - [`pressure`]: max-pressure's and greedy's scores of a green;
 //! - [`features`]: what a learner sees of a junction, one row per green;
-//! - [`qnet`]: the `dqn` network as workers run it.
+//! - [`qnet`]: the `dqn` network as workers run it;
+//! - [`starvation`]: the `--max-red` bound on a movement's red.
 
 pub mod features;
 pub mod pressure;
 pub mod program;
 pub mod qnet;
+pub mod starvation;

@@ -370,6 +370,11 @@ pub struct PhaseTiming {
     /// green that max-pressure would otherwise hold for as long as its
     /// queue stays the longest.
     pub max_green: f64,
+    /// A link with a vehicle waiting that has had no green for this long,
+    /// in s, is served at the next decision min green allows
+    /// ([`crate::phases::starvation`]); 0: no bound (the default, as RESCO
+    /// and sumo-rl).
+    pub max_red: f64,
 }
 
 impl Default for PhaseTiming {
@@ -378,12 +383,13 @@ impl Default for PhaseTiming {
             decision_interval: 10.0,
             min_green: 5.0,
             max_green: 60.0,
+            max_red: 0.0,
         }
     }
 }
 
 /// Changes to a scenario's `phases` timing (`--decision-interval`,
-/// `--min-green`, `--max-green`; a learner's `[phases]` section): each value
+/// `--min-green`, `--max-green`, `--max-red`; a learner's `[phases]` section): each value
 /// set replaces the scenario's (its scenario.toml's, else the default).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -391,6 +397,7 @@ pub struct TimingOverride {
     pub decision_interval: Option<f64>,
     pub min_green: Option<f64>,
     pub max_green: Option<f64>,
+    pub max_red: Option<f64>,
 }
 
 impl TimingOverride {
@@ -405,6 +412,7 @@ impl TimingOverride {
             decision_interval: self.decision_interval.unwrap_or(base.decision_interval),
             min_green: self.min_green.unwrap_or(base.min_green),
             max_green: self.max_green.unwrap_or(base.max_green),
+            max_red: self.max_red.unwrap_or(base.max_red),
         }
     }
 
@@ -414,6 +422,7 @@ impl TimingOverride {
             decision_interval: self.decision_interval.or(below.decision_interval),
             min_green: self.min_green.or(below.min_green),
             max_green: self.max_green.or(below.max_green),
+            max_red: self.max_red.or(below.max_red),
         }
     }
 
@@ -423,6 +432,7 @@ impl TimingOverride {
             "decision_interval" => self.decision_interval.is_some(),
             "min_green" => self.min_green.is_some(),
             "max_green" => self.max_green.is_some(),
+            "max_red" => self.max_red.is_some(),
             _ => false,
         }
     }
@@ -475,8 +485,9 @@ const TIME_EPS: f64 = 1e-9;
 impl PhaseTiming {
     /// Checks the settings against a simulation step of `step_length` s:
     /// the decision interval spans at least one step, 0 ≤ min green ≤ max
-    /// green, and max green spans at least one decision interval (or every
-    /// decision would have to switch).
+    /// green, max green spans at least one decision interval (or every
+    /// decision would have to switch), and max red is 0 (off) or spans at
+    /// least one decision interval (or every decision would be forced).
     pub fn validate(&self, step_length: f64) -> Result<(), TimingError> {
         let err = |setting, value, expected: String| {
             Err(TimingError {
@@ -517,6 +528,18 @@ impl PhaseTiming {
                 ),
             );
         }
+        if !(self.max_red == 0.0
+            || (self.max_red.is_finite() && self.max_red + TIME_EPS >= self.decision_interval))
+        {
+            return err(
+                "max_red",
+                self.max_red,
+                format!(
+                    "0 (no bound) or at least one decision interval ({} s)",
+                    self.decision_interval
+                ),
+            );
+        }
         Ok(())
     }
 
@@ -548,12 +571,6 @@ impl PhaseTiming {
     /// allowed.
     pub fn guard(&self, current: usize, elapsed: f64, wanted: usize, n_greens: usize) -> usize {
         let allowed = self.allowed(current, elapsed, n_greens);
-        if allowed.get(wanted).copied().unwrap_or(false) {
-            wanted
-        } else if elapsed + TIME_EPS < self.min_green || n_greens == 0 {
-            current
-        } else {
-            (current + 1) % n_greens
-        }
+        crate::phases::starvation::pick_allowed(&allowed, current, wanted)
     }
 }

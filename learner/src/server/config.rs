@@ -68,7 +68,7 @@ pub struct LearnerConfig {
     /// Settings of `--algo dqn` (its discount factor is `ddpg.gamma`'s schedule).
     pub dqn: DqnConfig,
     /// The `phases` mode's timing over the scenario's (`[phases]`:
-    /// `decision_interval`, `min_green`, `max_green`; the flags of the same
+    /// `decision_interval`, `min_green`, `max_green`, `max_red`; the flags of the same
     /// names); the workers decide by it.
     pub phases: common::phases::program::TimingOverride,
 }

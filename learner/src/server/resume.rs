@@ -54,8 +54,8 @@ pub(super) fn resume(
             .timing_for(scenario)
             .map_err(|e| anyhow::anyhow!(e))?,
         ControlMode::Splits if !cfg.phases.is_empty() => bail!(
-            "--algo {} re-splits cycles (splits mode): --decision-interval, --min-green and \
-             --max-green ([phases]) are for the phases mode's algorithms",
+            "--algo {} re-splits cycles (splits mode): --decision-interval, --min-green, --max-green \
+             and --max-red ([phases]) are for the phases mode's algorithms",
             cfg.algo
         ),
         ControlMode::Splits => scenario.config.phase_timing(),

@@ -285,6 +285,12 @@ impl Learner for LearnerService {
                 decision_interval: s.run.timing.decision_interval,
                 min_green: s.run.timing.min_green,
                 max_green: s.run.timing.max_green,
+                // 0 on the wire is the scenario's own: no bound is sent as −1.
+                max_red: if s.run.timing.max_red > 0.0 {
+                    s.run.timing.max_red
+                } else {
+                    -1.0
+                },
                 batch_transitions: s.run.batch_transitions,
                 noise: s.run.noise.clone(),
                 noise_scale: s.run.noise_scale,

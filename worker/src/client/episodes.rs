@@ -139,6 +139,11 @@ fn run_timing(config: &RunConfig, scenario: &Scenario) -> PhaseTiming {
         decision_interval: set(config.decision_interval),
         min_green: set(config.min_green),
         max_green: set(config.max_green),
+        max_red: match config.max_red {
+            v if v > 0.0 => Some(v),
+            v if v < 0.0 => Some(0.0),
+            _ => None,
+        },
     }
     .apply(scenario.config.phase_timing())
 }

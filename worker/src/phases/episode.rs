@@ -31,6 +31,7 @@ use common::model::{LaneAreaDetector, LaneSide, Scenario};
 use common::phases::features::{green_rows, max_greens, padded, JunctionState};
 use common::phases::pressure::{JunctionReadings, LaneReading};
 use common::phases::program::{PhaseTiming, ProgramPhases};
+use common::phases::starvation::{pick_allowed, RedClock};
 
 use crate::backend::{BackendError, Simulation};
 
@@ -338,6 +339,8 @@ pub struct PhaseCursor {
     readings: Vec<JunctionReadings>,
     allowed: Vec<Vec<bool>>,
     features: Vec<Vec<f32>>,
+    /// Per junction, when each link last had green (for `max_red`).
+    clocks: Vec<RedClock>,
     /// Decisions taken so far.
     index: u32,
     switches: u64,
@@ -443,20 +446,41 @@ impl PhaseEpisode {
             .collect()
     }
 
+    /// Records at `now` the greens shown (not while inter-phases play).
+    fn record_shown(&self, clocks: &mut [RedClock], shown: &[Shown], now: f64) {
+        for ((j, clock), &(g, _, switching)) in self.junctions.iter().zip(clocks).zip(shown) {
+            if !switching {
+                clock.shown(&j.program, g, now);
+            }
+        }
+    }
+
     /// Each junction's readings, allowed greens and green rows, for what
-    /// it shows (`shown`) with its detectors' last step `steps`.
+    /// it shows (`shown`) at `now` with its detectors' last step `steps`.
+    /// The allowed greens are the min/max-green guards', narrowed by the
+    /// max-red bound where a link is overdue ([`RedClock::restrict`]).
     fn decision_inputs(
         &self,
         steps: &[LaneAreaStep],
         shown: &[Shown],
+        clocks: &[RedClock],
+        now: f64,
     ) -> (Vec<JunctionReadings>, Vec<Vec<bool>>, Vec<Vec<f32>>) {
         let readings: Vec<JunctionReadings> =
             self.junctions.iter().map(|j| j.readings(steps)).collect();
+        let max_red = self.timing.max_red;
         let allowed: Vec<Vec<bool>> = self
             .junctions
             .iter()
             .zip(shown)
-            .map(|(j, &(g, e, _))| self.timing.allowed(g, e, j.program.greens.len()))
+            .enumerate()
+            .map(|(k, (j, &(g, e, _)))| {
+                let mut allowed = self.timing.allowed(g, e, j.program.greens.len());
+                if max_red > 0.0 {
+                    clocks[k].restrict(&j.program, &readings[k], now, max_red, &mut allowed);
+                }
+                allowed
+            })
             .collect();
         let features = self
             .junctions
@@ -495,7 +519,14 @@ impl PhaseEpisode {
         baseline.lane_area_steps()?;
         let shown = self.shown(agent, &targets)?;
         let obs = self.observations(&a_steps, &shown);
-        let (readings, allowed, features) = self.decision_inputs(&a_steps, &shown);
+        let now = agent.time();
+        let mut clocks: Vec<RedClock> = self
+            .junctions
+            .iter()
+            .map(|j| RedClock::new(&j.program, now))
+            .collect();
+        self.record_shown(&mut clocks, &shown, now);
+        let (readings, allowed, features) = self.decision_inputs(&a_steps, &shown, &clocks, now);
         Ok(PhaseCursor {
             targets,
             shown,
@@ -503,6 +534,7 @@ impl PhaseEpisode {
             readings,
             allowed,
             features,
+            clocks,
             index: 0,
             switches: 0,
             reward_sum: 0.0,
@@ -551,7 +583,7 @@ impl PhaseEpisode {
         let mut greens = Vec::with_capacity(n);
         for (k, j) in self.junctions.iter().enumerate() {
             let n_greens = j.program.greens.len();
-            let (green, elapsed, _) = c.shown[k];
+            let green = c.shown[k].0;
             let choice = match wanted[k] {
                 Some(w) if w >= n_greens => {
                     return Err(BackendError::Invalid(format!(
@@ -560,11 +592,10 @@ impl PhaseEpisode {
                         n_greens - 1
                     )))
                 }
-                Some(w) => Some(self.timing.guard(green, elapsed, w, n_greens)),
-                // A held green only ends by a decision: max green makes one.
-                None if c.targets[k].is_some() => {
-                    Some(self.timing.guard(green, elapsed, green, n_greens))
-                }
+                Some(w) => Some(pick_allowed(&c.allowed[k], green, w)),
+                // A held green only ends by a decision: max green (or max
+                // red) makes one.
+                None if c.targets[k].is_some() => Some(pick_allowed(&c.allowed[k], green, green)),
                 None => None,
             };
             if let Some(g) = choice {
@@ -597,8 +628,10 @@ impl PhaseEpisode {
             .collect();
         c.reward_sum += rewards.iter().map(|r| f64::from(*r)).sum::<f64>();
         c.shown = self.shown(agent, &c.targets)?;
+        let now = agent.time();
+        self.record_shown(&mut c.clocks, &c.shown, now);
         let next_obs = self.observations(&a_steps, &c.shown);
-        let next_inputs = self.decision_inputs(&a_steps, &c.shown);
+        let next_inputs = self.decision_inputs(&a_steps, &c.shown, &c.clocks, now);
         if read_at < until {
             agent.advance_to(until)?;
             baseline.advance_to(until)?;

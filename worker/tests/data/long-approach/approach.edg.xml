@@ -1,0 +1,12 @@
+<edges>
+    <!-- One lane each way at 13.89 m/s; the west approach WC is about
+         690 m long, seven times the generated detectors' 100 m reach. -->
+    <edge id="WC" from="W" to="C" numLanes="1" speed="13.89"/>
+    <edge id="CW" from="C" to="W" numLanes="1" speed="13.89"/>
+    <edge id="EC" from="E" to="C" numLanes="1" speed="13.89"/>
+    <edge id="CE" from="C" to="E" numLanes="1" speed="13.89"/>
+    <edge id="NC" from="N" to="C" numLanes="1" speed="13.89"/>
+    <edge id="CN" from="C" to="N" numLanes="1" speed="13.89"/>
+    <edge id="SC" from="S" to="C" numLanes="1" speed="13.89"/>
+    <edge id="CS" from="C" to="S" numLanes="1" speed="13.89"/>
+</edges>
