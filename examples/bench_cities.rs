@@ -7,8 +7,10 @@
 //! never-inserted ones included) and the ratio to fixed (dqn: the mean of
 //! the runs' ratios and the worst run's), with RESCO's published ratios
 //! beside them; the built-in engine's delay under max-pressure against
-//! SUMO's on the same seeds; and the learner clock at the first run's first
-//! evaluation at −40 % or better. Then, when cologne8 was trained, its
+//! SUMO's on the same seeds; the learner clock at the first run's first
+//! evaluation at −40 % or better; and each run's best and last windows of
+//! 10 evaluations in the built-in engine (a last window far above the best
+//! is a training that collapsed). Then, when cologne8 was trained, its
 //! first run's policy zero-shot on every other city, in SUMO. Asserts
 //! nothing about time.
 //!
@@ -168,6 +170,28 @@ fn first_at(dir: &Path, pct: f64) -> Option<(f64, u64)> {
         .map(|r| (r.completed_at_s, r.episode_id))
 }
 
+/// The run's best and last windows of `RECENT_EVALS` consecutive
+/// evaluation episodes (in completion order): their mean delay change, %.
+/// The learner keeps the best window's policy; the last window is where the
+/// training ended. `None` with fewer evaluations than one window.
+fn windows(dir: &Path) -> Option<(f64, f64)> {
+    use learner::server::state::RECENT_EVALS;
+    let store = learner::server::store::Store::open(dir).ok()?;
+    let mut evals: Vec<_> = store
+        .episodes()
+        .ok()?
+        .into_iter()
+        .filter(|r| !r.explore)
+        .collect();
+    evals.sort_by(|a, b| a.completed_at_s.total_cmp(&b.completed_at_s));
+    let means: Vec<f64> = evals
+        .windows(RECENT_EVALS)
+        .map(|w| w.iter().map(|r| r.delay_change_pct).sum::<f64>() / w.len() as f64)
+        .collect();
+    let best = means.iter().copied().fold(f64::INFINITY, f64::min);
+    Some((best, *means.last()?))
+}
+
 struct Row {
     city: String,
     fixed: f64,
@@ -179,6 +203,8 @@ struct Row {
     micro_max_pressure: f64,
     /// Each dqn run's training wall seconds.
     train_s: Vec<f64>,
+    /// Each dqn run's (best, last) evaluation window ([`windows`]).
+    windows: Vec<Option<(f64, f64)>>,
     at_40: Option<(f64, u64)>,
 }
 
@@ -212,6 +238,7 @@ fn main() {
             dqn_dirs.push(dir);
         }
         let at_40 = first_at(&dqn_dirs[0], -40.0);
+        let run_windows: Vec<Option<(f64, f64)>> = dqn_dirs.iter().map(|d| windows(d)).collect();
         let mut controllers: Vec<(&'static str, String, bool)> = vec![
             ("webster", format!("policy:{}", web_dir.display()), false),
             ("greedy", "greedy".into(), true),
@@ -248,6 +275,7 @@ fn main() {
             dqn: sums[n_fixed..].iter().map(|s| s / n).collect(),
             micro_max_pressure: micro_mp / n,
             train_s,
+            windows: run_windows,
             at_40,
         });
         print_table(&rows, n_seeds, n_runs);
@@ -285,9 +313,9 @@ fn print_table(rows: &[Row], n_seeds: u64, n_runs: usize) {
         "mean delay in SUMO over {n_seeds} held-out seeds, s (ratio to fixed); dqn trained on micro, 2 workers, {n_runs} runs"
     );
     println!(
-        "| city | fixed | webster | greedy | max-pressure | dqn, mean of runs | dqn, worst run | RESCO best learner | RESCO greedy/max-pressure | micro vs SUMO, max-pressure delay | dqn training | first eval at −40 % |"
+        "| city | fixed | webster | greedy | max-pressure | dqn, mean of runs | dqn, worst run | RESCO best learner | RESCO greedy/max-pressure | micro vs SUMO, max-pressure delay | dqn training | first eval at −40 % | dqn evaluations (micro): best window, last window, per run |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for r in rows {
         let cell = |d: f64| format!("{d:.1} ({:.2})", d / r.fixed);
         let resco = RESCO.iter().find(|x| x.0 == r.city).map(|x| &x.1);
@@ -303,8 +331,13 @@ fn print_table(rows: &[Row], n_seeds: u64, n_runs: usize) {
         let dqn_worst = r.dqn.iter().copied().fold(f64::MIN, f64::max);
         let mp = r.delays[2].1;
         let train: Vec<String> = r.train_s.iter().map(|s| format!("{s:.0}")).collect();
+        let windows: Vec<String> = r
+            .windows
+            .iter()
+            .map(|w| w.map_or("–".into(), |(b, l)| format!("{b:+.1}/{l:+.1} %")))
+            .collect();
         println!(
-            "| {} | {:.1} | {} | {} | {} | {} | {} | {} | {} | {:+.1} % | {} s | {} |",
+            "| {} | {:.1} | {} | {} | {} | {} | {} | {} | {} | {:+.1} % | {} s | {} | {} |",
             r.city,
             r.fixed,
             cell(r.delays[0].1),
@@ -316,7 +349,8 @@ fn print_table(rows: &[Row], n_seeds: u64, n_runs: usize) {
             gmp,
             100.0 * (r.micro_max_pressure - mp) / mp,
             train.join(", "),
-            at
+            at,
+            windows.join(", ")
         );
     }
 }
