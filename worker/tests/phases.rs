@@ -300,16 +300,54 @@ fn a_switch_plays_the_own_yellow_and_red_then_holds_the_target() {
         panic!("phases after the switch: {after:?}");
     };
     // The trace has the phase of each step at the step's end. Phases change
-    // on steps (0.75 s): the yellow from 60 s shows for the steps that start
-    // before its end at 64 s, the red from there until 66 s.
-    assert_eq!((y0, y1), (60.75, 64.5), "4 s of yellow from 60 s");
-    assert_eq!((r0, r1), (65.25, 66.0), "2 s of red from 64 s");
+    // as SUMO changes them, at the start of the step (0.75 s) whose interval
+    // holds the scheduled time: the yellow from 60 s to 64 s shows up to the
+    // step starting at 63 s, the red scheduled from 64 s begins with the
+    // step at 63.75 s and ends at 66 s, on a step.
+    assert_eq!((y0, y1), (60.75, 63.75), "4 s of yellow from 60 s");
+    assert_eq!((r0, r1), (64.5, 66.0), "2 s of red from 64 s");
     assert_eq!((g0, g1), (66.75, 200.25), "the target green is held");
     assert_eq!(rec.current_phase(0).unwrap(), (3, 200.25 - 66.0));
     rec.advance_to(1800.0).unwrap();
     let c = rec.sim.crossings();
     assert_eq!(c.red, 0, "{c:?}");
     assert!(c.green > 0);
+}
+
+/// The own program changes phase as SUMO does: at the start of the step
+/// whose interval holds the scheduled change (`MSEventControl::execute`
+/// runs every event before the step's end), with the schedule kept exact,
+/// so no phase drifts. With 0.75 s steps the crossing's 30 s green ends on a
+/// step, its 4 s yellow at 34 s inside the step from 33.75 s, its 2 s red at
+/// 36 s on a step again. SUMO's own record of the same phases
+/// (`SaveTLSStates`) matches the engine step by step
+/// (`both_backends_change_phases_in_the_same_steps`, worker/tests/sumo_phases.rs).
+#[test]
+fn the_own_program_changes_phase_at_the_step_holding_the_change() {
+    let sc = crossing((300.0, 300.0));
+    let mut rec = Recorder {
+        sim: sim(&sc, &[300.0, 300.0]),
+        trace: Vec::new(),
+    };
+    rec.advance_to(150.0).unwrap();
+    let r = runs(&rec.trace);
+    // The trace has each step's phase at the step's end.
+    assert_eq!(
+        &r[..4],
+        &[
+            (0, 0.75, 30.0),
+            (1, 30.75, 33.75),
+            (2, 34.5, 36.0),
+            (3, 36.75, 66.0)
+        ]
+    );
+    // The next cycle starts on schedule (72 s), not a step late.
+    assert_eq!((r[6].0, r[6].1), (0, 72.75), "{r:?}");
+    // Elapsed time counts from the step the phase began to show.
+    assert_eq!(
+        rec.trace.iter().find(|x| x.0 == 34.5).map(|x| (x.1, x.2)),
+        Some((2, 0.75))
+    );
 }
 
 #[test]

@@ -78,10 +78,14 @@ fn selected_green_follows_the_programs_inter_phases_and_is_held() {
     sim.advance_to(7.5 + DECISION).unwrap();
     let (p, shown) = sim.current_phase(tl).unwrap();
     assert_eq!(p, 3, "green 3 after 5 s of inter-phases");
+    // Shown since the step that holds the inter-phases' end (SUMO runs a
+    // change at the start of the step whose interval holds it); SUMO's
+    // clock stops on the step at or after 17.5 s.
     let inter = durations[1] + durations[2];
     assert!(
-        (shown - (DECISION - inter)).abs() <= dt + 1e-6,
-        "green 3 shown {shown} s"
+        (shown - (sim.time() - 7.5 - inter)).abs() <= dt + 1e-6,
+        "green 3 shown {shown} s at {}",
+        sim.time()
     );
 
     // Step by step: back to green 0 through yellow 4 and red 5.
@@ -227,4 +231,82 @@ fn micro_and_sumo_lane_area_halting_agree() {
         let ok = (s - m).abs() <= 1.0 || (s - m).abs() <= 0.25 * s.max(*m);
         assert!(ok, "{}: SUMO {s:.2} vs micro {m:.2} halting vehicles", d.id);
     }
+}
+
+/// Both backends show the same signal state in every step, under the own
+/// program and after a selection: SUMO's own record of its light
+/// (`SaveTLSStates`, the state each step runs with) against the engine's.
+/// SUMO changes a phase at the start of the step whose interval holds the
+/// scheduled change; with network-a's 0.75 s steps, 2 s reds end inside a
+/// step.
+#[test]
+fn both_backends_change_phases_in_the_same_steps() {
+    let Some(_) = sumo_or_skip("both_backends_change_phases_in_the_same_steps") else {
+        return;
+    };
+    let mut sc = network_a();
+    let tl = tl_index(&sc, "C");
+    let dt = sc.config.step_length;
+    let tmp = tempfile::tempdir().unwrap();
+    let record = tmp.path().join("tls.xml");
+    let add = tmp.path().join("tls.add.xml");
+    std::fs::write(
+        &add,
+        format!(
+            "<additional>\n    <timedEvent type=\"SaveTLSStates\" source=\"C\" dest=\"{}\"/>\n</additional>\n",
+            record.display()
+        ),
+    )
+    .unwrap();
+    if sc.config.additional_files.is_empty() {
+        let mut own: Vec<String> = std::fs::read_dir(&sc.dir)
+            .unwrap()
+            .filter_map(|e| e.ok()?.file_name().into_string().ok())
+            .filter(|n| n.ends_with(".add.xml"))
+            .collect();
+        own.sort();
+        sc.config.additional_files = own;
+    }
+    sc.config.additional_files.push(add.display().to_string());
+    let select_at = sc.config.begin + 37.5;
+    let end = sc.config.begin + 150.0;
+    let mut sumo = SumoSim::new(&sc, 5, SumoOptions::default()).unwrap();
+    let mut micro = MicroSim::new(&sc, 5).unwrap();
+    // The engine's state for the step starting at t, read at its end.
+    let mut engine: Vec<(f64, String)> = Vec::new();
+    let mut t = sc.config.begin;
+    while t < end - 1e-9 {
+        if (t - select_at).abs() < 1e-9 {
+            micro.select_green(tl, 3).unwrap();
+            sumo.select_green(tl, 3).unwrap();
+        }
+        micro.step();
+        engine.push((t, micro.signal_state(tl)));
+        t += dt;
+        sumo.advance_to(t).unwrap();
+    }
+    drop(sumo);
+    let text = std::fs::read_to_string(&record).unwrap();
+    let attr = |line: &str, name: &str| -> Option<String> {
+        let at = line.find(&format!(" {name}=\""))? + name.len() + 3;
+        Some(line[at..].split('"').next()?.to_string())
+    };
+    let recorded: Vec<(f64, String)> = text
+        .lines()
+        .filter(|l| l.contains("<tlsState"))
+        .filter_map(|l| Some((attr(l, "time")?.parse().ok()?, attr(l, "state")?)))
+        .collect();
+    let mut compared = 0;
+    for (time, state) in &engine {
+        let Some((_, s)) = recorded.iter().find(|(r, _)| (r - time).abs() < 1e-6) else {
+            continue;
+        };
+        assert_eq!(state, s, "step at {time}: engine {state}, SUMO {s}");
+        compared += 1;
+    }
+    assert!(
+        compared + 2 >= engine.len(),
+        "{compared} of {} steps compared",
+        engine.len()
+    );
 }

@@ -192,7 +192,7 @@ impl MicroSim {
             .net
             .tl_logics
             .iter()
-            .map(|logic| TlState::start(logic, begin_ms))
+            .map(|logic| TlState::start(logic, begin_ms, to_ms(cfg.step_length).max(1)))
             .collect::<Vec<_>>();
         for (i, tl) in tls.iter_mut().enumerate() {
             // SUMO picks an actuated program's first phase as a static
@@ -200,6 +200,7 @@ impl MicroSim {
             // its minDur.
             if let Some(mut a) = Actuated::build(&scenario.net, i, begin_ms) {
                 tl.phase_start_ms = begin_ms;
+                tl.shown_ms = begin_ms;
                 a.next_check_ms = begin_ms + a.min_ms(tl.current);
                 tl.actuated = Some(Box::new(a));
             }

@@ -228,6 +228,15 @@ impl MicroSim {
             reach_other: f64::NEG_INFINITY,
         };
         veh.link = self.choose_link(&veh, lane);
+        if let Some(bound) = self.signal_bound(&veh) {
+            if bound + 1e-9 < veh.speed {
+                if matches!(depart_speed, DepartSpeed::Value(_)) {
+                    // A given speed that cannot stop for the signal: not now.
+                    return Err(Some(lane));
+                }
+                veh.speed = bound;
+            }
+        }
         let brutto = veh.brutto();
         let slot = match self.free_slots.pop() {
             Some(s) => {
@@ -245,6 +254,40 @@ impl MicroSim {
         self.update_reaches(slot);
         self.inserted += 1;
         Ok(())
+    }
+
+    /// The fastest a vehicle about to enter (`veh`, on its lane, link
+    /// chosen) may go to stop for the first signal within its braking
+    /// distance that does not let it pass, along its route through the
+    /// junctions ahead (a lane of a metre before a red light included);
+    /// `None` when none holds it. SUMO's `MSLane::isInsertionSuccess` walks
+    /// the lanes ahead the same way and lowers a `max` departure speed to
+    /// what stops in time (a given one fails).
+    fn signal_bound(&self, veh: &Vehicle) -> Option<f64> {
+        let dt = self.dt;
+        let reach = Krauss::brake_gap(veh.speed, veh.cf.decel, dt);
+        let mut seen = self.net.lanes[veh.lane as usize].length - veh.pos;
+        let mut link_k = veh.link;
+        let mut idx = veh.route_idx;
+        for _ in 0..8 {
+            if link_k == NONE || seen > reach {
+                return None;
+            }
+            let link = &self.net.links[link_k as usize];
+            if !self.signal_lets_go(veh, link, seen) {
+                return Some(veh.cf.safe_stop_speed(seen.max(0.0), 0.0, dt));
+            }
+            seen += (0..link.n_via as usize)
+                .map(|k| self.net.lanes[link.lane_at(k) as usize].length)
+                .sum::<f64>()
+                + self.net.lanes[link.to_lane as usize].length;
+            idx += 1;
+            if idx + 1 >= veh.route_len {
+                return None;
+            }
+            link_k = self.choose_link_at(veh, link.to_lane, idx);
+        }
+        None
     }
 
     /// The speed departure `d` enters `lane` with, its front at `pos`, or

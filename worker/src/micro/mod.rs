@@ -314,10 +314,7 @@ impl Simulation for MicroSim {
         let Some(state) = self.tls.get(tl) else {
             return Err(self.no_tl(tl));
         };
-        Ok((
-            state.current,
-            (now_ms - state.phase_start_ms) as f64 / 1000.0,
-        ))
+        Ok((state.current, state.elapsed_s(now_ms)))
     }
 
     fn lane_area_steps(&mut self) -> Result<Vec<LaneAreaStep>, BackendError> {

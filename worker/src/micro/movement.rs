@@ -61,12 +61,14 @@ impl MicroSim {
             self.vehicle_steps += n as u64;
         }
         // Lane ends: the vehicles past their lane's end are the last ones of its list.
+        // A vehicle that stopped with its front on the end (a stop line) has
+        // not passed it.
         for i in 0..self.active.len() {
             let lane = self.active[i] as usize;
             while let Some(&v) = self.lane_veh[lane].last() {
                 let length = self.net.lanes[lane].length;
                 let veh = self.vehicles[v as usize].as_ref().expect("live");
-                if veh.pos < length {
+                if veh.pos < length || (veh.pos == length && veh.speed == 0.0) {
                     break;
                 }
                 let brutto = veh.brutto();

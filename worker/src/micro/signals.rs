@@ -26,8 +26,16 @@ pub(super) struct TlState {
     /// Durations in force, in ms.
     pub(super) durations_ms: Vec<i64>,
     pub(super) current: usize,
-    /// When the current phase began, in ms of simulated time.
+    /// When the current phase began by its schedule, in ms of simulated
+    /// time: the previous phase's scheduled end (SUMO's event times, which
+    /// add durations exactly). Phases change at the step whose interval
+    /// holds the scheduled time ([`TlState::due`]).
     pub(super) phase_start_ms: i64,
+    /// The step at which the current phase began to show, in ms (SUMO's
+    /// `myLastSwitch`): what its elapsed time counts from.
+    pub(super) shown_ms: i64,
+    /// The simulation step, in ms.
+    dt_ms: i64,
     /// Per program phase, whether it is a green the `phases` mode may
     /// select (`Phase::is_controlled`, as `common::phases::program::ProgramPhases`).
     pub(super) selectable: Vec<bool>,
@@ -43,8 +51,8 @@ pub(super) struct TlState {
 }
 
 impl TlState {
-    /// `logic`'s program as it runs at `begin_ms`.
-    pub(super) fn start(logic: &TlLogic, begin_ms: i64) -> TlState {
+    /// `logic`'s program as it runs at `begin_ms` with steps of `dt_ms`.
+    pub(super) fn start(logic: &TlLogic, begin_ms: i64, dt_ms: i64) -> TlState {
         let own_ms: Vec<i64> = logic.phases.iter().map(|p| to_ms(p.duration)).collect();
         let mut tl = TlState {
             id: logic.id.clone(),
@@ -57,6 +65,8 @@ impl TlState {
             own_ms,
             current: 0,
             phase_start_ms: begin_ms,
+            shown_ms: begin_ms,
+            dt_ms,
             selectable: common::phases::program::selectable_phases(logic),
             target: None,
             switch_states: Vec::new(),
@@ -72,7 +82,32 @@ impl TlState {
             }
             tl.phase_start_ms = begin_ms - advance;
         }
+        tl.shown_ms = tl.phase_start_ms.min(begin_ms);
         tl
+    }
+
+    /// Whether a change scheduled for `at_ms` happens in the step starting
+    /// at `now_ms`: SUMO runs, at the start of each step, every event
+    /// scheduled before the step's end (`MSEventControl::execute`:
+    /// `time < execTime + DELTA_T`), so a phase whose scheduled end falls
+    /// inside a step ends at that step's start.
+    #[inline]
+    fn due(&self, at_ms: i64, now_ms: i64) -> bool {
+        at_ms < now_ms + self.dt_ms
+    }
+
+    /// Moves to phase `next`, scheduled to begin at `at_ms`, shown from the
+    /// step at `now_ms` on.
+    #[inline]
+    fn enter(&mut self, next: usize, at_ms: i64, now_ms: i64) {
+        self.current = next;
+        self.phase_start_ms = at_ms;
+        self.shown_ms = now_ms;
+    }
+
+    /// Seconds the current phase has been shown at `now_ms`.
+    pub(super) fn elapsed_s(&self, now_ms: i64) -> f64 {
+        (now_ms - self.shown_ms) as f64 / 1000.0
     }
 
     /// Switches toward green `phase` from `now_ms` on and holds it: a green
@@ -99,8 +134,8 @@ impl TlState {
             self.switch_states = chain.into_iter().zip(states).collect();
         }
         if self.selectable[self.current] && self.current != phase {
-            self.current = self.after(self.current, phase);
-            self.phase_start_ms = now_ms;
+            let next = self.after(self.current, phase);
+            self.enter(next, now_ms, now_ms);
             self.skip_empty(now_ms);
         }
     }
@@ -128,7 +163,8 @@ impl TlState {
     }
 
     /// Under selection, ends every inter-phase whose own duration is over
-    /// by `now_ms` (zero-length ones at once); a selected green is held.
+    /// in the step at `now_ms` ([`TlState::due`]; zero-length ones at
+    /// once); a selected green is held.
     fn skip_empty(&mut self, now_ms: i64) {
         let Some(target) = self.target else { return };
         // One pass over the program at most: its inter-phases lead to the target.
@@ -137,11 +173,11 @@ impl TlState {
                 return;
             }
             let end = self.phase_start_ms + self.own_ms[self.current];
-            if now_ms < end {
+            if !self.due(end, now_ms) {
                 return;
             }
-            self.phase_start_ms = end.min(now_ms);
-            self.current = self.after(self.current, target);
+            let next = self.after(self.current, target);
+            self.enter(next, end, now_ms);
         }
         self.current = target;
     }
@@ -169,6 +205,7 @@ impl MicroSim {
                         None => {
                             tl.current = (tl.current + 1) % n;
                             tl.phase_start_ms = now_ms;
+                            tl.shown_ms = now_ms;
                             a.next_check_ms = now_ms + a.min_ms(tl.current);
                             guard -= 1;
                         }
@@ -178,9 +215,9 @@ impl MicroSim {
             }
             // A phase shortened below its elapsed time ends now; zero-length phases are skipped.
             let mut guard = tl.durations_ms.len();
-            while now_ms >= tl.phase_start_ms + tl.durations_ms[tl.current] && guard > 0 {
-                tl.phase_start_ms = (tl.phase_start_ms + tl.durations_ms[tl.current]).min(now_ms);
-                tl.current = (tl.current + 1) % tl.durations_ms.len();
+            while tl.due(tl.phase_start_ms + tl.durations_ms[tl.current], now_ms) && guard > 0 {
+                let end = tl.phase_start_ms + tl.durations_ms[tl.current];
+                tl.enter((tl.current + 1) % tl.durations_ms.len(), end, now_ms);
                 if tl.durations_ms[tl.current] > 0 {
                     guard = tl.durations_ms.len();
                 } else {

@@ -128,9 +128,11 @@ struct Light {
     /// next green.
     after: HashMap<usize, Vec<usize>>,
     durations: Vec<f64>,
-    /// The program phase shown and since when (s); `None` before the first
-    /// read.
-    shown: Option<(usize, f64)>,
+    /// The program phase shown, the step it began to show at (SUMO's
+    /// `myLastSwitch`, s) and its scheduled start (the previous phase's
+    /// scheduled end: SUMO adds durations to event times exactly); `None`
+    /// before the first read.
+    shown: Option<(usize, f64, f64)>,
     /// The green (program index) last asked for, until it is sent.
     want: Option<usize>,
     /// Once phase selection started: SUMO's own program and the route sent.
@@ -271,19 +273,21 @@ impl Selector {
 
     /// The phase traffic light `tl` shows and for how long, at `now`.
     pub(super) fn current(&self, tl: usize, now: f64) -> Option<(usize, f64)> {
-        let (p, since) = self.lights.get(&tl)?.shown?;
+        let (p, since, _) = self.lights.get(&tl)?.shown?;
         Some((p, (now - since).max(0.0)))
     }
 
     /// Brings light `tl`'s record to `now`, where SUMO shows `read`.
     pub(super) fn observe(&mut self, tl: usize, read: usize, now: f64) {
         let (begin, step) = (self.begin, self.step);
-        // SUMO's time of the step a change scheduled for `t` happens at.
-        let snap = |t: f64| {
+        // The step SUMO runs a change scheduled for `t` at: the first whose
+        // interval holds it (`MSEventControl::execute` runs, at a step's
+        // start, every event before the step's end).
+        let exec = |t: f64| {
             if !t.is_finite() || step <= 0.0 {
                 return t;
             }
-            begin + ((t - begin) / step - 1e-6).ceil() * step
+            begin + ((t - begin) / step + 1e-6).floor() * step
         };
         let Some(light) = self.lights.get_mut(&tl) else {
             return;
@@ -291,30 +295,29 @@ impl Selector {
         if read >= light.n() {
             return;
         }
-        let Some((mut p, mut since)) = light.shown else {
-            light.shown = Some((read, now));
+        let Some((mut p, mut since, mut sched)) = light.shown else {
+            light.shown = Some((read, now, now));
             return;
         };
-        let mut end = snap(since + light.duration(p));
+        // A change run at the step starting at `at` shows in what is read
+        // at that step's end.
         for _ in 0..4 * light.n() {
-            if end >= now - 1e-6 {
+            let end = sched + light.duration(p);
+            let at = exec(end);
+            if at + step > now + 1e-6 {
                 break;
             }
             p = light.next(p);
-            since = end;
-            end = snap(since + light.duration(p));
+            since = at;
+            sched = end;
         }
         if p != read {
-            // A change scheduled for this very step shows in it, or the
-            // record is off: SUMO's phase wins.
-            if light.next(p) == read && end <= now + 1e-6 {
-                since = end;
-            } else {
-                since = now;
-            }
+            // The record is off: SUMO's phase wins, shown since the last step.
             p = read;
+            since = now - step;
+            sched = since;
         }
-        light.shown = Some((p, since));
+        light.shown = Some((p, since, sched));
     }
 
     /// Puts the commands for every light with a new green in front of the
@@ -338,7 +341,9 @@ impl Selector {
             let id = &s.tls[&tl].id;
             let light = self.lights.get_mut(&tl).expect("listed above");
             let want = light.want.take().expect("filtered on want");
-            let Some((p, _)) = light.shown else { continue };
+            let Some((p, _, _)) = light.shown else {
+                continue;
+            };
             let mut set = |var: u8, value: Value| {
                 if unanswered {
                     req.set_var_unanswered(id::CMD_SET_TL_VARIABLE, var, id, &value);
@@ -379,7 +384,7 @@ impl Selector {
             match start {
                 Some(q) => {
                     set(id::TL_PHASE_INDEX, Value::Int(q as i32));
-                    light.shown = Some((q, now));
+                    light.shown = Some((q, now, now));
                 }
                 None if first && light.greens.contains(&p) => {
                     // The green shown keeps its scheduled end otherwise.
