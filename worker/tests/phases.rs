@@ -343,10 +343,11 @@ fn the_own_program_changes_phase_at_the_step_holding_the_change() {
     );
     // The next cycle starts on schedule (72 s), not a step late.
     assert_eq!((r[6].0, r[6].1), (0, 72.75), "{r:?}");
-    // Elapsed time counts from the step the phase began to show.
+    // Elapsed time counts from the scheduled start (34 s), not from the
+    // step that began to show it (33.75 s).
     assert_eq!(
         rec.trace.iter().find(|x| x.0 == 34.5).map(|x| (x.1, x.2)),
-        Some((2, 0.75))
+        Some((2, 0.5))
     );
 }
 

@@ -200,7 +200,6 @@ impl MicroSim {
             // its minDur.
             if let Some(mut a) = Actuated::build(&scenario.net, i, begin_ms) {
                 tl.phase_start_ms = begin_ms;
-                tl.shown_ms = begin_ms;
                 a.next_check_ms = begin_ms + a.min_ms(tl.current);
                 tl.actuated = Some(Box::new(a));
             }

@@ -29,11 +29,10 @@ pub(super) struct TlState {
     /// When the current phase began by its schedule, in ms of simulated
     /// time: the previous phase's scheduled end (SUMO's event times, which
     /// add durations exactly). Phases change at the step whose interval
-    /// holds the scheduled time ([`TlState::due`]).
+    /// holds the scheduled time ([`TlState::due`]); the phase's elapsed
+    /// time counts from here, so the `phases` guards do not depend on how
+    /// a step rounds it.
     pub(super) phase_start_ms: i64,
-    /// The step at which the current phase began to show, in ms (SUMO's
-    /// `myLastSwitch`): what its elapsed time counts from.
-    pub(super) shown_ms: i64,
     /// The simulation step, in ms.
     dt_ms: i64,
     /// Per program phase, whether it is a green the `phases` mode may
@@ -65,7 +64,6 @@ impl TlState {
             own_ms,
             current: 0,
             phase_start_ms: begin_ms,
-            shown_ms: begin_ms,
             dt_ms,
             selectable: common::phases::program::selectable_phases(logic),
             target: None,
@@ -82,7 +80,6 @@ impl TlState {
             }
             tl.phase_start_ms = begin_ms - advance;
         }
-        tl.shown_ms = tl.phase_start_ms.min(begin_ms);
         tl
     }
 
@@ -96,18 +93,17 @@ impl TlState {
         at_ms < now_ms + self.dt_ms
     }
 
-    /// Moves to phase `next`, scheduled to begin at `at_ms`, shown from the
-    /// step at `now_ms` on.
+    /// Moves to phase `next`, scheduled to begin at `at_ms`.
     #[inline]
-    fn enter(&mut self, next: usize, at_ms: i64, now_ms: i64) {
+    fn enter(&mut self, next: usize, at_ms: i64) {
         self.current = next;
         self.phase_start_ms = at_ms;
-        self.shown_ms = now_ms;
     }
 
-    /// Seconds the current phase has been shown at `now_ms`.
+    /// Seconds of the current phase's schedule past at `now_ms` (0 while
+    /// it shows ahead of its scheduled start, inside the step holding it).
     pub(super) fn elapsed_s(&self, now_ms: i64) -> f64 {
-        (now_ms - self.shown_ms) as f64 / 1000.0
+        (now_ms - self.phase_start_ms).max(0) as f64 / 1000.0
     }
 
     /// Switches toward green `phase` from `now_ms` on and holds it: a green
@@ -135,7 +131,7 @@ impl TlState {
         }
         if self.selectable[self.current] && self.current != phase {
             let next = self.after(self.current, phase);
-            self.enter(next, now_ms, now_ms);
+            self.enter(next, now_ms);
             self.skip_empty(now_ms);
         }
     }
@@ -177,7 +173,7 @@ impl TlState {
                 return;
             }
             let next = self.after(self.current, target);
-            self.enter(next, end, now_ms);
+            self.enter(next, end);
         }
         self.current = target;
     }
@@ -205,7 +201,6 @@ impl MicroSim {
                         None => {
                             tl.current = (tl.current + 1) % n;
                             tl.phase_start_ms = now_ms;
-                            tl.shown_ms = now_ms;
                             a.next_check_ms = now_ms + a.min_ms(tl.current);
                             guard -= 1;
                         }
@@ -217,7 +212,7 @@ impl MicroSim {
             let mut guard = tl.durations_ms.len();
             while tl.due(tl.phase_start_ms + tl.durations_ms[tl.current], now_ms) && guard > 0 {
                 let end = tl.phase_start_ms + tl.durations_ms[tl.current];
-                tl.enter((tl.current + 1) % tl.durations_ms.len(), end, now_ms);
+                tl.enter((tl.current + 1) % tl.durations_ms.len(), end);
                 if tl.durations_ms[tl.current] > 0 {
                     guard = tl.durations_ms.len();
                 } else {

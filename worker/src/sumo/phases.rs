@@ -128,11 +128,11 @@ struct Light {
     /// next green.
     after: HashMap<usize, Vec<usize>>,
     durations: Vec<f64>,
-    /// The program phase shown, the step it began to show at (SUMO's
-    /// `myLastSwitch`, s) and its scheduled start (the previous phase's
-    /// scheduled end: SUMO adds durations to event times exactly); `None`
-    /// before the first read.
-    shown: Option<(usize, f64, f64)>,
+    /// The program phase shown and its scheduled start, s (the previous
+    /// phase's scheduled end: SUMO adds durations to event times exactly;
+    /// what its elapsed time counts from, as the engine's); `None` before
+    /// the first read.
+    shown: Option<(usize, f64)>,
     /// The green (program index) last asked for, until it is sent.
     want: Option<usize>,
     /// Once phase selection started: SUMO's own program and the route sent.
@@ -273,7 +273,7 @@ impl Selector {
 
     /// The phase traffic light `tl` shows and for how long, at `now`.
     pub(super) fn current(&self, tl: usize, now: f64) -> Option<(usize, f64)> {
-        let (p, since, _) = self.lights.get(&tl)?.shown?;
+        let (p, since) = self.lights.get(&tl)?.shown?;
         Some((p, (now - since).max(0.0)))
     }
 
@@ -295,8 +295,8 @@ impl Selector {
         if read >= light.n() {
             return;
         }
-        let Some((mut p, mut since, mut sched)) = light.shown else {
-            light.shown = Some((read, now, now));
+        let Some((mut p, mut sched)) = light.shown else {
+            light.shown = Some((read, now));
             return;
         };
         // A change run at the step starting at `at` shows in what is read
@@ -308,16 +308,14 @@ impl Selector {
                 break;
             }
             p = light.next(p);
-            since = at;
             sched = end;
         }
         if p != read {
             // The record is off: SUMO's phase wins, shown since the last step.
             p = read;
-            since = now - step;
-            sched = since;
+            sched = now - step;
         }
-        light.shown = Some((p, since, sched));
+        light.shown = Some((p, sched));
     }
 
     /// Puts the commands for every light with a new green in front of the
@@ -341,7 +339,7 @@ impl Selector {
             let id = &s.tls[&tl].id;
             let light = self.lights.get_mut(&tl).expect("listed above");
             let want = light.want.take().expect("filtered on want");
-            let Some((p, _, _)) = light.shown else {
+            let Some((p, _)) = light.shown else {
                 continue;
             };
             let mut set = |var: u8, value: Value| {
@@ -384,7 +382,7 @@ impl Selector {
             match start {
                 Some(q) => {
                     set(id::TL_PHASE_INDEX, Value::Int(q as i32));
-                    light.shown = Some((q, now, now));
+                    light.shown = Some((q, now));
                 }
                 None if first && light.greens.contains(&p) => {
                     // The green shown keeps its scheduled end otherwise.
