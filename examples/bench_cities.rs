@@ -153,9 +153,9 @@ fn simulate_on(backend: &str, city: &str, controller: &str, phases: bool, seed: 
     (delay("agent"), delay("baseline"))
 }
 
-/// The learner clock (s) at the first evaluation episode at `pct` % delay
-/// change or better, and the episode.
-fn first_at(dir: &Path, pct: f64) -> Option<(f64, u64)> {
+/// The run's evaluation episodes in completion order; `None` when its
+/// store cannot be read.
+fn evaluations(dir: &Path) -> Option<Vec<learner::server::store::EpisodeRecord>> {
     let store = learner::server::store::Store::open(dir).ok()?;
     let mut evals: Vec<_> = store
         .episodes()
@@ -164,7 +164,13 @@ fn first_at(dir: &Path, pct: f64) -> Option<(f64, u64)> {
         .filter(|r| !r.explore)
         .collect();
     evals.sort_by(|a, b| a.completed_at_s.total_cmp(&b.completed_at_s));
-    evals
+    Some(evals)
+}
+
+/// The learner clock (s) at the first evaluation episode at `pct` % delay
+/// change or better, and the episode.
+fn first_at(dir: &Path, pct: f64) -> Option<(f64, u64)> {
+    evaluations(dir)?
         .iter()
         .find(|r| r.delay_change_pct <= pct)
         .map(|r| (r.completed_at_s, r.episode_id))
@@ -176,15 +182,7 @@ fn first_at(dir: &Path, pct: f64) -> Option<(f64, u64)> {
 /// training ended. `None` with fewer evaluations than one window.
 fn windows(dir: &Path) -> Option<(f64, f64)> {
     use learner::server::state::RECENT_EVALS;
-    let store = learner::server::store::Store::open(dir).ok()?;
-    let mut evals: Vec<_> = store
-        .episodes()
-        .ok()?
-        .into_iter()
-        .filter(|r| !r.explore)
-        .collect();
-    evals.sort_by(|a, b| a.completed_at_s.total_cmp(&b.completed_at_s));
-    let means: Vec<f64> = evals
+    let means: Vec<f64> = evaluations(dir)?
         .windows(RECENT_EVALS)
         .map(|w| w.iter().map(|r| r.delay_change_pct).sum::<f64>() / w.len() as f64)
         .collect();

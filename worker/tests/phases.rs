@@ -710,33 +710,25 @@ fn an_approach_shorter_than_its_detector_reads_the_lanes_before_it() {
     assert_eq!((read.halting, read.approaching), (6, 1));
 }
 
-/// Under max-pressure and greedy the short approach is served, in the
-/// built-in engine and in SUMO: every vehicle gets in, and delay falls below
-/// the own program's. Reading the short lane alone, SUMO's queue stood
-/// unseen before it: max-pressure +665 % delay, 71 vehicles never inserted.
-#[test]
-fn an_approach_shorter_than_its_detector_is_not_starved() {
-    let sc = short_approach();
-    let check =
+/// Runs max-pressure and greedy on `sc` against its own program, seed 1,
+/// first in the built-in engine, then in SUMO (skipped without SUMO, a
+/// failure when `CI=true`), and hands each run to `check` with its backend,
+/// controller and delay change (%).
+fn under_max_pressure_and_greedy_on_both_backends(
+    sc: &Scenario,
+    check: &dyn Fn(&str, &str, &PhaseOutcome, f64),
+) {
+    let run =
         |backend: &str, agent: &mut dyn Simulation, baseline: &mut dyn Simulation, name: &str| {
             let mut c = phase_controller(name).unwrap();
-            let (out, _) = episode(&sc, agent, baseline, c.as_mut(), sc.config.phase_timing());
+            let (out, _) = episode(sc, agent, baseline, c.as_mut(), sc.config.phase_timing());
             let change = delay_change_pct(out.agent.mean_delay_s, out.baseline.mean_delay_s);
             eprintln!("{backend} {name}: {change:+.1} %, {:?}", out.agent);
-            assert_eq!(
-                out.agent.vehicles_waiting, 0,
-                "{backend} {name}: {:?}",
-                out.agent
-            );
-            assert_eq!(out.agent.vehicles_inserted, out.baseline.vehicles_inserted);
-            assert!(change < -20.0, "{backend} {name}: {change:+.1} %");
+            check(backend, name, &out, change);
         };
     for name in ["max-pressure", "greedy"] {
-        let (mut a, mut b) = (
-            MicroSim::new(&sc, 1).unwrap(),
-            MicroSim::new(&sc, 1).unwrap(),
-        );
-        check("micro", &mut a, &mut b, name);
+        let (mut a, mut b) = (MicroSim::new(sc, 1).unwrap(), MicroSim::new(sc, 1).unwrap());
+        run("micro", &mut a, &mut b, name);
     }
     if let Err(e) = worker::sumo::SumoBinary::find() {
         assert_ne!(
@@ -747,10 +739,28 @@ fn an_approach_shorter_than_its_detector_is_not_starved() {
         eprintln!("skipping the SUMO half: {e}");
         return;
     }
-    let open = || worker::sumo::SumoSim::new(&sc, 1, worker::sumo::SumoOptions::default()).unwrap();
+    let open = || worker::sumo::SumoSim::new(sc, 1, worker::sumo::SumoOptions::default()).unwrap();
     for name in ["max-pressure", "greedy"] {
-        check("sumo", &mut open(), &mut open(), name);
+        run("sumo", &mut open(), &mut open(), name);
     }
+}
+
+/// Under max-pressure and greedy the short approach is served, in the
+/// built-in engine and in SUMO: every vehicle gets in, and delay falls below
+/// the own program's. Reading the short lane alone, SUMO's queue stood
+/// unseen before it: max-pressure +665 % delay, 71 vehicles never inserted.
+#[test]
+fn an_approach_shorter_than_its_detector_is_not_starved() {
+    let sc = short_approach();
+    under_max_pressure_and_greedy_on_both_backends(&sc, &|backend, name, out, change| {
+        assert_eq!(
+            out.agent.vehicles_waiting, 0,
+            "{backend} {name}: {:?}",
+            out.agent
+        );
+        assert_eq!(out.agent.vehicles_inserted, out.baseline.vehicles_inserted);
+        assert!(change < -20.0, "{backend} {name}: {change:+.1} %");
+    });
 }
 
 /// Whatever greens a controller picks, in whatever order, no link goes from
@@ -859,40 +869,15 @@ fn long_approach() -> Scenario {
 #[test]
 fn an_approach_longer_than_its_detector_is_not_starved() {
     let sc = long_approach();
-    let check =
-        |backend: &str, agent: &mut dyn Simulation, baseline: &mut dyn Simulation, name: &str| {
-            let mut c = phase_controller(name).unwrap();
-            let (out, _) = episode(&sc, agent, baseline, c.as_mut(), sc.config.phase_timing());
-            let change = delay_change_pct(out.agent.mean_delay_s, out.baseline.mean_delay_s);
-            eprintln!("{backend} {name}: {change:+.1} %, {:?}", out.agent);
-            assert!(out.baseline.vehicles_waiting > 20, "{:?}", out.baseline);
-            assert_eq!(
-                out.agent.vehicles_waiting, 0,
-                "{backend} {name}: {:?}",
-                out.agent
-            );
-            assert!(change < -20.0, "{backend} {name}: {change:+.1} %");
-        };
-    for name in ["max-pressure", "greedy"] {
-        let (mut a, mut b) = (
-            MicroSim::new(&sc, 1).unwrap(),
-            MicroSim::new(&sc, 1).unwrap(),
+    under_max_pressure_and_greedy_on_both_backends(&sc, &|backend, name, out, change| {
+        assert!(out.baseline.vehicles_waiting > 20, "{:?}", out.baseline);
+        assert_eq!(
+            out.agent.vehicles_waiting, 0,
+            "{backend} {name}: {:?}",
+            out.agent
         );
-        check("micro", &mut a, &mut b, name);
-    }
-    if let Err(e) = worker::sumo::SumoBinary::find() {
-        assert_ne!(
-            std::env::var("CI").as_deref(),
-            Ok("true"),
-            "SUMO is required when CI=true: {e}"
-        );
-        eprintln!("skipping the SUMO half: {e}");
-        return;
-    }
-    let open = || worker::sumo::SumoSim::new(&sc, 1, worker::sumo::SumoOptions::default()).unwrap();
-    for name in ["max-pressure", "greedy"] {
-        check("sumo", &mut open(), &mut open(), name);
-    }
+        assert!(change < -20.0, "{backend} {name}: {change:+.1} %");
+    });
 }
 
 /// Wraps a controller and measures, at its decisions, the longest time a
