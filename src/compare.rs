@@ -12,6 +12,7 @@ use anyhow::{bail, Context, Result};
 use serde_json::{json, Map, Value};
 
 use common::model::Scenario;
+use common::sumo::meandata::MeanData;
 
 use crate::simulate::Controller;
 use worker::backend::BackendKind;
@@ -33,7 +34,8 @@ pub struct Args {
     /// edges and lanes where the two differ most: vehicles entered,
     /// standing vehicle-seconds, mean standing vehicles, standing seconds
     /// per vehicle and time loss, against SUMO's laneData from one more
-    /// SUMO run per seed (`explain` in the JSON).
+    /// SUMO run per seed (`explain` in the JSON). Under `--mode phases
+    /// --controller C` the compared agents' own traffic, no gridlock search.
     #[arg(long, conflicts_with = "corpus")]
     pub explain: bool,
     /// What controls the lights in the compared runs: `splits`, the
@@ -147,9 +149,6 @@ pub fn run(args: Args) -> Result<()> {
         ),
         crate::simulate::Mode::Phases => Control::Phases(args.controller.clone()),
     };
-    if args.explain && !matches!(control, Control::OwnPrograms) {
-        bail!("--explain compares the own programs; leave out --mode phases");
-    }
     if let Some(cases) = args.corpus.corpus {
         return crate::corpus::run(&args.corpus, cases, &seeds, &control, args.json);
     }
@@ -171,12 +170,18 @@ pub fn run(args: Args) -> Result<()> {
             scenario.config.name
         );
     }
-    let mut result = compare_scenario(&scenario, &seeds, &control, true)?;
+    // Under a controller the explanation reads the compared runs' own
+    // traffic; under the own programs it runs the engine again to search it
+    // for gridlocks.
+    let record = args.explain && matches!(control, Control::Phases(_));
+    let (mut result, traffic) = compare_recorded(&scenario, &seeds, &control, true, record)?;
     result["unsupported"] = unsupported
         .iter()
         .map(|u| json!({"kind": u.kind, "detail": u.detail}))
         .collect();
-    if args.explain {
+    if record {
+        result["explain"] = crate::explain::explain_recorded(&result, &traffic);
+    } else if args.explain {
         result["explain"] = crate::explain::explain(&scenario, &seeds, &result)?;
     }
 
@@ -221,6 +226,20 @@ pub(crate) fn compare_scenario(
     control: &Control,
     progress: bool,
 ) -> Result<Value> {
+    Ok(compare_recorded(scenario, seeds, control, progress, false)?.0)
+}
+
+/// [`compare_scenario`], and with `record` (under a controller) each
+/// backend's agent traffic per lane and edge, one per seed: micro's, then
+/// SUMO's.
+pub(crate) fn compare_recorded(
+    scenario: &Scenario,
+    seeds: &[u64],
+    control: &Control,
+    progress: bool,
+    record: bool,
+) -> Result<(Value, [Vec<MeanData>; 2])> {
+    let mut traffic: [Vec<MeanData>; 2] = [Vec::new(), Vec::new()];
     let mut per_seed: [Vec<Value>; 2] = [Vec::new(), Vec::new()];
     for (i, &seed) in seeds.iter().enumerate() {
         for (slot, backend) in [BackendKind::Micro, BackendKind::Sumo]
@@ -240,14 +259,16 @@ pub(crate) fn compare_scenario(
                         .context(failed())?,
                 )?,
                 Control::Phases(c) => {
-                    let report = crate::simulate::phases::episode_report(
+                    let (report, recorded) = crate::simulate::phases::episode_recorded(
                         scenario,
                         backend,
                         seed,
                         c,
                         &Default::default(),
+                        record,
                     )
                     .context(failed())?;
+                    traffic[slot].extend(recorded);
                     // The agent's measures, as a plain run reports them.
                     let mut v = serde_json::to_value(&report.agent)?;
                     v["scenario"] = json!(scenario.config.name);
@@ -275,7 +296,7 @@ pub(crate) fn compare_scenario(
     let mut result = summarize(seeds, micro_runs, sumo_runs)?;
     result["sumo_options"] = crate::sumo_options::describe(scenario);
     result["control"] = json!(control.describe());
-    Ok(result)
+    Ok((result, traffic))
 }
 
 /// Builds the compare report from each backend's per-seed simulate reports

@@ -10,6 +10,9 @@
 //! standing vehicles and the standing time per vehicle, of the engine
 //! ([`worker::micro::EdgeData`]) against SUMO's own `laneData` on the same
 //! files and seeds, means over the seeds, largest standing difference first.
+//! Under a controller (`--mode phases --controller C`) the compared runs
+//! record their agents' traffic themselves and the gridlock search is left
+//! out.
 
 use anyhow::{Context, Result};
 use serde_json::{json, Value};
@@ -79,21 +82,39 @@ pub fn explain(scenario: &Scenario, seeds: &[u64], report: &Value) -> Result<Val
             })?,
         );
     }
-    let (micro, sumo) = (MeanData::mean(&micro_data), MeanData::mean(&sumo_data));
+    let mut e = traffic_explanation(report, &micro_data, &sumo_data);
+    e["micro_gridlocks"] = json!(gridlocks);
+    Ok(e)
+}
+
+/// The explanation of a compare report run under a controller, from the
+/// agents' traffic the compared runs recorded (per seed, micro's and
+/// SUMO's: `compare::compare_recorded`): `teleports`, `edges` and `lanes`
+/// as [`explain`] gives them. The engine's gridlock search runs under the
+/// own programs only (`micro_gridlocks` is absent).
+pub fn explain_recorded(report: &Value, traffic: &[Vec<MeanData>; 2]) -> Value {
+    let mut e = traffic_explanation(report, &traffic[0], &traffic[1]);
+    e["control"] = report["control"].clone();
+    e
+}
+
+/// `teleports` per seed on both backends from `report`, and the traffic
+/// rows of the seeds' mean figures ([`traffic_rows`]).
+fn traffic_explanation(report: &Value, micro: &[MeanData], sumo: &[MeanData]) -> Value {
+    let (micro, sumo) = (MeanData::mean(micro), MeanData::mean(sumo));
     let teleports = |backend: &str| -> Value {
         report["per_seed"][backend]
             .as_array()
             .map(|runs| runs.iter().map(|r| r["teleports"].clone()).collect())
             .unwrap_or_default()
     };
-    Ok(json!({
+    json!({
         "gridlock_standing_s": GRIDLOCK_STANDING_S,
-        "micro_gridlocks": gridlocks,
         "teleports": {"micro": teleports("micro"), "sumo": teleports("sumo")},
         "period_s": sumo.period_s,
         "edges": traffic_rows(&micro.edges, &sumo.edges, sumo.period_s),
         "lanes": traffic_rows(&micro.lanes, &sumo.lanes, sumo.period_s),
-    }))
+    })
 }
 
 /// One row per id either side has: `id`, `micro` and `sumo` (`entered`,
@@ -194,7 +215,13 @@ pub fn print(out: &mut impl std::io::Write, e: &Value) -> std::io::Result<()> {
     )?;
     print_rows(out, "edges", &e["edges"])?;
     print_rows(out, "lanes", &e["lanes"])?;
-    let gridlocks = e["micro_gridlocks"].as_array().cloned().unwrap_or_default();
+    let Some(gridlocks) = e["micro_gridlocks"].as_array().cloned() else {
+        return writeln!(
+            out,
+            "  micro: no gridlock search under {} (it runs under the own programs)",
+            e["control"].as_str().unwrap_or("a controller")
+        );
+    };
     if gridlocks.is_empty() {
         return writeln!(
             out,

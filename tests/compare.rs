@@ -432,3 +432,62 @@ fn compare_refuses_a_controller_without_the_phases_mode() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("--mode phases"), "{stderr}");
 }
+
+/// `--explain` under a controller reads the compared runs' own traffic:
+/// under `--mode phases --controller fixed` (the identity) every edge and
+/// lane row equals the own-program explanation's on both backends, which
+/// runs the engine and SUMO once more; under max-pressure the rows are the
+/// controlled agents' (their entries differ from the own program's), and
+/// the gridlock search is said to be left out.
+#[test]
+fn explain_under_a_controller_reads_the_compared_runs() {
+    if !sumo_present() {
+        return;
+    }
+    let run = |extra: &[&str]| -> Value {
+        let out = Command::new(env!("CARGO_BIN_EXE_greenwave"))
+            .args([
+                "compare",
+                "--scenario",
+                "network-a",
+                "--seeds",
+                "1",
+                "--explain",
+                "--json",
+            ])
+            .args(extra)
+            .output()
+            .expect("greenwave runs");
+        assert!(
+            out.status.success(),
+            "compare failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).expect("one JSON object")
+    };
+    let own = run(&[]);
+    let fixed = run(&["--mode", "phases", "--controller", "fixed"]);
+    let mp = run(&["--mode", "phases", "--controller", "max-pressure"]);
+    let rows = |r: &Value, what: &str| r["explain"][what].as_array().expect("a list").clone();
+    for what in ["edges", "lanes"] {
+        assert!(!rows(&own, what).is_empty());
+        assert_eq!(rows(&fixed, what), rows(&own, what), "{what}");
+    }
+    assert!(own["explain"]["micro_gridlocks"].is_array());
+    assert!(fixed["explain"].get("micro_gridlocks").is_none());
+    assert_eq!(
+        fixed["explain"]["control"],
+        "--mode phases --controller fixed"
+    );
+    // Under max-pressure both sides carry traffic and differ from the own program's.
+    let mp_edges = rows(&mp, "edges");
+    for side in ["micro", "sumo"] {
+        let sampled: f64 = mp_edges
+            .iter()
+            .map(|r| num(r, &format!("/{side}/sampled_s")))
+            .sum();
+        assert!(sampled > 0.0, "{side}: {mp}");
+    }
+    assert_ne!(mp_edges, rows(&own, "edges"));
+    assert_eq!(mp["explain"]["period_s"], own["explain"]["period_s"]);
+}

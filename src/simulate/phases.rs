@@ -15,6 +15,7 @@ use common::algo::{Algo, ControlMode};
 use common::model::Scenario;
 use common::phases::program::{PhaseTiming, TimingOverride};
 use common::splits::adjustment::PhaseLayout;
+use common::sumo::meandata::MeanData;
 use worker::phases::episode::{PhaseController, PhaseEpisode};
 use worker::phases::policy::QController;
 use worker::splits::policy::decode;
@@ -137,6 +138,19 @@ pub(crate) fn episode_report(
     controller: &Controller,
     flags: &TimingOverride,
 ) -> Result<PhasesReport> {
+    Ok(episode_recorded(scenario, backend, seed, controller, flags, false)?.0)
+}
+
+/// [`episode_report`], and with `record` the agent simulation's traffic per
+/// lane and edge ([`backend::Simulation::traffic`], for `compare --explain`).
+pub(crate) fn episode_recorded(
+    scenario: &Scenario,
+    backend: backend::BackendKind,
+    seed: u64,
+    controller: &Controller,
+    flags: &TimingOverride,
+    record: bool,
+) -> Result<(PhasesReport, Option<MeanData>)> {
     let name = controller.name();
     let (mut controller, algo, policy_version, run_timing) = match controller {
         Controller::Policy(dir) | Controller::PolicyBest(dir) => {
@@ -158,7 +172,11 @@ pub(crate) fn episode_report(
     let timing = timing(flags, scenario, &run_timing)?;
     let episode = PhaseEpisode::new(scenario, timing)?;
     let started = Instant::now();
-    let mut agent = backend::open(backend, scenario, seed)?;
+    let mut agent = if record {
+        backend::open_recording(backend, scenario, seed)?
+    } else {
+        backend::open(backend, scenario, seed)?
+    };
     let mut baseline = backend::open(backend, scenario, seed)?;
     let outcome = episode
         .run(
@@ -193,7 +211,8 @@ pub(crate) fn episode_report(
         agent: (&outcome.agent).into(),
         baseline: (&outcome.baseline).into(),
     };
-    Ok(report)
+    let traffic = agent.traffic(&scenario.net)?;
+    Ok((report, traffic))
 }
 
 fn print(report: &PhasesReport, json: bool) -> Result<()> {

@@ -32,6 +32,17 @@ pub trait Simulation {
     fn teleports(&self) -> Option<u64> {
         None
     }
+    /// Per-lane and per-edge traffic of the run so far, counted as SUMO's
+    /// `laneData` counts it (junction-internal lanes included; ids from
+    /// `net`, the scenario's network), where the backend was opened to
+    /// record it ([`open_recording`]); SUMO's once the run has ended.
+    fn traffic(
+        &mut self,
+        net: &common::model::Net,
+    ) -> Result<Option<common::sumo::meandata::MeanData>, BackendError> {
+        let _ = net;
+        Ok(None)
+    }
 
     // Phase selection (the `phases` control mode). A traffic light that is
     // never given a phase runs its own program, so the baseline simulation
@@ -140,6 +151,28 @@ pub fn open(
             seed,
             crate::sumo::SumoOptions::for_scenario(scenario),
         )?),
+    })
+}
+
+/// [`open`], with the agent's traffic recorded per lane for
+/// [`Simulation::traffic`] (`compare --explain`): one more pass over the
+/// vehicles per step in the built-in engine, SUMO's own `laneData` in SUMO.
+pub fn open_recording(
+    kind: BackendKind,
+    scenario: &Scenario,
+    seed: u64,
+) -> Result<Box<dyn Simulation + Send>, BackendError> {
+    Ok(match kind {
+        BackendKind::Micro => {
+            let mut sim = crate::micro::MicroSim::new(scenario, seed)?;
+            sim.record_traffic();
+            Box::new(sim)
+        }
+        BackendKind::Sumo => {
+            let mut options = crate::sumo::SumoOptions::for_scenario(scenario);
+            options.lane_data = true;
+            Box::new(crate::sumo::SumoSim::new(scenario, seed, options)?)
+        }
     })
 }
 

@@ -254,6 +254,7 @@ impl MicroSim {
             begin_ms,
             steps: 0,
             crossings: Crossings::default(),
+            traffic: None,
             inserted: 0,
             arrived: 0,
             vehicle_steps: 0,

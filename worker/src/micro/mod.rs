@@ -48,6 +48,7 @@ use std::collections::VecDeque;
 
 use common::measures::{DetectorInterval, LaneAreaStep, TripSummary};
 use common::model::{DepartLane, DepartPosMode, DepartSpeed, Departure};
+use common::sumo::meandata::MeanData;
 
 use crate::backend::{BackendError, Simulation};
 pub use build::unmodelled_message;
@@ -131,6 +132,9 @@ pub struct MicroSim {
     begin_ms: i64,
     steps: u64,
     crossings: Crossings,
+    /// Per-lane traffic recorded after every step, once
+    /// [`MicroSim::record_traffic`] asked for it.
+    traffic: Option<Box<EdgeData>>,
     inserted: u64,
     arrived: u64,
     vehicle_steps: u64,
@@ -162,6 +166,17 @@ impl MicroSim {
             self.measure_lane_areas(now_ms as f64 / 1000.0);
         }
         self.steps += 1;
+        if let Some(mut acc) = self.traffic.take() {
+            self.record_edge_data(&mut acc);
+            self.traffic = Some(acc);
+        }
+    }
+
+    /// Records every lane's traffic from now on, after each step (what
+    /// [`Simulation::traffic`] returns), as [`MicroSim::record_edge_data`]
+    /// counts it.
+    pub fn record_traffic(&mut self) {
+        self.traffic = Some(Box::new(EdgeData::new(self)));
     }
 
     /// Insert slot `v` into `lane`'s sorted list at position `pos`.
@@ -323,6 +338,10 @@ impl Simulation for MicroSim {
 
     fn teleports(&self) -> Option<u64> {
         Some(self.teleports)
+    }
+
+    fn traffic(&mut self, net: &common::model::Net) -> Result<Option<MeanData>, BackendError> {
+        Ok(self.traffic.as_ref().map(|acc| acc.mean_data(net)))
     }
 
     fn summary(&mut self) -> Result<TripSummary, BackendError> {

@@ -140,6 +140,36 @@ fn write_detectors(path: &Path, scenario: &Scenario) -> Result<(), BackendError>
     })
 }
 
+/// Writes, into `work`, an additional file that has SUMO write its
+/// `laneData` (junction-internal lanes included) to `out` in one interval
+/// of `period_s`, and returns its path.
+pub fn lane_data_additional(
+    work: &Path,
+    out: &Path,
+    period_s: f64,
+) -> Result<PathBuf, BackendError> {
+    let add = work.join("lanes.add.xml");
+    let text = format!(
+        "<additional>\n    <laneData id=\"greenwave\" file=\"{}\" period=\"{}\" withInternal=\"true\"/>\n</additional>\n",
+        xml_escape(&out.display().to_string()),
+        fmt_num(period_s)
+    );
+    std::fs::write(&add, text)
+        .map_err(|e| BackendError::Sumo(format!("cannot write {}: {e}", add.display())))?;
+    Ok(add)
+}
+
+/// Adds `add` to the additional files of SUMO options `files` (made by
+/// [`scenario_files`]), loaded after the scenario's own.
+pub fn add_additional(files: &mut Vec<String>, add: &Path) {
+    match files.iter().position(|a| a == "-a") {
+        Some(i) if i + 1 < files.len() => {
+            files[i + 1] = format!("{},{}", files[i + 1], add.display())
+        }
+        _ => files.extend(["-a".to_string(), add.display().to_string()]),
+    }
+}
+
 fn xml_escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")

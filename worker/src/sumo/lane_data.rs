@@ -6,8 +6,8 @@
 use common::model::Scenario;
 use common::sumo::meandata::{read_meandata, MeanData};
 
-use super::files::scenario_files;
-use super::process::{fmt_num, run_args, SumoBinary, QUIET_ARGS};
+use super::files::{add_additional, lane_data_additional, scenario_files};
+use super::process::{run_args, SumoBinary, QUIET_ARGS};
 use super::SumoOptions;
 use crate::backend::BackendError;
 
@@ -22,24 +22,9 @@ pub fn sumo_lane_data(scenario: &Scenario, seed: u64) -> Result<MeanData, Backen
         .tempdir()
         .map_err(|e| BackendError::Sumo(format!("cannot create a work folder: {e}")))?;
     let out = work.path().join("lanes.xml");
-    let add = work.path().join("lanes.add.xml");
-    let write = |path: &std::path::Path, text: String| {
-        std::fs::write(path, text)
-            .map_err(|e| BackendError::Sumo(format!("cannot write {}: {e}", path.display())))
-    };
-    write(
-        &add,
-        format!(
-            "<additional>\n    <laneData id=\"greenwave\" file=\"{}\" period=\"{}\" withInternal=\"true\"/>\n</additional>\n",
-            out.display(),
-            fmt_num(cfg.end - cfg.begin)
-        ),
-    )?;
+    let add = lane_data_additional(work.path(), &out, cfg.end - cfg.begin)?;
     let mut args = scenario_files(scenario, work.path())?;
-    match args.iter().position(|a| a == "-a") {
-        Some(i) => args[i + 1] = format!("{},{}", args[i + 1], add.display()),
-        None => args.extend(["-a".to_string(), add.display().to_string()]),
-    }
+    add_additional(&mut args, &add);
     args.extend(run_args(scenario, seed));
     args.extend(QUIET_ARGS.map(String::from));
     args.extend(SumoOptions::for_scenario(scenario).extra_args);

@@ -29,6 +29,10 @@ pub struct SumoOptions {
     /// How often greenwave talks to SUMO; interval mode unless a test or a
     /// benchmark asks for the per-step reference.
     pub mode: StepMode,
+    /// Also have SUMO write its `laneData` over the whole run (junction-
+    /// internal lanes included), read back at the end for
+    /// [`Simulation::traffic`](crate::backend::Simulation::traffic).
+    pub lane_data: bool,
 }
 
 /// How [`SumoSim`](super::SumoSim) drives SUMO between episode-step
@@ -62,6 +66,7 @@ impl Default for SumoOptions {
             extra_args: Vec::new(),
             keep_files: false,
             mode: StepMode::Interval,
+            lane_data: false,
         }
     }
 }

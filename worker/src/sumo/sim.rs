@@ -12,11 +12,12 @@ use std::time::Duration;
 
 use common::measures::{DetectorInterval, LaneAreaStep, TripSummary};
 use common::model::Scenario;
+use common::sumo::meandata::{read_meandata, MeanData};
 use common::sumo::tripinfo::{read_tripinfo, TripInfos};
 
 use super::client::{self, Connection, TraciError};
 use super::codec::{id, Answer, Request, Value};
-use super::files::{check_detector_periods, scenario_files};
+use super::files::{add_additional, check_detector_periods, lane_data_additional, scenario_files};
 use super::interval::Interval;
 use super::options::{StepMode, SumoOptions};
 use super::per_step::PerStep;
@@ -53,6 +54,10 @@ pub(super) struct Session {
     /// SUMO's `--statistic-output`, read for the teleport count at the end.
     statistics: Option<PathBuf>,
     teleports: Option<u64>,
+    /// SUMO's `laneData` output, when asked for (`SumoOptions::lane_data`),
+    /// and what it held once SUMO closed.
+    lane_data: Option<PathBuf>,
+    traffic: Option<MeanData>,
     pub(super) scenario_name: String,
     pub(super) time: f64,
     pub(super) step_length: f64,
@@ -139,6 +144,8 @@ impl SumoSim {
             tripinfo: opts.remote_tripinfo.clone(),
             statistics: None,
             teleports: None,
+            lane_data: None,
+            traffic: None,
             scenario_name: if cfg.name.is_empty() {
                 scenario.dir.display().to_string()
             } else {
@@ -262,6 +269,9 @@ impl SumoSim {
         if let Some(path) = &s.statistics {
             s.teleports = Some(read_teleports(path).map_err(BackendError::Sumo)?);
         }
+        if let Some(path) = &s.lane_data {
+            s.traffic = Some(read_meandata(path).map_err(|e| BackendError::Sumo(e.to_string()))?);
+        }
         s.final_summary = Some(summary);
         Ok(())
     }
@@ -291,7 +301,17 @@ impl Session {
         let work = builder.tempdir().map_err(|e| {
             BackendError::Sumo(format!("cannot create a work folder for SUMO: {e}"))
         })?;
-        let files = scenario_files(scenario, work.path())?;
+        let mut files = scenario_files(scenario, work.path())?;
+        if opts.lane_data {
+            let out = work.path().join("lanes.xml");
+            let add = lane_data_additional(
+                work.path(),
+                &out,
+                scenario.config.end - scenario.config.begin,
+            )?;
+            add_additional(&mut files, &add);
+            self.lane_data = Some(out);
+        }
         if opts.mode == StepMode::Interval {
             check_detector_periods(scenario, &files)?;
         }
@@ -547,6 +567,10 @@ impl Simulation for SumoSim {
 
     fn teleports(&self) -> Option<u64> {
         self.session.teleports
+    }
+
+    fn traffic(&mut self, _net: &common::model::Net) -> Result<Option<MeanData>, BackendError> {
+        Ok(self.session.traffic.clone())
     }
 
     fn summary(&mut self) -> Result<TripSummary, BackendError> {
