@@ -7,7 +7,7 @@
 use serde::Serialize;
 
 use super::network::{Link, NONE};
-use super::right_of_way::{CONFLICT_SHARE, JAM_SPEED};
+use super::right_of_way::CONFLICT_SHARE;
 use super::MicroSim;
 
 /// What a vehicle standing at the front of its lane waits for.
@@ -202,14 +202,7 @@ impl MicroSim {
             0
         };
         let to = link.to_lane as usize;
-        let mut used = self.lane_brutto[to];
-        if !info.internal {
-            used += self.incoming_brutto[to];
-        }
-        let tail_stands = self.lane_veh[to]
-            .first()
-            .is_some_and(|&t| self.vehicles[t as usize].as_ref().expect("live").speed < JAM_SPEED);
-        if self.net.lanes[to].length - used < veh.brutto() && tail_stands {
+        if self.exit_blocked(veh, to, !info.internal) {
             return Some((to, WaitReason::Space));
         }
         (next_step..=link.n_via as usize)

@@ -73,6 +73,10 @@ pub struct Link {
     /// approach lane for the vehicles behind (a left turner waiting for a
     /// gap in the oncoming traffic no longer holds up those going straight).
     pub waits_inside: bool,
+    /// Whether the junction gives the link foes (its request's `foes` bits;
+    /// SUMO's `MSLink::hasFoes`): only such a link is kept clear, entered
+    /// only with room beyond. Links without a request count as having foes.
+    pub has_foes: bool,
 }
 
 impl Link {
@@ -176,6 +180,7 @@ impl Network {
                 yields_start: 0,
                 yields_end: 0,
                 waits_inside: false,
+                has_foes: true,
                 state: if c.state.is_ascii() {
                     c.state as u8
                 } else {
@@ -326,6 +331,7 @@ fn right_of_way(scenario: &Scenario, links: &mut [Link]) -> Vec<u32> {
         if let Some((j, k)) = link_slot[i] {
             if let Some(req) = net.junctions[j].requests.iter().find(|r| r.index == k) {
                 link.waits_inside = req.cont && link.n_via >= 2 && link.tl != NONE;
+                link.has_foes = req.foes.iter().any(|&b| b);
                 for (foe, &bit) in req.response.iter().enumerate() {
                     if bit {
                         if let Some(&f) = by_slot.get(&(j, foe as u32)) {

@@ -4,12 +4,8 @@
 
 use super::krauss::Krauss;
 use super::network::{Link, NONE};
-use super::vehicle::Vehicle;
+use super::vehicle::{Vehicle, HALTING_SPEED};
 use super::MicroSim;
-
-/// A waiting queue's tail vehicle slower than this (m/s) counts as standing:
-/// a vehicle does not enter a junction it could not leave.
-pub(super) const JAM_SPEED: f64 = 1.0;
 
 /// Time margin (s) a vehicle at a minor link keeps to foe vehicles.
 const YIELD_HEADWAY: f64 = 1.0;
@@ -117,6 +113,14 @@ impl MicroSim {
             };
             let d = self.net.lanes[from].length - other.pos;
             if !self.signal_lets_go(other, foe, d) {
+                continue;
+            }
+            // A foe that will stop at its line for want of room beyond has
+            // no request (SUMO's checkRewindLinkLanes withdraws it while
+            // the foe can still brake for the line).
+            if Krauss::brake_gap(other.speed, other.cf.decel, self.dt) <= d
+                && self.exit_blocked(other, foe.to_lane as usize, true)
+            {
                 continue;
             }
             // A foe standing at its line on a minor signal is yielding: to
@@ -233,15 +237,30 @@ impl MicroSim {
         {
             return true;
         }
-        // Don't enter a junction that cannot be left.
-        let to = link.to_lane as usize;
-        let free = self.net.lanes[to].length - self.lane_brutto[to] - self.incoming_brutto[to];
-        if free < veh.brutto() {
-            if let Some(&tail) = self.lane_veh[to].first() {
-                if self.vehicles[tail as usize].as_ref().expect("live").speed < JAM_SPEED {
-                    return true;
+        // Don't enter a junction with foes that cannot be left (SUMO keeps
+        // only those clear).
+        link.has_foes && self.exit_blocked(veh, link.to_lane as usize, true)
+    }
+
+    /// Whether `veh` would find no room on `to`, the lane its link arrives
+    /// on, with vehicles standing there (SUMO's `checkRewindLinkLanes` with
+    /// `getSpaceTillLastStanding`): the room is the back of the last
+    /// vehicle standing (below 0.1 m/s, SUMO's halting speed) less the
+    /// lengths and gaps of the vehicles still moving behind it, and, with
+    /// `incoming`, of those inside the junction heading there. A lane with
+    /// nobody standing never blocks: its queue may still move up.
+    pub(super) fn exit_blocked(&self, veh: &Vehicle, to: usize, incoming: bool) -> bool {
+        let mut moving = 0.0;
+        for &t in &self.lane_veh[to] {
+            let tail = self.vehicles[t as usize].as_ref().expect("live");
+            if tail.speed < HALTING_SPEED {
+                let mut room = tail.pos - tail.length - moving;
+                if incoming {
+                    room -= self.incoming_brutto[to];
                 }
+                return room < veh.brutto();
             }
+            moving += tail.brutto();
         }
         false
     }
