@@ -170,7 +170,8 @@ fn explain_names_the_ring_deadlock() {
     }
     assert!(num(&gridlocks[0], "/standing_s") > 800.0, "{e}");
     // Edge by edge: 13 cars stand on each road of the ring all run long on
-    // both backends (SUMO lets two more creep in from the junctions).
+    // both backends; on both, each road's front car has crept into the
+    // junction ahead, which has no foes and so is not kept clear.
     assert_eq!(e["period_s"], 900.0);
     let edges = e["edges"].as_array().expect("a list");
     for road in ["AB", "BC", "CD", "DA"] {
@@ -190,7 +191,9 @@ fn explain_names_the_ring_deadlock() {
         "{text}"
     );
     assert!(
-        text.contains("micro: 1 gridlock (") && text.contains("'AB.0' on AB_0"),
+        text.contains("micro: 1 gridlock (")
+            && text.contains("on AB_0 (")
+            && text.contains("waits for room on BC_0"),
         "{text}"
     );
     assert!(
