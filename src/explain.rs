@@ -20,7 +20,7 @@ use serde_json::{json, Value};
 use common::model::Scenario;
 use common::sumo::meandata::{MeanData, Traffic};
 use worker::backend::Simulation;
-use worker::micro::{EdgeData, MicroSim};
+use worker::micro::MicroSim;
 
 /// A cycle counts as a gridlock once its every vehicle has stood this long (s).
 pub const GRIDLOCK_STANDING_S: f64 = 60.0;
@@ -43,16 +43,10 @@ pub fn explain(scenario: &Scenario, seeds: &[u64], report: &Value) -> Result<Val
     for &seed in seeds {
         let mut sim = MicroSim::new(scenario, seed)
             .with_context(|| format!("{}: seed {seed} on micro", scenario.config.name))?;
-        let mut acc = EdgeData::new(&sim);
+        sim.record_traffic();
         let mut seen: Vec<(Vec<String>, Value)> = Vec::new();
         while !sim.finished() {
-            // `advance_to` step by step, recording every step.
-            let until = (sim.time() + LOOK_EVERY_S).min(scenario.config.end);
-            let dt = sim.step_length();
-            while sim.time() + 0.5 * dt <= until + 1e-9 {
-                sim.step();
-                sim.record_edge_data(&mut acc);
-            }
+            sim.advance_to((sim.time() + LOOK_EVERY_S).min(scenario.config.end))?;
             for g in sim.gridlocks(GRIDLOCK_STANDING_S) {
                 let mut lanes: Vec<String> = g.waits.iter().map(|w| w.lane.clone()).collect();
                 lanes.sort();
@@ -72,7 +66,10 @@ pub fn explain(scenario: &Scenario, seeds: &[u64], report: &Value) -> Result<Val
             }
         }
         gridlocks.extend(seen.into_iter().map(|(_, v)| v));
-        micro_data.push(acc.mean_data(&scenario.net));
+        micro_data.push(
+            sim.traffic(&scenario.net)?
+                .expect("the engine records its traffic once asked to"),
+        );
         sumo_data.push(
             worker::sumo::lane_data::sumo_lane_data(scenario, seed).with_context(|| {
                 format!(

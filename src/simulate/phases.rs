@@ -172,11 +172,7 @@ pub(crate) fn episode_recorded(
     let timing = timing(flags, scenario, &run_timing)?;
     let episode = PhaseEpisode::new(scenario, timing)?;
     let started = Instant::now();
-    let mut agent = if record {
-        backend::open_recording(backend, scenario, seed)?
-    } else {
-        backend::open(backend, scenario, seed)?
-    };
+    let mut agent = backend::open_recording(backend, scenario, seed, record)?;
     let mut baseline = backend::open(backend, scenario, seed)?;
     let outcome = episode
         .run(

@@ -144,33 +144,30 @@ pub fn open(
     scenario: &Scenario,
     seed: u64,
 ) -> Result<Box<dyn Simulation + Send>, BackendError> {
-    Ok(match kind {
-        BackendKind::Micro => Box::new(crate::micro::MicroSim::new(scenario, seed)?),
-        BackendKind::Sumo => Box::new(crate::sumo::SumoSim::new(
-            scenario,
-            seed,
-            crate::sumo::SumoOptions::for_scenario(scenario),
-        )?),
-    })
+    open_recording(kind, scenario, seed, false)
 }
 
-/// [`open`], with the agent's traffic recorded per lane for
-/// [`Simulation::traffic`] (`compare --explain`): one more pass over the
-/// vehicles per step in the built-in engine, SUMO's own `laneData` in SUMO.
+/// [`open`], and with `record` the simulation's traffic recorded per lane
+/// for [`Simulation::traffic`] (`compare --explain`): one more pass over
+/// the vehicles per step in the built-in engine, SUMO's own `laneData` in
+/// SUMO.
 pub fn open_recording(
     kind: BackendKind,
     scenario: &Scenario,
     seed: u64,
+    record: bool,
 ) -> Result<Box<dyn Simulation + Send>, BackendError> {
     Ok(match kind {
         BackendKind::Micro => {
             let mut sim = crate::micro::MicroSim::new(scenario, seed)?;
-            sim.record_traffic();
+            if record {
+                sim.record_traffic();
+            }
             Box::new(sim)
         }
         BackendKind::Sumo => {
             let mut options = crate::sumo::SumoOptions::for_scenario(scenario);
-            options.lane_data = true;
+            options.lane_data = record;
             Box::new(crate::sumo::SumoSim::new(scenario, seed, options)?)
         }
     })

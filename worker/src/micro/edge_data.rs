@@ -1,8 +1,9 @@
 //! Per-lane and per-edge traffic of a run, counted as SUMO's `laneData` and
 //! `edgeData` count it (`common::sumo::meandata`), for setting the engine
-//! beside SUMO edge by edge. Nothing in the step loop touches it: a caller
-//! that wants the figures calls [`MicroSim::record_edge_data`] after each
-//! step, which costs one pass over the vehicles.
+//! beside SUMO edge by edge. The step loop records it only once
+//! [`MicroSim::record_traffic`] asked for it (then [`MicroSim::record_edge_data`]
+//! after each step, one pass over the vehicles; `Simulation::traffic`
+//! returns the figures); otherwise nothing in the step loop touches it.
 
 use common::model::Net;
 use common::sumo::meandata::{MeanData, Traffic};

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use common::model::Scenario;
 use common::sumo::meandata::MeanData;
 use worker::backend::Simulation;
-use worker::micro::{EdgeData, MicroSim};
+use worker::micro::MicroSim;
 use worker::sumo::SumoBinary;
 
 pub fn scenario_dir(name: &str) -> PathBuf {
@@ -39,10 +39,9 @@ pub fn sumo_or_skip(test: &str) -> Option<SumoBinary> {
 #[allow(dead_code)]
 pub fn micro_edge_data(scenario: &Scenario, seed: u64) -> MeanData {
     let mut sim = MicroSim::new(scenario, seed).unwrap();
-    let mut acc = EdgeData::new(&sim);
-    while !sim.finished() {
-        sim.step();
-        sim.record_edge_data(&mut acc);
-    }
-    acc.mean_data(&scenario.net)
+    sim.record_traffic();
+    sim.advance_to(scenario.config.end).unwrap();
+    sim.traffic(&scenario.net)
+        .unwrap()
+        .expect("the engine records its traffic once asked to")
 }
