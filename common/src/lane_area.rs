@@ -13,6 +13,9 @@
 //! metres long (a short edge after a priority junction or a lane-number
 //! change, common in imported city networks) stands mostly on the lanes
 //! before it, and a controller reading the short lane alone never sees it.
+//! The continuation covers the internal lanes of the junction before the
+//! short lane too: SUMO's cars stop a metre before a red stop line, and
+//! before a lane of 0.2 m that is inside the junction before it.
 
 use std::collections::HashSet;
 
@@ -74,8 +77,8 @@ pub fn lane_roles(net: &Net) -> Vec<Vec<DetectorRole>> {
 /// each, of the network file's connections, incoming lanes first. A lane
 /// that is incoming to one controlled traffic light and outgoing from
 /// another gets one detector of each kind. Lanes that forbid passenger cars
-/// (bus lanes, sidewalks) and junction-internal lanes get none, as for the
-/// generated induction loops.
+/// (bus lanes, sidewalks) get none, as for the generated induction loops,
+/// and junction-internal lanes only as part of a continuation upstream.
 pub fn generate_lane_area_detectors(
     net: &Net,
     controlled_tls: &[usize],
@@ -163,9 +166,10 @@ fn generated(
 /// starts at (it ends at the lane's end): every passenger lane with an
 /// unsignalised link into `lane` (or into a lane already taken) whose links
 /// all lead to incoming lanes of `tl`, so that every vehicle on it is
-/// heading for this light, and that no traffic light's link starts on. A
-/// lane is taken whole while `remaining` is longer; the walk stops at a
-/// branch, at a signal, and after `remaining` m.
+/// heading for this light, and that no traffic light's link starts on,
+/// each after the junction-internal lanes of its link (their lengths count
+/// towards `remaining`). A lane is taken whole while `remaining` is longer;
+/// the walk stops at a branch, at a signal, and after `remaining` m.
 pub fn upstream_lanes(
     net: &Net,
     roles: &[Vec<DetectorRole>],
@@ -208,6 +212,23 @@ pub fn upstream_lanes(
             if !leads_only_here {
                 continue;
             }
+            // The link's own lanes inside the junction come first: a car
+            // that stops for the light a metre before a short lane's stop
+            // line (SUMO's `jmStoplineGap`) stands there, on neither lane.
+            let mut left = left;
+            for v in via_lanes(net, c) {
+                if left <= 0.0 {
+                    break;
+                }
+                let len = net.lanes[v].length;
+                if len >= MIN_LENGTH && !out.iter().any(|(q, _)| *q == v) {
+                    out.push((v, (len - left).max(0.0)));
+                }
+                left -= len;
+            }
+            if left <= 0.0 {
+                continue;
+            }
             let len = net.lanes[p].length;
             if len < MIN_LENGTH {
                 continue;
@@ -219,4 +240,30 @@ pub fn upstream_lanes(
         }
     }
     out
+}
+
+/// The junction-internal lanes a vehicle on connection `c` drives through,
+/// last (nearest its to-lane) first: `c`'s `via` lane, and after it those of
+/// the internal connections that continue it (a link with an internal
+/// junction has two or more).
+fn via_lanes(net: &Net, c: &crate::model::Connection) -> Vec<usize> {
+    let mut chain = Vec::new();
+    let mut next = c.via;
+    while let Some(v) = next {
+        if chain.contains(&v) || chain.len() > 8 {
+            break;
+        }
+        chain.push(v);
+        next = net
+            .connections
+            .iter()
+            .find(|d| {
+                net.edges[d.from_edge].lanes.get(d.from_lane as usize) == Some(&v)
+                    && d.to_edge == c.to_edge
+                    && d.to_lane == c.to_lane
+            })
+            .and_then(|d| d.via);
+    }
+    chain.reverse();
+    chain
 }

@@ -689,12 +689,17 @@ fn an_approach_shorter_than_its_detector_reads_the_lanes_before_it() {
         .iter()
         .filter(|d| d.extends == Some(lane("PC_0")))
         .collect();
-    assert_eq!(up.len(), 1, "{up:?}");
-    assert_eq!(up[0].lane_index, lane("WP_0"));
+    // The junction P's internal lane whole, then the end of WP_0.
+    let lanes: Vec<_> = up.iter().map(|d| d.lane.as_str()).collect();
+    assert_eq!(lanes, [":P_0_0", "WP_0"], "{up:?}");
+    assert_eq!(
+        (up[0].start, up[0].end),
+        (0.0, net.lanes[lane(":P_0_0")].length)
+    );
     // Together they reach as far as a detector on a long lane.
-    let covered = own.length() + up[0].length();
+    let covered: f64 = own.length() + up.iter().map(|d| d.length()).sum::<f64>();
     assert!((covered - GENERATED_E2_REACH).abs() < 1e-9, "{covered}");
-    assert_eq!(up[0].end, net.lanes[lane("WP_0")].length);
+    assert_eq!(up[1].end, net.lanes[lane("WP_0")].length);
     // Long approaches are not continued.
     assert!(dets
         .iter()
@@ -702,12 +707,105 @@ fn an_approach_shorter_than_its_detector_reads_the_lanes_before_it() {
 
     // Queued on WP_0 at red: the junction reads them as the short lane's queue.
     let mut steps = vec![LaneAreaStep::default(); dets.len()];
-    let k = dets.iter().position(|d| d.id == up[0].id).unwrap();
+    let k = dets.iter().position(|d| d.id == up[1].id).unwrap();
     steps[k].vehicle_number = 7;
     steps[k].halting_number = 6;
     let r = JunctionReadings::from_steps(0, dets, &steps);
     let read = r.incoming[&lane("PC_0")];
     assert_eq!((read.halting, read.approaching), (6, 1));
+}
+
+/// worker/tests/data/short-approach-inside: the west approach's last lane
+/// (0.2 m) lies behind a priority junction 7.6 m long.
+fn short_approach_inside() -> Scenario {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/short-approach-inside");
+    common::scenario::load(&dir).unwrap_or_else(|e| panic!("short-approach-inside: {e}"))
+}
+
+/// For every step of the first `until` s of `sim`: the readings of the
+/// detector `id` and what the junction reads for lane `queue_lane`.
+fn readings_of(
+    sim: &mut dyn Simulation,
+    sc: &Scenario,
+    id: &str,
+    queue_lane: usize,
+    until: f64,
+) -> Vec<(f64, LaneAreaStep, u32)> {
+    let dets = &sc.lane_area_detectors;
+    let k = dets.iter().position(|d| d.id == id).expect(id);
+    let mut out = Vec::new();
+    let mut t = sc.config.begin;
+    while t < until {
+        t += sc.config.step_length;
+        sim.advance_to(t).unwrap();
+        let steps = sim.lane_area_steps().unwrap();
+        let read = JunctionReadings::from_steps(0, dets, &steps).incoming[&queue_lane];
+        out.push((t, steps[k], read.halting));
+    }
+    out
+}
+
+/// A car waiting at red stops a metre before the stop line (SUMO's
+/// `jmStoplineGap`), so before a lane of 0.2 m it stands wholly inside the
+/// junction before it. The approach's detectors cover that junction's
+/// internal lane, and the light counts the car as its queue, on both
+/// backends. Without them SUMO's max-pressure never saw such a car: on a
+/// generated network whose turning lanes leave such pieces (corpus 36,
+/// case 20) its delay was 64.3 s against the engine's 15.9 s, now 15.8 s.
+#[test]
+fn a_car_waiting_inside_the_junction_before_a_short_approach_is_seen() {
+    let sc = short_approach_inside();
+    let net = &sc.net;
+    let inside = net.lane(":P_0_0").unwrap();
+    let pc = net.lane("PC_0").unwrap();
+    assert!(net.lanes[pc].length < 1.0 && net.lanes[inside].length > 7.0);
+    let det = sc
+        .lane_area_detectors
+        .iter()
+        .find(|d| d.lane_index == inside)
+        .expect("a detector on :P_0_0");
+    assert_eq!(det.extends, Some(pc));
+    assert_eq!((det.start, det.end), (0.0, net.lanes[inside].length));
+
+    // The west approach is red for the first 56 s; its first car (it
+    // departs at 0 s, 285 m away) waits from about 25 s on.
+    let mut micro = MicroSim::new(&sc, 1).unwrap();
+    let read = readings_of(&mut micro, &sc, &det.id, pc, 50.0);
+    let (_, last, halting) = read.last().unwrap();
+    assert_eq!(last.halting_number, 1, "{read:?}");
+    assert_eq!(*halting, 1, "{read:?}");
+    let front = micro.vehicles_on_lane(inside);
+    assert_eq!(front.len(), 1, "{front:?}");
+    // Its front stands a metre before the stop line, at the end of PC_0.
+    let to_line = net.lanes[inside].length + net.lanes[pc].length - front[0].1;
+    assert!(
+        (to_line - 1.0).abs() < 0.2,
+        "{front:?}: {to_line} m before the line"
+    );
+    assert!(micro.vehicles_on_lane(pc).is_empty());
+
+    if let Err(e) = worker::sumo::SumoBinary::find() {
+        assert_ne!(
+            std::env::var("CI").as_deref(),
+            Ok("true"),
+            "SUMO is required when CI=true: {e}"
+        );
+        eprintln!("skipping the SUMO half: {e}");
+        return;
+    }
+    let mut sumo =
+        worker::sumo::SumoSim::new(&sc, 1, worker::sumo::SumoOptions::default()).unwrap();
+    let read = readings_of(&mut sumo, &sc, &det.id, pc, 50.0);
+    let (_, last, halting) = read.last().unwrap();
+    assert_eq!(last.halting_number, 1, "SUMO: {read:?}");
+    assert_eq!(*halting, 1, "SUMO: {read:?}");
+    // The detector on PC_0 itself does not see it.
+    let own = sc
+        .lane_area_detectors
+        .iter()
+        .position(|d| d.lane_index == pc)
+        .unwrap();
+    assert_eq!(sumo.lane_area_steps().unwrap()[own].vehicle_number, 0);
 }
 
 /// Runs max-pressure and greedy on `sc` against its own program, seed 1,

@@ -27,7 +27,8 @@ struct Site {
     lane: u32,
     start: f64,
     /// The lanes a vehicle's front goes onto when it leaves `lane` (first
-    /// internal lanes of its links, or their to-lanes), without repeats.
+    /// internal lanes of its links, or their to-lanes; for an internal lane
+    /// the next lane of its link), without repeats.
     successors: Vec<u32>,
 }
 
@@ -68,10 +69,26 @@ impl LaneAreas {
                 )));
             }
             let mut successors = Vec::new();
-            for link in &net.links[info.links_start as usize..info.links_end as usize] {
-                let first = link.lane_at(0);
-                if !successors.contains(&first) {
-                    successors.push(first);
+            let mut add = |next: u32| {
+                if !successors.contains(&next) {
+                    successors.push(next);
+                }
+            };
+            if info.internal {
+                // A junction-internal lane (a continuation upstream of a
+                // short approach): the lane after it on its link.
+                let lane = d.lane_index as u32;
+                for link in &net.links {
+                    if let Some(k) = link.via[..link.n_via as usize]
+                        .iter()
+                        .position(|&v| v == lane)
+                    {
+                        add(link.lane_at(k + 1));
+                    }
+                }
+            } else {
+                for link in &net.links[info.links_start as usize..info.links_end as usize] {
+                    add(link.lane_at(0));
                 }
             }
             sites.push(Site {

@@ -187,7 +187,7 @@ impl MicroSim {
             None => {
                 let dist = info.length - veh.pos;
                 if link == NONE || self.must_stop_at(veh, link, dist) {
-                    v = v.min(veh.cf.stop_speed(veh.speed, dist, lane_max, dt));
+                    v = v.min(self.stop_speed_at(veh, link, dist, lane_max));
                 }
             }
         }

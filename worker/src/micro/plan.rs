@@ -54,13 +54,10 @@ impl MicroSim {
                     ));
                 }
                 if !last_edge && dist < horizon {
-                    let stop = if info.internal {
-                        self.waits_inside(veh, dist)
-                    } else {
-                        self.must_stop(veh, dist)
-                    };
-                    if stop {
+                    if info.internal && self.waits_inside(veh, dist) {
                         v_pos = v_pos.min(veh.cf.stop_speed(veh.speed, dist, lane_max, dt));
+                    } else if !info.internal && self.must_stop(veh, dist) {
+                        v_pos = v_pos.min(self.stop_speed_at(veh, veh.link, dist, lane_max));
                     } else {
                         v_pos =
                             v_pos.min(self.look_ahead(veh, lane as u32, dist, horizon, k + 1 == n));
@@ -140,7 +137,7 @@ impl MicroSim {
                 let on = self.choose_link_at(veh, next, idx);
                 let at = seen + next_len;
                 if on == NONE || self.must_stop_at(veh, on, at) {
-                    bound = bound.min(veh.cf.stop_speed(veh.speed, at, next_max, dt));
+                    bound = bound.min(self.stop_speed_at(veh, on, at, next_max));
                     break;
                 }
                 link = &self.net.links[on as usize];

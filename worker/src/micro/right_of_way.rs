@@ -11,6 +11,12 @@ use super::MicroSim;
 const YIELD_HEADWAY: f64 = 1.0;
 /// SUMO's default foe visibility distance (m).
 const FOE_VISIBILITY: f64 = 4.5;
+/// How far before the stop line (m) a driver stops for a red or yellow
+/// light, or at a link with priority that it must not enter (SUMO's
+/// `jmStoplineGap` default, `DIST_TO_STOPLINE_EXPECT_PRIORITY`).
+const STOPLINE_GAP: f64 = 1.0;
+/// SUMO's `POSITION_EPS` (m): the least a driver keeps to a stop line.
+const POSITION_EPS: f64 = 0.1;
 /// SUMO's `--time-to-impatience` default (s).
 const TIME_TO_IMPATIENCE: f64 = 180.0;
 /// Upper bound of a driver's speed factor, for how far back a foe could be
@@ -240,6 +246,43 @@ impl MicroSim {
         // Don't enter a junction with foes that cannot be left (SUMO keeps
         // only those clear).
         link.has_foes && self.exit_blocked(veh, link.to_lane as usize, true)
+    }
+
+    /// The speed at which `veh`, `dist` before the stop line of `link`
+    /// (`NONE`: its lane leads nowhere on its route), stops in time (SUMO's
+    /// `planMoveInternal`, `laneStopOffset`): a red or yellow light and a
+    /// link with priority are stopped at [`STOPLINE_GAP`] before the line, a
+    /// minor link at [`POSITION_EPS`], each nearer where braking for the gap
+    /// would take more than the vehicle's deceleration; a lane's end
+    /// without a link at the end itself.
+    pub(super) fn stop_speed_at(&self, veh: &Vehicle, link: u32, dist: f64, lane_max: f64) -> f64 {
+        let dt = self.dt;
+        if link == NONE {
+            return veh.cf.stop_speed(veh.speed, dist, lane_max, dt);
+        }
+        let state = self.signal(&self.net.links[link as usize]);
+        let red_or_yellow = matches!(state, b'r' | b'u' | b'y' | b'Y');
+        let mut offset = if red_or_yellow {
+            STOPLINE_GAP
+        } else if state.is_ascii_uppercase() {
+            STOPLINE_GAP.min(FOE_VISIBILITY - POSITION_EPS)
+        } else {
+            0.0
+        };
+        // SUMO brakes for a light with at least its `--tls.yellow.min-decel`
+        // (3 m/s²).
+        let decel = if red_or_yellow {
+            veh.cf.decel.max(3.0)
+        } else {
+            veh.cf.decel
+        };
+        let brake = Krauss::brake_gap(veh.speed, decel, dt);
+        if dist >= brake {
+            offset = offset.min(dist - brake);
+        }
+        let offset = offset.max(POSITION_EPS);
+        veh.cf
+            .stop_speed(veh.speed, (dist - offset).max(0.0), lane_max, dt)
     }
 
     /// Whether `veh` would find no room on `to`, the lane its link arrives
