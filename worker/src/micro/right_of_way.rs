@@ -4,7 +4,7 @@
 
 use super::krauss::Krauss;
 use super::network::{Link, NONE};
-use super::vehicle::{Vehicle, HALTING_SPEED};
+use super::vehicle::{Vehicle, HALTING_SPEED, POSITION_EPS};
 use super::MicroSim;
 
 /// Time margin (s) a vehicle at a minor link keeps to foe vehicles.
@@ -15,8 +15,6 @@ const FOE_VISIBILITY: f64 = 4.5;
 /// light, or at a link with priority that it must not enter (SUMO's
 /// `jmStoplineGap` default, `DIST_TO_STOPLINE_EXPECT_PRIORITY`).
 const STOPLINE_GAP: f64 = 1.0;
-/// SUMO's `POSITION_EPS` (m): the least a driver keeps to a stop line.
-const POSITION_EPS: f64 = 0.1;
 /// SUMO's `--time-to-impatience` default (s).
 const TIME_TO_IMPATIENCE: f64 = 180.0;
 /// Upper bound of a driver's speed factor, for how far back a foe could be

@@ -7,14 +7,12 @@
 
 use super::krauss::Krauss;
 use super::network::NONE;
+use super::vehicle::POSITION_EPS;
 use super::MicroSim;
 
 /// SUMO's `MSVehicleTransfer::TeleportMinSpeed`: the slowest a teleporting
 /// vehicle travels off the network, in m/s.
 const TELEPORT_MIN_SPEED: f64 = 1.0;
-
-/// SUMO's `POSITION_EPS`, in m.
-const POSITION_EPS: f64 = 0.1;
 
 /// A vehicle off the network between its teleport and its return.
 #[derive(Debug, Clone, Copy)]

@@ -61,6 +61,10 @@ pub(super) struct Vehicle {
 /// SUMO's `SUMO_const_haltingSpeed`: a vehicle at most this fast (m/s) stands.
 pub(super) const HALTING_SPEED: f64 = 0.1;
 
+/// SUMO's `POSITION_EPS`, in m: the least a driver keeps to a stop line, and
+/// the margin a teleported vehicle returns with.
+pub(super) const POSITION_EPS: f64 = 0.1;
+
 impl Vehicle {
     #[inline]
     pub(super) fn brutto(&self) -> f64 {
