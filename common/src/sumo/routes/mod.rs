@@ -68,11 +68,7 @@ pub fn read_route_files<P: AsRef<Path>>(
     net: &Net,
     demand: &mut Demand,
 ) -> Result<(), ScenarioError> {
-    let mut reader = RouteReader::new(net, demand);
-    for p in paths {
-        reader.read_file(p.as_ref(), demand, false)?;
-    }
-    Ok(())
+    read_demand::<P>(&[], paths, net, demand)
 }
 
 struct RouteReader<'a> {
