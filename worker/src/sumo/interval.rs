@@ -18,7 +18,8 @@ use super::client::TraciError;
 use super::codec::{id, Answer, Request, Value};
 use super::phases::Selector;
 use super::program::{find_program, program_durations, with_durations};
-use super::sim::{read_loop_step, Session, SAME_DURATION};
+use super::session::Session;
+use super::sim::{read_loop_step, SAME_DURATION};
 use crate::backend::BackendError;
 
 /// Interval mode's state beside the [`Session`].

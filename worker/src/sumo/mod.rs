@@ -11,8 +11,9 @@
 //! - [`options`]: [`SumoOptions`] and [`StepMode`].
 //! - [`lane_data`]: a plain run writing SUMO's `laneData`, read back per
 //!   lane and edge (for `compare --explain`).
-//! - `sim`: [`SumoSim`], the [`crate::backend::Simulation`] over SUMO, with
-//!   what both step modes share; `interval` (the default: a few round trips
+//! - `sim`: [`SumoSim`], the [`crate::backend::Simulation`] over SUMO;
+//!   `session`: what both step modes share (process, connection, clock,
+//!   watched lights, failure state); `interval` (the default: a few round trips
 //!   per episode step) and `per_step` (one round trip per simulation step,
 //!   the reference) each step SUMO and fold its answers their own way;
 //!   `program` edits traffic-light programs for interval mode; `phases`
@@ -28,6 +29,7 @@ mod per_step;
 mod phases;
 pub mod process;
 mod program;
+mod session;
 mod sim;
 
 pub use options::{StepMode, SumoOptions};

@@ -12,7 +12,8 @@ use common::model::Scenario;
 
 use super::client::TraciError;
 use super::codec::{id, Answer, Request, SubscriptionResult, Value};
-use super::sim::{read_loop_step, Counters, Session, SAME_DURATION};
+use super::session::{Counters, Session};
+use super::sim::{read_loop_step, SAME_DURATION};
 use crate::backend::BackendError;
 
 /// Per-step mode's state beside the [`Session`].

@@ -18,7 +18,7 @@ use common::phases::program::ProgramPhases;
 
 use super::client::TraciError;
 use super::codec::{id, Answer, Request, Value};
-use super::sim::Session;
+use super::session::Session;
 use crate::backend::BackendError;
 
 /// The program id of the static copy that replaces a light's own program
