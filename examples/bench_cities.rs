@@ -243,7 +243,16 @@ fn main() {
             ("max-pressure", "max-pressure".into(), true),
         ];
         let n_fixed = controllers.len();
-        for dir in &dqn_dirs {
+        for (run, (dir, w)) in dqn_dirs.iter().zip(&run_windows).enumerate() {
+            // A run keeps a policy once a full window of evaluations is
+            // done; one stopped by the cap before that has none to judge.
+            if w.is_none() {
+                eprintln!(
+                    "  {city}: dqn run {} kept no policy within the cap (fewer evaluations than one window); it is left out of the dqn columns",
+                    run + 1
+                );
+                continue;
+            }
             controllers.push(("dqn", format!("policy-best:{}", dir.display()), true));
         }
         let mut sums = vec![0.0; controllers.len()];
@@ -279,7 +288,11 @@ fn main() {
         print_table(&rows, n_seeds, n_runs);
     }
     // The cologne8-trained policy, zero-shot, on every other city.
-    if rows.iter().any(|r| r.city == "cologne8") {
+    // (Only when its first run kept a policy.)
+    if rows
+        .iter()
+        .any(|r| r.city == "cologne8" && matches!(r.windows.first(), Some(Some(_))))
+    {
         let policy = format!("policy-best:{}", out.join("cologne8-dqn-1").display());
         println!();
         println!(
@@ -325,6 +338,15 @@ fn print_table(rows: &[Row], n_seeds: u64, n_runs: usize) {
         let at = r
             .at_40
             .map_or("never".into(), |(s, e)| format!("{s:.0} s (episode {e})"));
+        let kept = |d: f64| {
+            if r.dqn.is_empty() {
+                "no policy kept".to_string()
+            } else if r.dqn.len() < r.windows.len() {
+                format!("{} ({} of {} runs)", cell(d), r.dqn.len(), r.windows.len())
+            } else {
+                cell(d)
+            }
+        };
         let dqn_mean = r.dqn.iter().sum::<f64>() / r.dqn.len() as f64;
         let dqn_worst = r.dqn.iter().copied().fold(f64::MIN, f64::max);
         let mp = r.delays[2].1;
@@ -341,8 +363,8 @@ fn print_table(rows: &[Row], n_seeds: u64, n_runs: usize) {
             cell(r.delays[0].1),
             cell(r.delays[1].1),
             cell(mp),
-            cell(dqn_mean),
-            cell(dqn_worst),
+            kept(dqn_mean),
+            kept(dqn_worst),
             best,
             gmp,
             100.0 * (r.micro_max_pressure - mp) / mp,
