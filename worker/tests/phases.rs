@@ -7,6 +7,8 @@
 
 use std::path::{Path, PathBuf};
 
+mod support;
+
 use common::lane_area::{generate_lane_area_detectors, GENERATED_E2_REACH};
 use common::measures::{delay_change_pct, LaneAreaStep, TripSummary};
 use common::model::*;
@@ -628,29 +630,12 @@ fn classic_controllers_cut_delay_on_network_b_without_running_a_red() {
     }
 }
 
-/// Whether SUMO can run here; without it, says `what` is skipped, or fails
-/// when `CI=true`.
-fn sumo_present(what: &str) -> bool {
-    match worker::sumo::SumoBinary::find() {
-        Ok(_) => true,
-        Err(e) => {
-            assert_ne!(
-                std::env::var("CI").as_deref(),
-                Ok("true"),
-                "SUMO is required when CI=true: {e}"
-            );
-            eprintln!("{what}: {e}");
-            false
-        }
-    }
-}
-
 #[test]
 fn the_phases_episode_runs_on_sumo_to_the_end() {
     let Some(sc) = shipped("network-a") else {
         return;
     };
-    if !sumo_present("skipping") {
+    if support::sumo_or_skip("the_phases_episode_runs_on_sumo_to_the_end").is_none() {
         return;
     }
     let open = || worker::sumo::SumoSim::new(&sc, 1, worker::sumo::SumoOptions::default()).unwrap();
@@ -795,7 +780,7 @@ fn a_car_waiting_inside_the_junction_before_a_short_approach_is_seen() {
     );
     assert!(micro.vehicles_on_lane(pc).is_empty());
 
-    if !sumo_present("skipping the SUMO half") {
+    if support::sumo_or_skip("the SUMO half of the car waiting inside the junction").is_none() {
         return;
     }
     let mut sumo =
@@ -833,7 +818,7 @@ fn under_max_pressure_and_greedy_on_both_backends(
         let (mut a, mut b) = (MicroSim::new(sc, 1).unwrap(), MicroSim::new(sc, 1).unwrap());
         run("micro", &mut a, &mut b, name);
     }
-    if !sumo_present("skipping the SUMO half") {
+    if support::sumo_or_skip("the SUMO half of the controllers on both backends").is_none() {
         return;
     }
     let open = || worker::sumo::SumoSim::new(sc, 1, worker::sumo::SumoOptions::default()).unwrap();
