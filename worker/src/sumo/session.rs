@@ -25,7 +25,7 @@ pub(super) struct Session {
     pub(super) conn: Option<Connection>,
     pub(super) process: Option<SumoProcess>,
     /// SUMO's log, tripinfo and generated files; removed on drop unless kept.
-    pub(super) work: Option<tempfile::TempDir>,
+    work: Option<tempfile::TempDir>,
     pub(super) tripinfo: Option<PathBuf>,
     /// SUMO's `--statistic-output`, read for the teleport count at the end.
     pub(super) statistics: Option<PathBuf>,
