@@ -28,11 +28,11 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::algo::adam::{clip_factor, global_norm, Adam};
+use crate::algo::gamma::GammaSchedule;
 use crate::algo::replay::{Batch, Dims};
 use crate::algo::{Algo, Algorithm, StepStats};
 
-/// DQN's settings (`[dqn]` in the learner's TOML file). Its discount
-/// factor is the run's gamma schedule (`ddpg.gamma`).
+/// DQN's settings (`[dqn]` in the learner's TOML file).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct DqnConfig {
@@ -56,6 +56,23 @@ pub struct DqnConfig {
     pub updates_per_policy: u64,
     /// Seed of the initial weights.
     pub seed: u64,
+    /// Discount factor per completed episode. Its own schedule, not the
+    /// paper's `ddpg.gamma`: myopic at first, then held at 0.5 (about two
+    /// decisions ahead). The reward is the paired baseline's halting less
+    /// the agent's, whose baseline half no action changes; with the
+    /// paper's rise to 0.9 its sum over ten decisions swamped the
+    /// differences between greens, and ingolstadt7's evaluations fell from
+    /// −80 % to −59 % over 300 episodes, where 0.5 holds −80 %
+    /// (docs/benchmarks.md, "Training that holds").
+    pub gamma: GammaSchedule,
+}
+
+/// [`DqnConfig::gamma`]'s default: 0 rising to 0.5 over 20 episodes, then
+/// held.
+pub fn default_dqn_gamma() -> GammaSchedule {
+    GammaSchedule {
+        knots: vec![(0, 0.0), (20, 0.5)],
+    }
 }
 
 impl Default for DqnConfig {
@@ -73,6 +90,7 @@ impl Default for DqnConfig {
             epsilon_decay: 0.95,
             updates_per_policy: 50,
             seed: 1,
+            gamma: default_dqn_gamma(),
         }
     }
 }
@@ -108,7 +126,7 @@ impl DqnConfig {
         if self.batch_size == 0 {
             return Err(("batch_size", "0, expected at least 1".into()));
         }
-        Ok(())
+        self.gamma.validate().map_err(|m| ("gamma", m))
     }
 
     /// ε after `episodes` completed episodes.

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::algo::config::DdpgConfig;
 use crate::algo::dqn::DqnConfig;
+use crate::algo::gamma::GammaSchedule;
 use crate::algo::qlearning::QLearningConfig;
 use crate::algo::Algo;
 
@@ -65,7 +66,7 @@ pub struct LearnerConfig {
     pub ddpg: DdpgConfig,
     /// Settings of `--algo qlearning` (its discount factor is `ddpg.gamma`'s schedule).
     pub qlearning: QLearningConfig,
-    /// Settings of `--algo dqn` (its discount factor is `ddpg.gamma`'s schedule).
+    /// Settings of `--algo dqn` (its discount factor is `dqn.gamma`'s schedule).
     pub dqn: DqnConfig,
     /// The `phases` mode's timing over the scenario's (`[phases]`:
     /// `decision_interval`, `min_green`, `max_green`, `max_red`; the flags of the same
@@ -103,6 +104,15 @@ impl Default for LearnerConfig {
 }
 
 impl LearnerConfig {
+    /// The discount-factor schedule of this run's algorithm: `dqn.gamma`
+    /// for dqn, the paper's `ddpg.gamma` for the others.
+    pub fn gamma_schedule(&self) -> &GammaSchedule {
+        match self.algo {
+            Algo::Dqn => &self.dqn.gamma,
+            _ => &self.ddpg.gamma,
+        }
+    }
+
     /// The backend evaluation episodes run on.
     pub fn eval_backend(&self) -> &str {
         if self.eval_backend.is_empty() {
@@ -158,5 +168,43 @@ mod tests {
         };
         assert_eq!(ddpg, defaults.ddpg);
         assert_eq!(cfg.episodes, defaults.episodes);
+    }
+
+    /// dqn discounts by its own schedule (myopic, then held at 0.5), the
+    /// other algorithms by the paper's; `[dqn] gamma` sets it from the TOML
+    /// file and a bad knot is named.
+    #[test]
+    fn dqn_discounts_by_its_own_schedule() {
+        let mut cfg = LearnerConfig {
+            algo: Algo::Dqn,
+            ..LearnerConfig::default()
+        };
+        let g = cfg.gamma_schedule();
+        assert_eq!(g.gamma(0), 0.0);
+        assert_eq!(g.gamma(20), 0.5);
+        assert_eq!(g.gamma(100_000), 0.5);
+        cfg.algo = Algo::Ddpg;
+        assert!((cfg.gamma_schedule().gamma(100_000) - 0.9).abs() < 1e-12);
+
+        let dir = std::env::temp_dir().join(format!("gw-dqn-gamma-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("run.toml");
+        std::fs::write(
+            &path,
+            "algo = \"dqn\"\n[dqn]\ngamma = [[0, 0.2], [10, 0.8]]\n",
+        )
+        .unwrap();
+        let cfg = LearnerConfig::from_toml_file(&path).unwrap();
+        assert!((cfg.gamma_schedule().gamma(5) - 0.5).abs() < 1e-12);
+        assert_eq!(cfg.ddpg.gamma, GammaSchedule::default());
+        std::fs::write(&path, "[dqn]\ngamma = [[0, 0.2], [10, 1.5]]\n").unwrap();
+        let e = LearnerConfig::from_toml_file(&path)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("dqn.gamma") && e.contains("1.5") && e.contains("[0, 1)"),
+            "{e}"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

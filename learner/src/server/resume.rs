@@ -96,7 +96,7 @@ pub(super) fn resume(
         stale_after_s: cfg.stale_after_s,
         eval_backend: (cfg.eval_backend() != cfg.backend).then(|| cfg.eval_backend().to_string()),
     };
-    state.gamma = cfg.ddpg.gamma.gamma(state.episodes_completed);
+    state.gamma = cfg.gamma_schedule().gamma(state.episodes_completed);
     algo.set_episodes_completed(state.episodes_completed);
     let first = Published {
         version: state.counters.policy_version,

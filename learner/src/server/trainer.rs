@@ -84,7 +84,7 @@ fn train_loop(shared: &Shared, mut algo: Box<dyn Algorithm>, cfg: &LearnerConfig
                 st.counters.learner_steps,
             )
         };
-        let gamma = cfg.ddpg.gamma.gamma(episodes);
+        let gamma = cfg.gamma_schedule().gamma(episodes);
         shared.lock().gamma = gamma;
         if algo.observes() {
             let fresh =
