@@ -186,9 +186,8 @@ mod tests {
         cfg.algo = Algo::Ddpg;
         assert!((cfg.gamma_schedule().gamma(100_000) - 0.9).abs() < 1e-12);
 
-        let dir = std::env::temp_dir().join(format!("gw-dqn-gamma-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("run.toml");
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("run.toml");
         std::fs::write(
             &path,
             "algo = \"dqn\"\n[dqn]\ngamma = [[0, 0.2], [10, 0.8]]\n",
@@ -205,6 +204,5 @@ mod tests {
             e.contains("dqn.gamma") && e.contains("1.5") && e.contains("[0, 1)"),
             "{e}"
         );
-        std::fs::remove_dir_all(&dir).unwrap();
     }
 }
