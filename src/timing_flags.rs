@@ -19,7 +19,8 @@ pub struct TimingFlags {
     pub max_green: Option<f64>,
     /// `phases` mode: a link with a vehicle waiting that has had no green
     /// this long, in s, is served at the next decision min green allows
-    /// (else the run's or [phases], else scenario.toml's, else 0: no bound).
+    /// (else the run's or [phases], else scenario.toml's, else 60; 0: no
+    /// bound).
     #[arg(long)]
     pub max_red: Option<f64>,
 }

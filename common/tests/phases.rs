@@ -232,8 +232,10 @@ fn timing_defaults_guards_and_validation() {
         ..t
     });
     assert_eq!(e.setting, "decision_interval");
-    // Max red: 0 is no bound, else at least one decision interval.
-    assert_eq!(t.max_red, 0.0);
+    // Max red: 60 s by default; 0 is no bound, else at least one decision
+    // interval.
+    assert_eq!(t.max_red, 60.0);
+    PhaseTiming { max_red: 0.0, ..t }.validate(1.0).unwrap();
     PhaseTiming { max_red: 10.0, ..t }.validate(1.0).unwrap();
     let e = bad(PhaseTiming { max_red: 9.0, ..t });
     assert_eq!(e.setting, "max_red");

@@ -801,15 +801,20 @@ fn a_car_waiting_inside_the_junction_before_a_short_approach_is_seen() {
 /// Runs max-pressure and greedy on `sc` against its own program, seed 1,
 /// first in the built-in engine, then in SUMO (skipped without SUMO, a
 /// failure when `CI=true`), and hands each run to `check` with its backend,
-/// controller and delay change (%).
+/// controller and delay change (%). The starvation bound is off, so that
+/// what serves an approach is what the controllers read, not `--max-red`.
 fn under_max_pressure_and_greedy_on_both_backends(
     sc: &Scenario,
     check: &dyn Fn(&str, &str, &PhaseOutcome, f64),
 ) {
+    let timing = PhaseTiming {
+        max_red: 0.0,
+        ..sc.config.phase_timing()
+    };
     let run =
         |backend: &str, agent: &mut dyn Simulation, baseline: &mut dyn Simulation, name: &str| {
             let mut c = phase_controller(name).unwrap();
-            let (out, _) = episode(sc, agent, baseline, c.as_mut(), sc.config.phase_timing());
+            let (out, _) = episode(sc, agent, baseline, c.as_mut(), timing);
             let change = delay_change_pct(out.agent.mean_delay_s, out.baseline.mean_delay_s);
             eprintln!("{backend} {name}: {change:+.1} %, {:?}", out.agent);
             check(backend, name, &out, change);

@@ -372,8 +372,10 @@ pub struct PhaseTiming {
     pub max_green: f64,
     /// A link with a vehicle waiting that has had no green for this long,
     /// in s, is served at the next decision min green allows
-    /// ([`crate::phases::starvation`]); 0: no bound (the default, as RESCO
-    /// and sumo-rl).
+    /// ([`crate::phases::starvation`]); 0: no bound (as RESCO and
+    /// sumo-rl). Greenwave's default of 60 s is measured in SUMO on every
+    /// RESCO city, for the training-free controllers and under training
+    /// (docs/benchmarks.md, "The starvation bound").
     pub max_red: f64,
 }
 
@@ -383,7 +385,7 @@ impl Default for PhaseTiming {
             decision_interval: 10.0,
             min_green: 5.0,
             max_green: 60.0,
-            max_red: 0.0,
+            max_red: 60.0,
         }
     }
 }
