@@ -201,3 +201,51 @@ fn phase_control_replaces_an_actuated_program_in_both_backends() {
         "arrivals micro / SUMO: {arrived:?}"
     );
 }
+
+/// SUMO's on-ramp game: the ramp's vehicles merge from an acceleration lane
+/// (`acceleration="1"`) into a two-lane highway. SUMO's vehicles there ask
+/// the main flow for a gap only where a second of braking leaves it at 0.8
+/// of the limit, so the highway keeps flowing. The engine's used to make
+/// the main flow stop for every merging car: the highway lane beside the
+/// ramp waited 41.5 s per vehicle (SUMO 0.2 s), with 37 % fewer arrivals
+/// and 24 % more travel time than SUMO. Now that lane flows as in SUMO and
+/// travel time and arrivals are within the fidelity targets (the delay,
+/// which also counts the off-ramp's queue at a priority merge, is not
+/// asserted: −13 % over 8 seeds, −18 % over these 4).
+#[test]
+fn an_on_ramp_merges_into_a_flowing_highway_as_in_sumo() {
+    let Some(names) = published() else { return };
+    if !names.iter().any(|n| n == "game/ramp") {
+        assert!(!ci(), "game/ramp missing (CI=true)");
+        return;
+    }
+    let args = [
+        "compare",
+        "--scenario",
+        "game/ramp",
+        "--seeds",
+        "4",
+        "--explain",
+        "--json",
+    ];
+    let r = json(&gw(&args), &args.join(" "));
+    for m in ["mean_travel_time", "vehicles_arrived"] {
+        assert_eq!(
+            r["within_target"][m].as_bool(),
+            Some(true),
+            "{m}: {}",
+            r["rel_diff"]
+        );
+    }
+    let lane = r["explain"]["lanes"]
+        .as_array()
+        .and_then(|l| l.iter().find(|l| l["id"] == "gneE7_1"))
+        .unwrap_or_else(|| panic!("gneE7_1 not in the explanation: {}", r["explain"]));
+    let wait = |b: &str| lane[b]["waiting_per_vehicle_s"].as_f64().unwrap();
+    assert!(
+        wait("micro") < 1.0 && wait("sumo") < 1.0,
+        "the highway beside the ramp waits, s per vehicle: micro {}, SUMO {}",
+        wait("micro"),
+        wait("sumo")
+    );
+}

@@ -82,6 +82,10 @@ pub struct Lane {
     pub length: f64,
     /// Whether passenger cars may use this lane (from `allow`/`disallow`).
     pub allows_passenger: bool,
+    /// SUMO's `acceleration="1"`: an on-ramp's acceleration lane, whose
+    /// vehicles do not ask the main flow to slow down much to let them in
+    /// (`MSLCM_LC2013::informFollower`).
+    pub acceleration: bool,
     /// The lane's shape as read from the file (x, y) pairs; used for drawing and detector placement.
     pub shape: Vec<(f64, f64)>,
 }

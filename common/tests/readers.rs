@@ -304,7 +304,7 @@ const NET: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
         <lane id="E_0" index="0" speed="13.89" length="95.00" shape="105,0 200,0"/>
     </edge>
     <edge id="X" from="D" to="B" priority="1">
-        <lane id="X_0" index="0" speed="13.89" length="50.00" shape="150,50 200,0"/>
+        <lane id="X_0" index="0" speed="13.89" length="50.00" acceleration="1" shape="150,50 200,0"/>
     </edge>
     <tlLogic id="J1" type="static" programID="0" offset="0">
         <phase duration="30" state="Gr"/>
@@ -373,6 +373,9 @@ fn net_reader_fills_the_model() {
         net.lanes[net.lane("S_0").unwrap()].allows_passenger,
         "disallow=\"pedestrian\""
     );
+    // An on-ramp's acceleration lane, as SUMO marks it; the others are not.
+    assert!(net.lanes[net.lane("X_0").unwrap()].acceleration);
+    assert!(!net.lanes[w.lanes[0]].acceleration);
     assert_eq!(
         net.edges[net.edge(":J1_0").unwrap()].function,
         EdgeFunction::Internal
@@ -691,6 +694,18 @@ fn bad_number() {
         r#"<lane id="S_0""#,
         Some(line),
         "\"fifteen\" is not a finite number",
+    );
+}
+
+#[test]
+fn bad_boolean() {
+    let (_t, p, line) = broken_net(r#"acceleration="1""#, r#"acceleration="maybe""#);
+    assert_error(
+        read_net(&p).unwrap_err(),
+        &p,
+        r#"<lane id="X_0""#,
+        Some(line),
+        "acceleration=\"maybe\": expected a boolean",
     );
 }
 

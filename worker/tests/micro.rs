@@ -38,6 +38,7 @@ impl NetBuilder {
                 speed,
                 length,
                 allows_passenger: true,
+                acceleration: false,
                 shape: vec![],
             });
             ids.push(l);

@@ -35,6 +35,7 @@ fn add_edge(net: &mut Net, id: &str, function: EdgeFunction, length: f64, speed:
         speed,
         length,
         allows_passenger: true,
+        acceleration: false,
         shape: vec![],
     });
     net.edge_index.insert(id.into(), e);

@@ -176,10 +176,9 @@ fn read_loop(f: &XmlFile, node: Node, net: &Net) -> Result<Detector, ScenarioErr
 
 /// SUMO's `friendlyPos`: move a detector that lies beyond its lane onto it.
 fn friendly_pos(node: Node) -> bool {
-    matches!(
-        node.attribute("friendlyPos"),
-        Some("true" | "1" | "yes" | "on" | "x")
-    )
+    node.attribute("friendlyPos")
+        .and_then(super::parse_bool)
+        .unwrap_or(false)
 }
 
 /// SUMO's `POSITION_EPS`, in m: detector ends this close to a lane end snap to it.

@@ -278,6 +278,16 @@ pub(crate) fn xml_escape(raw: &str) -> String {
     out
 }
 
+/// A boolean as SUMO reads one (`StringUtils::toBool`, case-insensitive):
+/// `true`, `1`, `yes`, `on`, `x` or `false`, `0`, `no`, `off`, `-`.
+pub fn parse_bool(raw: &str) -> Option<bool> {
+    match raw.to_ascii_lowercase().as_str() {
+        "true" | "1" | "yes" | "on" | "x" => Some(true),
+        "false" | "0" | "no" | "off" | "-" => Some(false),
+        _ => None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -9,7 +9,7 @@ use std::path::Path;
 
 use roxmltree::Node;
 
-use super::{parse_xml, read_text, split_list, XmlFile};
+use super::{parse_bool, parse_xml, read_text, split_list, XmlFile};
 use crate::error::ScenarioError;
 use crate::model::{
     Connection, Direction, Edge, EdgeFunction, Junction, Lane, Net, Phase, Request, TlLogic,
@@ -228,6 +228,15 @@ fn read_lane(f: &XmlFile, node: Node, edge: usize) -> Result<Lane, ScenarioError
         (None, Some(disallow)) => !split_list(disallow).any(|c| c == "passenger" || c == "all"),
         (None, None) => true,
     };
+    let acceleration = match node.attribute("acceleration") {
+        None => false,
+        Some(raw) => parse_bool(raw).ok_or_else(|| {
+            f.error(
+                node,
+                format!("acceleration=\"{raw}\": expected a boolean (1, 0, true or false)"),
+            )
+        })?,
+    };
     let shape = parse_shape(f, node, f.req(node, "shape")?)?;
     Ok(Lane {
         id,
@@ -236,6 +245,7 @@ fn read_lane(f: &XmlFile, node: Node, edge: usize) -> Result<Lane, ScenarioError
         speed,
         length,
         allows_passenger,
+        acceleration,
         shape,
     })
 }

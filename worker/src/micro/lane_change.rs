@@ -11,6 +11,12 @@ use super::MicroSim;
 /// changing, simplified).
 const COURTESY_DISTANCE: f64 = 150.0;
 
+/// A follower on the main flow is asked to help a vehicle in from an
+/// acceleration lane only if a second of its full deceleration leaves it at
+/// this share of the ramp's speed limit or faster (SUMO's LC2013:
+/// `onRampThreshold`, 0.8 of the limit with the default parameters).
+const ONRAMP_SPEED_FACTOR: f64 = 0.8;
+
 /// Speed-gain lane changing (after SUMO's LC2013): a vehicle accumulates
 /// the relative speed it would gain on a neighbouring lane, `dt · gain`, and
 /// changes once the sum passes this threshold (in seconds of full gain); the
@@ -102,10 +108,28 @@ impl MicroSim {
     }
 
     /// Near its lane's end, a vehicle that must change onto `target` asks the
-    /// vehicles behind it there to leave a gap.
+    /// vehicles behind it there to leave a gap. From an on-ramp's
+    /// acceleration lane it does not ask a follower that would have to fall
+    /// below `ONRAMP_SPEED_FACTOR` of the ramp's limit to help within a
+    /// second of its full deceleration: the main flow keeps going, and the
+    /// vehicle waits for a gap in it (SUMO's `MSLCM_LC2013::informFollower`,
+    /// "prevent vehicles on an on ramp stopping the main flow").
     fn ask_for_gap(&mut self, v: u32, target: u32) {
         let veh = self.vehicles[v as usize].as_ref().expect("live");
-        let length = self.net.lanes[veh.lane as usize].length;
+        let info = &self.net.lanes[veh.lane as usize];
+        let length = info.length;
+        if info.acceleration && self.net.lanes[target as usize].index > info.index {
+            let list = &self.lane_veh[target as usize];
+            let at = list.partition_point(|&x| {
+                self.vehicles[x as usize].as_ref().expect("live").pos < veh.pos
+            });
+            if let Some(&f) = at.checked_sub(1).map(|i| &list[i]) {
+                let follower = self.vehicles[f as usize].as_ref().expect("live");
+                if follower.speed - follower.cf.decel < ONRAMP_SPEED_FACTOR * info.speed {
+                    return;
+                }
+            }
+        }
         if length - veh.pos < COURTESY_DISTANCE {
             let back = veh.pos - veh.length;
             let y = &mut self.yield_to[target as usize];

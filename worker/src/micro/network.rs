@@ -29,6 +29,8 @@ pub struct LaneInfo {
     pub internal: bool,
     /// Whether passenger cars may drive here; lane choice skips the others.
     pub allows: bool,
+    /// An on-ramp's acceleration lane (SUMO's `acceleration="1"`).
+    pub acceleration: bool,
     /// SUMO's lane index within the edge (0 = rightmost), for lane changes.
     pub index: u32,
     /// Outgoing links (normal lanes only): `links[links_start..links_end]`.
@@ -150,6 +152,7 @@ impl Network {
                 edge: l.edge as u32,
                 internal: net.edges[l.edge].function == EdgeFunction::Internal,
                 allows: l.allows_passenger,
+                acceleration: l.acceleration,
                 index: l.index,
                 links_start: 0,
                 links_end: 0,
