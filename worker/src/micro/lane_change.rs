@@ -117,24 +117,32 @@ impl MicroSim {
     fn ask_for_gap(&mut self, v: u32, target: u32) {
         let veh = self.vehicles[v as usize].as_ref().expect("live");
         let info = &self.net.lanes[veh.lane as usize];
-        let length = info.length;
+        if info.length - veh.pos >= COURTESY_DISTANCE {
+            return;
+        }
         if info.acceleration && self.net.lanes[target as usize].index > info.index {
-            let list = &self.lane_veh[target as usize];
-            let at = list.partition_point(|&x| {
-                self.vehicles[x as usize].as_ref().expect("live").pos < veh.pos
-            });
-            if let Some(&f) = at.checked_sub(1).map(|i| &list[i]) {
+            let at = self.behind(target, veh.pos);
+            if let Some(&f) = at
+                .checked_sub(1)
+                .map(|i| &self.lane_veh[target as usize][i])
+            {
                 let follower = self.vehicles[f as usize].as_ref().expect("live");
                 if follower.speed - follower.cf.decel < ONRAMP_SPEED_FACTOR * info.speed {
                     return;
                 }
             }
         }
-        if length - veh.pos < COURTESY_DISTANCE {
-            let back = veh.pos - veh.length;
-            let y = &mut self.yield_to[target as usize];
-            *y = y.max(back);
-        }
+        let back = veh.pos - veh.length;
+        let y = &mut self.yield_to[target as usize];
+        *y = y.max(back);
+    }
+
+    /// How many vehicles on `lane` are behind position `pos` (their fronts
+    /// short of it): the index in `lane_veh` where a vehicle at `pos` would
+    /// stand, its follower just before it and its leader at it.
+    fn behind(&self, lane: u32, pos: f64) -> usize {
+        self.lane_veh[lane as usize]
+            .partition_point(|&x| self.vehicles[x as usize].as_ref().expect("live").pos < pos)
     }
 
     /// Speed bound for a vehicle that must change lanes (no link from its
@@ -398,8 +406,7 @@ impl MicroSim {
     /// and the new follower keep a safe gap.
     fn gap_allows(&self, veh: &Vehicle, target: u32) -> bool {
         let list = &self.lane_veh[target as usize];
-        let at = list
-            .partition_point(|&x| self.vehicles[x as usize].as_ref().expect("live").pos < veh.pos);
+        let at = self.behind(target, veh.pos);
         if let Some(&l) = list.get(at) {
             let leader = self.vehicles[l as usize].as_ref().expect("live");
             let gap = leader.pos - leader.length - veh.pos - veh.min_gap;
